@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.16)
+project(esoc_lam VERSION 0.1.0 LANGUAGES CXX)
+
+# Options default on for the main project, off when included by another.
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(ESOC_MAIN_PROJECT ON)
+else()
+  set(ESOC_MAIN_PROJECT OFF)
+endif()
+option(ESOC_BUILD_TESTS "Build the esoc-lam tests" ${ESOC_MAIN_PROJECT})
+set(ESOC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Recorded data the tests read (balm_realworld_os0_indoor, nebula_16beam)")
+
+find_package(OpenCL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(kernels)
+add_subdirectory(host)
+
+if(ESOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+# The algorithm (no I/O, no OpenCL): gate, motion, reference stages, pipeline.
+add_library(esoc_core STATIC
+  core/backend.cpp
+  core/gate.cpp
+  core/params.cpp
+  core/pipeline.cpp
+  core/pose.cpp
+  core/reference_backend.cpp
+  core/reference_stages.cpp
+  core/summary.cpp)
+add_library(esoc::core ALIAS esoc_core)
+target_include_directories(esoc_core PUBLIC core)
+target_link_libraries(esoc_core PUBLIC esoc::point_headers Eigen3::Eigen)
+target_compile_features(esoc_core PUBLIC cxx_std_17)
+
+# The OpenCL backend and runtime wrapper.
+add_library(esoc_opencl STATIC
+  opencl/cl_runtime.cpp
+  opencl/opencl_backend.cpp)
+add_library(esoc::opencl ALIAS esoc_opencl)
+target_include_directories(esoc_opencl PUBLIC opencl)
+target_link_libraries(esoc_opencl PUBLIC esoc::core OpenCL::OpenCL PRIVATE esoc::kernel_source)
+
+# Point-cloud, pose and report files.
+add_library(esoc_io STATIC
+  io/atomic_file.cpp
+  io/kitti_bin.cpp
+  io/lzf.cpp
+  io/pcd.cpp
+  io/poses.cpp
+  io/report.cpp
+  io/sequence.cpp
+  io/text.cpp)
+add_library(esoc::io ALIAS esoc_io)
+target_include_directories(esoc_io PUBLIC io)
+target_link_libraries(esoc_io PUBLIC esoc::core)
+
+# The simulated RS-16 in a furnished room.
+add_library(esoc_sim STATIC
+  sim/rs16.cpp
+  sim/trajectory.cpp
+  sim/world.cpp)
+add_library(esoc::sim ALIAS esoc_sim)
+target_include_directories(esoc_sim PUBLIC sim)
+target_link_libraries(esoc_sim PUBLIC esoc::core)
+
+add_executable(esoc-lam
+  cli/args.cpp
+  cli/cmd_devices.cpp
+  cli/cmd_map.cpp
+  cli/cmd_simulate.cpp
+  cli/main.cpp
+  cli/progress.cpp
+  cli/usage.cpp)
+target_link_libraries(esoc-lam PRIVATE esoc::opencl esoc::io esoc::sim)
+install(TARGETS esoc-lam)

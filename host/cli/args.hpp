@@ -1,0 +1,39 @@
+// A small command-line parser: "--name value", "--name=value" and boolean
+// switches; every option must be consumed, so a typo is an error, not ignored.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace esoc::cli {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  Args(const std::vector<std::string>& tokens, const std::set<std::string>& switches);
+
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::string text(const std::string& name, const std::string& fallback);
+  std::string required(const std::string& name);
+  double number(const std::string& name, double fallback);
+  std::uint64_t count(const std::string& name, std::uint64_t fallback);
+  bool enabled(const std::string& name);
+  const std::vector<std::string>& positional() const { return positional_; }
+
+  // Throws UsageError for options given but never asked for.
+  void finish() const;
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::set<std::string> used_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace esoc::cli

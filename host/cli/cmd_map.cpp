@@ -1,0 +1,150 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "opencl_backend.hpp"
+#include "pcd.hpp"
+#include "pipeline.hpp"
+#include "progress.hpp"
+#include "reference_backend.hpp"
+#include "report.hpp"
+#include "sequence.hpp"
+#include "summary.hpp"
+
+namespace esoc::cli {
+namespace {
+
+std::uint32_t capacity(Args& args, const char* name, std::uint32_t fallback) {
+  const std::uint64_t v = args.count(name, fallback);
+  if (v > 0xffffffffu) throw UsageError(std::string("--") + name + ": too large");
+  return static_cast<std::uint32_t>(v);
+}
+
+Params read_params(Args& args) {
+  Params p;
+  p.max_range_m = args.number("range", p.max_range_m);
+  p.scale = args.number("scale", p.scale);
+  p.floor_z_m = args.number("floor", p.floor_z_m);
+  p.neighbour_m = args.number("neighbour", p.neighbour_m);
+  p.match_m = args.number("match", p.match_m);
+  p.raw_capacity = capacity(args, "raw-capacity", p.raw_capacity);
+  p.input_capacity = capacity(args, "input-capacity", p.input_capacity);
+  p.quadrant_capacity = capacity(args, "quadrant-capacity", p.quadrant_capacity);
+  p.voxel_capacity = capacity(args, "voxel-capacity", p.voxel_capacity);
+  p.map_capacity = capacity(args, "map-capacity", p.map_capacity);
+  p.gate_translation_m = args.number("gate-translation", p.gate_translation_m);
+  p.gate_rotation_deg = args.number("gate-rotation", p.gate_rotation_deg);
+  p.revisit_m = args.number("revisit", p.revisit_m);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return p;
+}
+
+std::string snapshot_name(const std::string& dir, std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "map_%06zu.pcd", index);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+void print_summary(const Summary& s, const std::string& out, double wall_s) {
+  std::size_t scans = 0;
+  for (const auto& o : s.outcomes) scans += o.second;
+  std::printf("scans: %zu in %.1f s (", scans, wall_s);
+  bool first = true;
+  for (const auto& [o, n] : s.outcomes) {
+    std::printf("%s%s %zu", first ? "" : ", ", o.c_str(), n);
+    first = false;
+  }
+  std::printf(")\n");
+  for (const auto& [o, l] : s.latency)
+    std::printf("latency %-10s mean %.2f ms  p50 %.2f ms  p95 %.2f ms  max %.2f ms  (%zu scans)\n", o.c_str(), l.mean,
+                l.p50, l.p95, l.max, l.count);
+  std::printf("drops:");
+  for (const auto& [name, n] : s.drops) std::printf(" %s %llu", name.c_str(), static_cast<unsigned long long>(n));
+  std::printf("\nmap: %u points -> %s\n", s.map_size, out.c_str());
+}
+
+}  // namespace
+
+int run_map(const std::vector<std::string>& tokens) {
+  Args args(tokens, {"in-order"});
+  const std::string input = args.required("input");
+  const std::string out = args.required("out");
+  const std::string report = args.text("report", "");
+  const std::string backend_name = args.text("backend", "opencl");
+  const std::string frame_name = args.text("frame", "world");
+  if (frame_name != "world" && frame_name != "lidar")
+    throw UsageError("--frame: expected world or lidar, found '" + frame_name + "'");
+  if (backend_name != "opencl" && backend_name != "reference")
+    throw UsageError("--backend: expected opencl or reference, found '" + backend_name + "'");
+  OpenClOptions cl;
+  cl.device = args.text("device", "");
+  cl.in_order = args.enabled("in-order");
+  SequenceOptions so;
+  so.poses = args.text("poses", "");
+  try {
+    so.format = parse_pose_format(args.text("pose-format", "auto"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  so.time_tolerance_s = args.number("time-tolerance", so.time_tolerance_s);
+  const std::uint64_t max_scans = args.count("max-scans", 0);
+  const std::uint64_t snapshot_every = args.count("snapshot-every", 0);
+  const std::string snapshot_dir = args.text("snapshot-dir", "");
+  if ((snapshot_every > 0) != !snapshot_dir.empty())
+    throw UsageError("--snapshot-every and --snapshot-dir go together");
+  const Params params = read_params(args);
+  args.finish();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Sequence seq = Sequence::open(input, so);
+  std::unique_ptr<Backend> backend;
+  if (backend_name == "reference") backend = std::make_unique<ReferenceBackend>(params);
+  else backend = std::make_unique<OpenClBackend>(params, cl);
+  const std::string device = backend->describe();
+  Pipeline pipeline(params, std::move(backend));
+  const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;
+
+  const std::size_t n = max_scans ? std::min<std::size_t>(max_scans, seq.size()) : seq.size();
+  std::vector<ScanRecord> records;
+  Progress progress("map", n);
+  std::size_t mapped = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& scan = seq.scan(i);
+    ScanRecord r;
+    try {
+      r = pipeline.process(i, seq.load(i), scan.pose);
+    } catch (const std::length_error& e) {
+      throw std::runtime_error(scan.path + ": " + e.what());
+    }
+    records.push_back(r);
+    if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0)
+      write_pcd(snapshot_name(snapshot_dir, i), pipeline.map(frame));
+    progress.update(i + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
+  }
+  progress.done();
+
+  const Summary summary = summarize(records);
+  const std::vector<float> map = pipeline.map(frame);
+  if (map.empty()) {
+    std::string why;
+    for (const auto& [name, count] : summary.drops) why += " " + name + " " + std::to_string(count);
+    throw std::runtime_error("the map is empty: every point was dropped (" + std::to_string(summary.points_in) +
+                             " points in; drops:" + why + "); nothing written");
+  }
+  write_pcd(out, map);
+  if (!report.empty()) write_report(report, {input, backend_name, device, frame_name, params}, records);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("input: %s (%zu scans, poses %s [%s])\nbackend: %s\n", input.c_str(), seq.size(),
+              seq.pose_path().c_str(), pose_format_name(seq.pose_format()), device.c_str());
+  print_summary(summary, out, wall);
+  return 0;
+}
+
+}  // namespace esoc::cli

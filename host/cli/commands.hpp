@@ -1,0 +1,15 @@
+// The esoc-lam subcommands; each returns the process exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace esoc::cli {
+
+int run_map(const std::vector<std::string>& args);
+int run_simulate(const std::vector<std::string>& args);
+int run_devices(const std::vector<std::string>& args);
+
+extern const char* const kUsage;
+
+}  // namespace esoc::cli

@@ -1,0 +1,33 @@
+// esoc-lam: the eSoC-SLAM mapping pipeline on OpenCL (PoCL or an FPGA) or the
+// CPU reference.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace esoc::cli;
+  const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    if (command == "map") return run_map(args);
+    if (command == "simulate") return run_simulate(args);
+    if (command == "devices") return run_devices(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    std::fprintf(stderr, "esoc-lam: %s\n%s", command.empty() ? "no command given" : ("unknown command '" + command + "'").c_str(),
+                 kUsage);
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "esoc-lam %s: %s (see esoc-lam --help)\n", command.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "esoc-lam %s: error: %s\n", command.c_str(), e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,44 @@
+#include "commands.hpp"
+
+namespace esoc::cli {
+
+const char* const kUsage = R"(usage: esoc-lam COMMAND [options]
+
+commands:
+  map       map a sequence of scans into a 3D voxel map
+  simulate  write a simulated RS-16 sequence (KITTI layout)
+  devices   list the OpenCL platforms and devices
+
+esoc-lam map --input DIR --out MAP.pcd [options]
+  --input DIR            KITTI sequence (velodyne/*.bin + poses.txt) or PCD
+                         scans (DIR/scans/*.pcd or DIR/*.pcd) with a pose file
+  --out MAP.pcd          the map, binary PCD (x y z float32), written atomically
+  --report R.json        per-scan report: outcome, drops, voxels, latency, device times
+  --frame world|lidar    map frame: world (default) or the last scan's LiDAR frame
+  --backend opencl|reference   default opencl
+  --device NAME          OpenCL platform or device name to match (default: first)
+  --in-order             force an in-order command queue
+  --poses FILE           pose file (default: DIR/poses.txt, DIR/poses.csv, DIR/*.csv)
+  --pose-format auto|kitti|tum|csv   default auto
+  --time-tolerance S     TUM pose pairing tolerance, seconds (0.05)
+  --max-scans N          map only the first N scans
+  --snapshot-every N     also write the map every N mapped scans ...
+  --snapshot-dir DIR     ... into DIR/map_NNNNNN.pcd
+  paper parameters (defaults in brackets):
+  --range M [2.0]  --scale UNITS_PER_M [1000]  --floor Z_M [-0.38]
+  --neighbour M [0.100]  --match M [0.035]
+  --input-capacity N [16384]  --quadrant-capacity N [2048]
+  --voxel-capacity N [256]  --map-capacity N [16384]  --raw-capacity N [262144]
+  --gate-translation M [0.10]  --gate-rotation DEG [1.0]  --revisit M [0.10]
+
+esoc-lam simulate --out DIR [--seed N] [--range-noise M] [--scans N]
+  writes DIR/velodyne/NNNNNN.bin, poses.txt, gt_poses.txt and times.txt of a
+  simulated RS-16 0.40 m above the floor of a furnished room, driven round a
+  table (straight runs, turns in place). Deterministic for a seed.
+  --seed N [1]  --range-noise M [0] (standard deviation)  --scans N [all]
+
+esoc-lam devices
+  lists every OpenCL platform and device (the names --device matches)
+)";
+
+}  // namespace esoc::cli

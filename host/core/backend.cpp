@@ -1,0 +1,29 @@
+#include "backend.hpp"
+
+#include <stdexcept>
+
+namespace esoc {
+
+const char* stage_name(Stage s) {
+  static const char* const names[kStageCount] = {"scope_limit",    "quadrant_scatter", "voxel_filter_q1",
+                                                 "voxel_filter_q2", "voxel_filter_q3", "voxel_filter_q4",
+                                                 "map_init",        "map_transform",   "map_update"};
+  return names[static_cast<int>(s)];
+}
+
+StageBuffers allocate_buffers(const Params& params) {
+  StageBuffers b;
+  b.kept.assign(std::size_t{params.input_capacity} * 3, 0.0f);
+  b.quadrants.assign(std::size_t{params.quadrant_capacity} * 12, 0);
+  b.voxels.assign(std::size_t{params.voxel_capacity} * 12, 0);
+  b.map.assign(std::size_t{params.map_capacity} * 3, 0.0f);
+  return b;
+}
+
+void require_raw_fits(const Params& params, std::uint32_t n) {
+  if (n > params.raw_capacity)
+    throw std::length_error("scan of " + std::to_string(n) + " points exceeds the raw capacity of " +
+                            std::to_string(params.raw_capacity) + " (raise --raw-capacity)");
+}
+
+}  // namespace esoc

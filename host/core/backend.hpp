@@ -1,0 +1,67 @@
+// The device side of the pipeline: the stages of DESIGN.md steps 2-7 on
+// buffers allocated once at capacity. Implemented by the OpenCL kernels and
+// by the CPU reference; the host logic (gate, motion, export) is shared.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "esoc_counters.h"
+#include "esoc_point.h"
+#include "params.hpp"
+
+namespace esoc {
+
+using Counters = std::array<std::uint32_t, ESOC_C_COUNT>;
+
+enum class Stage { ScopeLimit, QuadrantScatter, VoxelQ1, VoxelQ2, VoxelQ3, VoxelQ4, MapInit, MapTransform, MapUpdate };
+constexpr int kStageCount = 9;
+const char* stage_name(Stage s);
+
+// Milliseconds per stage since the last finish(); negative where it did not run.
+using StageTimes = std::array<double, kStageCount>;
+
+// The buffers of the pipeline, in the layout the kernels use: packed xyz,
+// quadrant q at offset q * capacity.
+struct StageBuffers {
+  std::vector<float> kept;                // input_capacity x 3
+  std::vector<std::int32_t> quadrants;    // 4 x quadrant_capacity x 3
+  std::vector<std::int32_t> voxels;       // 4 x voxel_capacity x 3
+  std::vector<float> map;                 // map_capacity x 3
+  Counters counters{};
+};
+
+StageBuffers allocate_buffers(const Params& params);
+
+// Throws when a raw scan does not fit the raw buffer.
+void require_raw_fits(const Params& params, std::uint32_t n);
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string describe() const = 0;
+
+  // The stages, called in data order. The OpenCL backend only enqueues and
+  // overlaps what the data allows; results are visible after finish().
+  virtual void scope_limit(const float* xyz, std::uint32_t n) = 0;
+  virtual void quadrant_scatter() = 0;
+  virtual void voxel_filter() = 0;  // the four quadrants, independently
+  virtual void map_init() = 0;
+  virtual void map_transform(const esoc_motion& motion) = 0;
+  virtual void map_update() = 0;
+
+  // Replaces the map (packed xyz); for tests and for resuming a map.
+  virtual void load_map(const std::vector<float>& xyz) = 0;
+
+  // Waits for all work; returns the counters and, if asked, stage times.
+  virtual Counters finish(StageTimes* times) = 0;
+
+  // The map's points (packed xyz, map size of them), read back on request.
+  virtual std::vector<float> read_map() = 0;
+  // Every buffer, for the tests that compare backends stage by stage.
+  virtual StageBuffers read_buffers() = 0;
+};
+
+}  // namespace esoc

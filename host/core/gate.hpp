@@ -1,0 +1,35 @@
+// The odometry gate and the revisit rule (paper 4.2.2, DESIGN.md step 1).
+#pragma once
+
+#include <vector>
+
+#include "params.hpp"
+#include "pose.hpp"
+
+namespace esoc {
+
+enum class Outcome { Init, Integrated, Revisit, Skipped };
+
+const char* outcome_name(Outcome o);
+
+class Gate {
+ public:
+  explicit Gate(const Params& params);
+
+  // Decides what the pipeline does with a scan taken at `pose`, and records
+  // the decision: triggered poses become the map's frame.
+  Outcome decide(const PlanarPose& pose);
+
+  // The pose the map is expressed in (valid after the first decide).
+  const PlanarPose& map_frame() const { return last_triggered_; }
+
+ private:
+  bool visited(const PlanarPose& pose) const;
+
+  double translation_, rotation_rad_, revisit_;
+  bool started_ = false;
+  PlanarPose last_triggered_;
+  std::vector<PlanarPose> integrated_;
+};
+
+}  // namespace esoc

@@ -1,0 +1,63 @@
+#include "pipeline.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace esoc {
+
+Pipeline::Pipeline(const Params& params, std::unique_ptr<Backend> backend)
+    : params_(params), backend_(std::move(backend)), gate_(params) {
+  params_.validate();
+}
+
+ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose) {
+  ScanRecord r;
+  r.index = index;
+  r.points_in = static_cast<std::uint32_t>(xyz.size() / 3);
+  r.device_ms.fill(-1.0);
+  const PlanarPose previous = gate_.map_frame();
+  const PlanarPose current = planar(pose);
+  r.outcome = gate_.decide(current);
+  if (r.outcome == Outcome::Skipped) {
+    r.map_size = map_size_;
+    return r;
+  }
+  require_raw_fits(params_, r.points_in);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (r.outcome != Outcome::Init) backend_->map_transform(relative_motion(previous, current));
+  if (r.outcome != Outcome::Revisit) {
+    backend_->scope_limit(xyz.data(), r.points_in);
+    backend_->quadrant_scatter();
+    backend_->voxel_filter();
+    if (r.outcome == Outcome::Init) backend_->map_init();
+    else backend_->map_update();
+  }
+  const Counters c = backend_->finish(&r.device_ms);
+  // On a revisit only the map moved; the scan stages' slots are last scan's.
+  if (r.outcome == Outcome::Revisit) r.counters[ESOC_C_MAP_SIZE] = c[ESOC_C_MAP_SIZE];
+  else r.counters = c;
+  r.latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  map_size_ = r.map_size = r.counters[ESOC_C_MAP_SIZE];
+  map_pose_ = pose;
+  started_ = true;
+  return r;
+}
+
+std::vector<float> Pipeline::map(Frame frame) {
+  if (!started_) throw std::logic_error("no scan has been mapped yet");
+  std::vector<float> xyz = backend_->read_map();
+  return frame == Frame::World ? transform_points(xyz, map_pose_) : xyz;
+}
+
+std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& pose) {
+  std::vector<float> out(xyz.size());
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(xyz[i], xyz[i + 1], xyz[i + 2]);
+    out[i] = static_cast<float>(p.x());
+    out[i + 1] = static_cast<float>(p.y());
+    out[i + 2] = static_cast<float>(p.z());
+  }
+  return out;
+}
+
+}  // namespace esoc

@@ -1,0 +1,51 @@
+// One scan at a time through the gate and a backend (DESIGN.md steps 1-8).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "backend.hpp"
+#include "gate.hpp"
+#include "pose.hpp"
+
+namespace esoc {
+
+struct ScanRecord {
+  std::size_t index = 0;
+  Outcome outcome = Outcome::Skipped;
+  std::uint32_t points_in = 0;
+  Counters counters{};     // meaningful for the stages that ran (see outcome)
+  StageTimes device_ms{};  // per stage; negative where it did not run
+  double latency_ms = 0;   // host wall time: upload, stages, counter read-back
+  std::uint32_t map_size = 0;
+};
+
+enum class Frame { World, Lidar };
+
+class Pipeline {
+ public:
+  Pipeline(const Params& params, std::unique_ptr<Backend> backend);
+
+  // Processes one scan (packed xyz, LiDAR frame) taken at `pose`.
+  ScanRecord process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose);
+
+  // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
+  // the world frame through that scan's full pose (DESIGN.md step 8).
+  std::vector<float> map(Frame frame);
+
+  Backend& backend() { return *backend_; }
+  bool started() const { return started_; }
+
+ private:
+  Params params_;
+  std::unique_ptr<Backend> backend_;
+  Gate gate_;
+  bool started_ = false;
+  Pose3 map_pose_ = Pose3::Identity();
+  std::uint32_t map_size_ = 0;
+};
+
+// Points of a map (packed xyz) under a rigid transform, in double.
+std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& pose);
+
+}  // namespace esoc

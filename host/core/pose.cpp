@@ -1,0 +1,29 @@
+#include "pose.hpp"
+
+#include <cmath>
+
+namespace esoc {
+
+PlanarPose planar(const Pose3& pose) {
+  const auto& r = pose.linear();
+  return {pose.translation().x(), pose.translation().y(), std::atan2(r(1, 0), r(0, 0))};
+}
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * M_PI);  // [-pi, pi]
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k) {
+  const double theta = wrap_angle(k.yaw - j.yaw);
+  const double wx = k.x - j.x, wy = k.y - j.y;
+  const double c = std::cos(j.yaw), s = std::sin(j.yaw);
+  esoc_motion m;
+  m.diff_x = static_cast<float>(c * wx + s * wy);  // R(-yaw_j) (x_k - x_j)
+  m.diff_y = static_cast<float>(-s * wx + c * wy);
+  m.sin_theta = static_cast<float>(std::sin(theta));
+  m.cos_theta = static_cast<float>(std::cos(theta));
+  return m;
+}
+
+}  // namespace esoc

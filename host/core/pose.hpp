@@ -1,0 +1,28 @@
+// Poses: the LiDAR's full pose in the world and the planar odometry
+// (x, y, yaw) the pipeline runs on (DESIGN.md "Frames and inputs").
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "esoc_point.h"
+
+namespace esoc {
+
+using Pose3 = Eigen::Isometry3d;  // world_T_lidar
+
+struct PlanarPose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+// x = tx, y = ty, yaw = atan2(r10, r00): the heading of the LiDAR's x axis
+// projected on the floor; the same yaw as the paper's IMU quaternion formula.
+PlanarPose planar(const Pose3& pose);
+
+// Angle wrapped to (-pi, pi].
+double wrap_angle(double a);
+
+// Relative motion from frame j to frame k, computed in double and handed to
+// the map transform as four floats (DESIGN.md step 5).
+esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k);
+
+}  // namespace esoc

@@ -1,0 +1,66 @@
+#include "reference_backend.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "reference_stages.hpp"
+
+namespace esoc {
+
+ReferenceBackend::ReferenceBackend(const Params& params) : params_(params), buffers_(allocate_buffers(params)) {
+  times_.fill(-1.0);
+}
+
+template <class F>
+void ReferenceBackend::timed(Stage s, F&& work) {
+  const auto t0 = std::chrono::steady_clock::now();
+  work();
+  times_[static_cast<int>(s)] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void ReferenceBackend::scope_limit(const float* xyz, std::uint32_t n) {
+  require_raw_fits(params_, n);
+  timed(Stage::ScopeLimit, [&] { reference::scope_limit(params_, xyz, n, buffers_); });
+}
+
+void ReferenceBackend::quadrant_scatter() {
+  timed(Stage::QuadrantScatter, [&] { reference::quadrant_scatter(params_, buffers_); });
+}
+
+void ReferenceBackend::voxel_filter() {
+  for (int q = 0; q < 4; ++q)
+    timed(static_cast<Stage>(static_cast<int>(Stage::VoxelQ1) + q),
+          [&] { reference::voxel_filter(params_, q, buffers_); });
+}
+
+void ReferenceBackend::map_init() {
+  timed(Stage::MapInit, [&] { reference::map_init(params_, buffers_); });
+}
+
+void ReferenceBackend::map_transform(const esoc_motion& motion) {
+  timed(Stage::MapTransform, [&] { reference::map_transform(motion, buffers_); });
+}
+
+void ReferenceBackend::map_update() {
+  timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_); });
+}
+
+void ReferenceBackend::load_map(const std::vector<float>& xyz) {
+  if (xyz.size() % 3 != 0 || xyz.size() / 3 > params_.map_capacity)
+    throw std::length_error("map of " + std::to_string(xyz.size() / 3) + " points exceeds the map capacity of " +
+                            std::to_string(params_.map_capacity));
+  std::copy(xyz.begin(), xyz.end(), buffers_.map.begin());
+  buffers_.counters[ESOC_C_MAP_SIZE] = static_cast<std::uint32_t>(xyz.size() / 3);
+}
+
+Counters ReferenceBackend::finish(StageTimes* times) {
+  if (times) *times = times_;
+  times_.fill(-1.0);
+  return buffers_.counters;
+}
+
+std::vector<float> ReferenceBackend::read_map() {
+  return {buffers_.map.begin(), buffers_.map.begin() + 3 * std::size_t{buffers_.counters[ESOC_C_MAP_SIZE]}};
+}
+
+}  // namespace esoc

@@ -1,0 +1,34 @@
+// The CPU reference backend: each stage runs at once on host memory; its
+// "device time" is the stage's wall time.
+#pragma once
+
+#include "backend.hpp"
+
+namespace esoc {
+
+class ReferenceBackend final : public Backend {
+ public:
+  explicit ReferenceBackend(const Params& params);
+
+  std::string describe() const override { return "reference (CPU)"; }
+  void scope_limit(const float* xyz, std::uint32_t n) override;
+  void quadrant_scatter() override;
+  void voxel_filter() override;
+  void map_init() override;
+  void map_transform(const esoc_motion& motion) override;
+  void map_update() override;
+  void load_map(const std::vector<float>& xyz) override;
+  Counters finish(StageTimes* times) override;
+  std::vector<float> read_map() override;
+  StageBuffers read_buffers() override { return buffers_; }
+
+ private:
+  template <class F>
+  void timed(Stage s, F&& work);
+
+  Params params_;
+  StageBuffers buffers_;
+  StageTimes times_;
+};
+
+}  // namespace esoc

@@ -1,0 +1,19 @@
+// The CPU reference of each stage: the oracle the kernels are tested against.
+// Written as plain loops over the same buffers and the same per-point
+// functions (kernels/common/esoc_point.h) as the kernels.
+#pragma once
+
+#include <cstdint>
+
+#include "backend.hpp"
+
+namespace esoc::reference {
+
+void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b);
+void quadrant_scatter(const Params& p, StageBuffers& b);
+void voxel_filter(const Params& p, int quadrant, StageBuffers& b);
+void map_init(const Params& p, StageBuffers& b);
+void map_transform(const esoc_motion& m, StageBuffers& b);
+void map_update(const Params& p, StageBuffers& b);
+
+}  // namespace esoc::reference

@@ -1,0 +1,15 @@
+// KITTI velodyne scans: float32 x, y, z, intensity per point, no header.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace esoc {
+
+// Packed xyz; throws naming the file when its size is not a whole number of points.
+std::vector<float> read_kitti_bin(const std::string& path);
+
+// Writes packed xyz with a zero intensity, atomically.
+void write_kitti_bin(const std::string& path, const std::vector<float>& xyz, float intensity);
+
+}  // namespace esoc

@@ -1,0 +1,219 @@
+#include "pcd.hpp"
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "atomic_file.hpp"
+#include "lzf.hpp"
+#include "text.hpp"
+
+namespace esoc {
+namespace {
+
+std::runtime_error bad(const std::string& path, std::size_t line, const std::string& what) {
+  return std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+}
+
+std::size_t parse_count(const std::string& token, const std::string& path, std::size_t line, const char* key) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(token.c_str(), &end, 10);
+  if (token.empty() || *end != '\0' || token[0] == '-' || errno == ERANGE)
+    throw bad(path, line, std::string(key) + ": expected a non-negative integer, found '" + token + "'");
+  return static_cast<std::size_t>(v);
+}
+
+// Byte offset of each field inside one point record, and the record size.
+std::vector<std::size_t> field_offsets(const PcdHeader& h, std::size_t* record) {
+  std::vector<std::size_t> offsets;
+  std::size_t at = 0;
+  for (const auto& f : h.fields) {
+    offsets.push_back(at);
+    at += f.size * f.count;
+  }
+  *record = at;
+  return offsets;
+}
+
+int field_index(const PcdHeader& h, const char* name) {
+  for (std::size_t i = 0; i < h.fields.size(); ++i)
+    if (h.fields[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+float read_float(const std::uint8_t* p, std::size_t size) {
+  if (size == 4) {
+    float f;
+    std::memcpy(&f, p, 4);
+    return f;
+  }
+  double d;
+  std::memcpy(&d, p, 8);
+  return static_cast<float>(d);
+}
+
+}  // namespace
+
+PcdHeader parse_pcd_header(const std::string& text, const std::string& path) {
+  PcdHeader h;
+  std::vector<std::string> names, sizes, types, counts;
+  bool have_points = false;
+  std::size_t width = 0, height = 0, pos = 0, line_no = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) throw bad(path, line_no + 1, "header ends without a DATA line");
+    std::string line = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    auto tokens = split_whitespace(line);
+    if (tokens.empty() || tokens[0][0] == '#') continue;
+    const std::string key = tokens[0];
+    tokens.erase(tokens.begin());
+    if (key == "VERSION" || key == "VIEWPOINT") continue;
+    if (key == "FIELDS") names = tokens;
+    else if (key == "SIZE") sizes = tokens;
+    else if (key == "TYPE") types = tokens;
+    else if (key == "COUNT") counts = tokens;
+    else if (key == "WIDTH" && tokens.size() == 1) width = parse_count(tokens[0], path, line_no, "WIDTH");
+    else if (key == "HEIGHT" && tokens.size() == 1) height = parse_count(tokens[0], path, line_no, "HEIGHT");
+    else if (key == "POINTS" && tokens.size() == 1) {
+      h.points = parse_count(tokens[0], path, line_no, "POINTS");
+      have_points = true;
+    } else if (key == "DATA" && tokens.size() == 1) {
+      h.data = tokens[0];
+      h.data_offset = pos;
+      h.data_line = line_no;
+      break;
+    } else {
+      throw bad(path, line_no, "unexpected header line '" + line + "'");
+    }
+  }
+  const std::size_t at = h.data_line ? h.data_line : line_no;
+  if (h.data.empty()) throw bad(path, at, "header ends without a DATA line");
+  if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed")
+    throw bad(path, at, "DATA: expected ascii, binary or binary_compressed, found '" + h.data + "'");
+  if (names.empty()) throw bad(path, at, "header has no FIELDS line");
+  if (sizes.size() != names.size() || types.size() != names.size())
+    throw bad(path, at, "FIELDS, SIZE and TYPE must list the same number of fields (" + std::to_string(names.size()) +
+                            ", " + std::to_string(sizes.size()) + ", " + std::to_string(types.size()) + ")");
+  if (!counts.empty() && counts.size() != names.size())
+    throw bad(path, at, "COUNT must list one count per field");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    PcdField f;
+    f.name = names[i];
+    f.size = parse_count(sizes[i], path, at, "SIZE");
+    f.count = counts.empty() ? 1 : parse_count(counts[i], path, at, "COUNT");
+    if (types[i].size() != 1 || std::string("FUI").find(types[i][0]) == std::string::npos)
+      throw bad(path, at, "TYPE of field '" + f.name + "': expected F, U or I, found '" + types[i] + "'");
+    f.type = types[i][0];
+    const bool ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
+                                  : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
+    if (!ok)
+      throw bad(path, at, "SIZE of field '" + f.name + "': " + std::to_string(f.size) + " bytes is not valid for TYPE " +
+                              f.type);
+    if (f.count < 1) throw bad(path, at, "COUNT of field '" + f.name + "' must be at least 1");
+    h.fields.push_back(f);
+  }
+  for (const char* axis : {"x", "y", "z"}) {
+    const int i = field_index(h, axis);
+    if (i < 0) throw bad(path, at, std::string("no field '") + axis + "' in FIELDS");
+    const auto& f = h.fields[i];
+    if (f.type != 'F' || f.count != 1)
+      throw bad(path, at, std::string("field '") + axis + "': expected TYPE F with COUNT 1, found TYPE " + f.type +
+                              " COUNT " + std::to_string(f.count));
+  }
+  if (!have_points) h.points = width * height;
+  return h;
+}
+
+std::vector<float> read_pcd(const std::string& path) {
+  const std::string text = read_file(path);
+  const PcdHeader h = parse_pcd_header(text, path);
+  std::size_t record = 0;
+  const auto offsets = field_offsets(h, &record);
+  const int ix[3] = {field_index(h, "x"), field_index(h, "y"), field_index(h, "z")};
+  std::vector<float> xyz(3 * h.points);
+  const auto* data = reinterpret_cast<const std::uint8_t*>(text.data()) + h.data_offset;
+  const std::size_t available = text.size() - h.data_offset;
+
+  if (h.data == "binary") {
+    if (available != record * h.points)
+      throw bad(path, h.data_line, "binary data: expected " + std::to_string(record * h.points) + " bytes (" +
+                                       std::to_string(h.points) + " points of " + std::to_string(record) +
+                                       " bytes), found " + std::to_string(available));
+    for (std::size_t i = 0; i < h.points; ++i)
+      for (int a = 0; a < 3; ++a) xyz[3 * i + a] = read_float(data + i * record + offsets[ix[a]], h.fields[ix[a]].size);
+  } else if (h.data == "binary_compressed") {
+    if (available < 8) throw bad(path, h.data_line, "binary_compressed data: missing the two size words");
+    std::uint32_t sizes[2];
+    std::memcpy(sizes, data, 8);
+    if (sizes[1] != record * h.points)
+      throw bad(path, h.data_line, "binary_compressed data: uncompressed size " + std::to_string(sizes[1]) +
+                                       " does not match " + std::to_string(h.points) + " points of " +
+                                       std::to_string(record) + " bytes");
+    if (available - 8 < sizes[0])
+      throw bad(path, h.data_line, "binary_compressed data: expected " + std::to_string(sizes[0]) +
+                                       " compressed bytes, found " + std::to_string(available - 8));
+    std::vector<std::uint8_t> raw;
+    try {
+      raw = lzf_decompress(data + 8, sizes[0], sizes[1]);
+    } catch (const std::exception& e) {
+      throw bad(path, h.data_line, std::string("binary_compressed data: ") + e.what());
+    }
+    // Decompressed data is field-major: all points' first field, then the next.
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t base = offsets[ix[a]] * h.points, size = h.fields[ix[a]].size;
+      for (std::size_t i = 0; i < h.points; ++i) xyz[3 * i + a] = read_float(raw.data() + base + i * size, size);
+    }
+  } else {
+    std::size_t tokens_per_point = 0;
+    for (const auto& f : h.fields) tokens_per_point += f.count;
+    std::size_t token_of[3];
+    for (int a = 0; a < 3; ++a) {
+      token_of[a] = 0;
+      for (int f = 0; f < ix[a]; ++f) token_of[a] += h.fields[f].count;
+    }
+    std::istringstream in(text.substr(h.data_offset));
+    std::string line;
+    std::size_t n = 0, line_no = h.data_line;
+    while (std::getline(in, line)) {
+      ++line_no;
+      const auto tokens = split_whitespace(line);
+      if (tokens.empty()) continue;
+      if (n == h.points)
+        throw bad(path, line_no, "more data lines than POINTS " + std::to_string(h.points));
+      if (tokens.size() != tokens_per_point)
+        throw bad(path, line_no, "expected " + std::to_string(tokens_per_point) + " values, found " +
+                                     std::to_string(tokens.size()));
+      for (int a = 0; a < 3; ++a) {
+        double v;
+        if (!parse_number(tokens[token_of[a]], &v))
+          throw bad(path, line_no, "field '" + h.fields[ix[a]].name + "': '" + tokens[token_of[a]] + "' is not a number");
+        xyz[3 * n + a] = static_cast<float>(v);
+      }
+      ++n;
+    }
+    if (n != h.points)
+      throw bad(path, line_no, "ascii data: expected " + std::to_string(h.points) + " points (POINTS), found " +
+                                   std::to_string(n));
+  }
+  return xyz;
+}
+
+void write_pcd(const std::string& path, const std::vector<float>& xyz) {
+  const std::size_t n = xyz.size() / 3;
+  write_atomically(path, [&](std::ostream& out) {
+    out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+           "COUNT 1 1 1\nWIDTH "
+        << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
+    out.write(reinterpret_cast<const char*>(xyz.data()), static_cast<std::streamsize>(sizeof(float) * 3 * n));
+  });
+}
+
+}  // namespace esoc

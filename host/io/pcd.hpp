@@ -1,0 +1,36 @@
+// PCD v0.7 point clouds (PCL's format): read x, y, z from ascii, binary and
+// binary_compressed files with any other fields; write binary x y z float32.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace esoc {
+
+struct PcdField {
+  std::string name;
+  std::size_t size = 0;   // bytes per element
+  char type = 'F';        // F, U or I
+  std::size_t count = 1;  // elements
+};
+
+struct PcdHeader {
+  std::vector<PcdField> fields;
+  std::size_t points = 0;  // authoritative (WIDTH/HEIGHT may be 0)
+  std::string data;        // ascii, binary or binary_compressed
+  std::size_t data_offset = 0;  // byte offset of the first data byte
+  std::size_t data_line = 0;    // line number of the DATA line
+};
+
+// Parses the header of `text` (the file's bytes); errors name `path` and the line.
+PcdHeader parse_pcd_header(const std::string& text, const std::string& path);
+
+// Reads the points' x, y, z (packed) of a PCD file. Throws std::runtime_error
+// naming the file and the line or field at fault.
+std::vector<float> read_pcd(const std::string& path);
+
+// Writes packed xyz as a binary PCD (fields x y z, float32), atomically.
+void write_pcd(const std::string& path, const std::vector<float>& xyz);
+
+}  // namespace esoc

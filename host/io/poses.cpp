@@ -1,0 +1,138 @@
+#include "poses.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "atomic_file.hpp"
+#include "text.hpp"
+
+namespace esoc {
+namespace {
+
+struct Line {
+  std::size_t number;
+  std::string text;
+};
+
+std::runtime_error bad(const std::string& path, std::size_t line, const std::string& what) {
+  return std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+}
+
+std::vector<double> numbers(const std::vector<std::string>& tokens, const std::string& path, std::size_t line) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    double v;
+    if (!parse_number(tokens[i], &v) || !std::isfinite(v))
+      throw bad(path, line, "field " + std::to_string(i + 1) + ": '" + tokens[i] + "' is not a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+void expect(std::size_t found, std::size_t wanted, const std::string& path, std::size_t line, const char* what) {
+  if (found != wanted)
+    throw bad(path, line, "expected " + std::to_string(wanted) + " numbers (" + what + "), found " +
+                              std::to_string(found));
+}
+
+Pose3 from_rows(const std::vector<double>& v) {  // 12 values, 3x4 row-major
+  Pose3 p = Pose3::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) p.matrix()(r, c) = v[4 * r + c];
+  return p;
+}
+
+}  // namespace
+
+PoseFormat parse_pose_format(const std::string& name) {
+  if (name == "auto") return PoseFormat::Auto;
+  if (name == "kitti") return PoseFormat::Kitti;
+  if (name == "tum") return PoseFormat::Tum;
+  if (name == "csv") return PoseFormat::Csv4x4;
+  throw std::invalid_argument("--pose-format: expected auto, kitti, tum or csv, found '" + name + "'");
+}
+
+const char* pose_format_name(PoseFormat f) {
+  switch (f) {
+    case PoseFormat::Auto: return "auto";
+    case PoseFormat::Kitti: return "kitti";
+    case PoseFormat::Tum: return "tum";
+    case PoseFormat::Csv4x4: return "csv";
+  }
+  return "?";
+}
+
+PoseFile read_poses(const std::string& path, PoseFormat format) {
+  std::istringstream in(read_file(path));
+  std::vector<Line> lines;
+  std::size_t number = 0;
+  for (std::string text; std::getline(in, text);) {
+    ++number;
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos || text[first] == '#') continue;
+    lines.push_back({number, text});
+  }
+  if (lines.empty()) throw std::runtime_error(path + ": no poses in the file");
+  PoseFile file{path, format, {}};
+  if (format == PoseFormat::Auto) {
+    const Line& l = lines.front();
+    const std::size_t n = split_whitespace(l.text).size();
+    if (l.text.find(',') != std::string::npos) file.format = PoseFormat::Csv4x4;
+    else if (n == 12) file.format = PoseFormat::Kitti;
+    else if (n == 8) file.format = PoseFormat::Tum;
+    else
+      throw bad(path, l.number, "cannot tell the pose format: expected 12 numbers (KITTI), 8 (TUM) or "
+                                "comma-separated 4x4 rows (CSV), found " + std::to_string(n) + " fields");
+  }
+  if (file.format == PoseFormat::Kitti) {
+    for (const Line& l : lines) {
+      const auto v = numbers(split_whitespace(l.text), path, l.number);
+      expect(v.size(), 12, path, l.number, "a 3x4 row-major pose");
+      file.poses.push_back({from_rows(v), 0, false, l.number});
+    }
+  } else if (file.format == PoseFormat::Tum) {
+    for (const Line& l : lines) {
+      const auto v = numbers(split_whitespace(l.text), path, l.number);
+      expect(v.size(), 8, path, l.number, "t x y z qx qy qz qw");
+      Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+      if (q.norm() < 1e-6) throw bad(path, l.number, "quaternion qx qy qz qw has zero length");
+      Pose3 p = Pose3::Identity();
+      p.linear() = q.normalized().toRotationMatrix();
+      p.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+      file.poses.push_back({p, v[0], true, l.number});
+    }
+  } else {
+    if (lines.size() % 4 != 0)
+      throw bad(path, lines.back().number, "expected 4 lines per pose (a 4x4 matrix), the file has " +
+                                               std::to_string(lines.size()) + " data lines");
+    for (std::size_t i = 0; i < lines.size(); i += 4) {
+      std::vector<double> rows;
+      for (std::size_t r = 0; r < 4; ++r) {
+        const auto v = numbers(split_on(lines[i + r].text, ','), path, lines[i + r].number);
+        expect(v.size(), 4, path, lines[i + r].number, "one row of a 4x4 pose, comma-separated");
+        rows.insert(rows.end(), v.begin(), v.end());
+      }
+      if (rows[12] != 0 || rows[13] != 0 || rows[14] != 0)
+        throw bad(path, lines[i + 3].number, "the last row of a pose must be 0,0,0,timestamp");
+      file.poses.push_back({from_rows(rows), rows[15], true, lines[i].number});
+    }
+  }
+  return file;
+}
+
+void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses) {
+  write_atomically(path, [&](std::ostream& out) {
+    char buf[64];
+    for (const auto& p : poses) {
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) {
+          std::snprintf(buf, sizeof(buf), "%.17g", p.matrix()(r, c));
+          out << buf << (r == 2 && c == 3 ? "\n" : " ");
+        }
+    }
+  });
+}
+
+}  // namespace esoc

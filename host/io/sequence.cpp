@@ -1,0 +1,139 @@
+#include "sequence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "kitti_bin.hpp"
+#include "pcd.hpp"
+#include "text.hpp"
+
+namespace esoc {
+namespace fs = std::filesystem;
+namespace {
+
+struct Found {
+  fs::path path;
+  unsigned long long number = 0;
+};
+
+// The last run of digits in the file's stem: full127 -> 127, 000042 -> 42.
+bool stem_number(const fs::path& p, unsigned long long* n) {
+  const std::string stem = p.stem().string();
+  const auto last = stem.find_last_of("0123456789");
+  if (last == std::string::npos) return false;
+  auto first = last;
+  while (first > 0 && std::isdigit(static_cast<unsigned char>(stem[first - 1]))) --first;
+  *n = std::stoull(stem.substr(first, last - first + 1));
+  return true;
+}
+
+std::vector<Found> list_scans(const fs::path& dir, const std::string& ext) {
+  std::vector<Found> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!e.is_regular_file() || e.path().extension() != ext) continue;
+    Found f{e.path(), 0};
+    if (!stem_number(f.path, &f.number))
+      throw std::runtime_error(f.path.string() + ": no number in the file name to pair it with a pose");
+    out.push_back(f);
+  }
+  std::sort(out.begin(), out.end(), [](const Found& a, const Found& b) {
+    return a.number != b.number ? a.number < b.number : a.path < b.path;
+  });
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (out[i].number == out[i - 1].number)
+      throw std::runtime_error(out[i].path.string() + ": same number as " + out[i - 1].path.string());
+  if (out.empty()) throw std::runtime_error(dir.string() + ": no *" + ext + " scans");
+  return out;
+}
+
+std::string discover_poses(const fs::path& dir) {
+  for (const char* name : {"poses.txt", "poses.csv"})
+    if (fs::exists(dir / name)) return (dir / name).string();
+  std::vector<fs::path> csv;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".csv") csv.push_back(e.path());
+  if (csv.size() == 1) return csv.front().string();
+  throw std::runtime_error(dir.string() + ": no pose file (looked for poses.txt, poses.csv and a single *.csv); "
+                                          "name one with --poses FILE");
+}
+
+std::vector<double> scan_times(const fs::path& dir, const std::vector<Found>& scans) {
+  std::vector<double> times;
+  const fs::path listed = dir / "times.txt";
+  if (fs::exists(listed)) {
+    std::istringstream in(read_file(listed.string()));
+    std::size_t line = 0;
+    for (std::string text; std::getline(in, text);) {
+      ++line;
+      if (split_whitespace(text).empty()) continue;
+      double t;
+      if (!parse_number(split_whitespace(text)[0], &t) || !std::isfinite(t))
+        throw std::runtime_error(listed.string() + ":" + std::to_string(line) + ": expected a time in seconds");
+      times.push_back(t);
+    }
+    if (times.size() < scans.size())
+      throw std::runtime_error(listed.string() + ": " + std::to_string(times.size()) + " times for " +
+                               std::to_string(scans.size()) + " scans");
+    return times;
+  }
+  for (const auto& s : scans) {
+    const std::string stem = s.path.stem().string();
+    double t;
+    if (!parse_number(stem, &t))
+      throw std::runtime_error(s.path.string() + ": a TUM pose file pairs by time, but the file name is not a "
+                                                 "time and there is no times.txt");
+    const bool nanoseconds = stem.size() >= 16 && stem.find_first_not_of("0123456789") == std::string::npos;
+    times.push_back(nanoseconds ? static_cast<double>(s.number) * 1e-9 : t);
+  }
+  return times;
+}
+
+}  // namespace
+
+Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& options) {
+  const fs::path dir(dir_name);
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir_name + ": not a directory");
+  std::vector<Found> scans;
+  if (fs::is_directory(dir / "velodyne")) scans = list_scans(dir / "velodyne", ".bin");
+  else scans = list_scans(fs::is_directory(dir / "scans") ? dir / "scans" : dir, ".pcd");
+
+  Sequence seq;
+  seq.pose_path_ = options.poses.empty() ? discover_poses(dir) : options.poses;
+  const PoseFile poses = read_poses(seq.pose_path_, options.format);
+  seq.format_ = poses.format;
+  if (poses.format == PoseFormat::Tum) {
+    const auto times = scan_times(dir, scans);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const auto best = std::min_element(poses.poses.begin(), poses.poses.end(), [&](const auto& a, const auto& b) {
+        return std::fabs(a.time - times[i]) < std::fabs(b.time - times[i]);
+      });
+      if (std::fabs(best->time - times[i]) > options.time_tolerance_s)
+        throw std::runtime_error(scans[i].path.string() + ": no pose in " + seq.pose_path_ + " within " +
+                                 std::to_string(options.time_tolerance_s) + " s of its time " +
+                                 std::to_string(times[i]) + " (nearest: line " + std::to_string(best->line) + ")");
+      seq.scans_.push_back({scans[i].path.string(), best->pose});
+    }
+  } else {
+    for (const auto& s : scans) {
+      if (s.number >= poses.poses.size())
+        throw std::runtime_error(s.path.string() + ": needs pose " + std::to_string(s.number) + " but " +
+                                 seq.pose_path_ + " has only " + std::to_string(poses.poses.size()) + " poses");
+      seq.scans_.push_back({s.path.string(), poses.poses[s.number].pose});
+    }
+  }
+  return seq;
+}
+
+std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scans_.at(i).path); }
+
+std::vector<float> read_scan(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".bin") return read_kitti_bin(path);
+  if (ext == ".pcd") return read_pcd(path);
+  throw std::runtime_error(path + ": unknown scan format (expected .bin or .pcd)");
+}
+
+}  // namespace esoc

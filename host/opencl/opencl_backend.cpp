@@ -1,0 +1,214 @@
+#include "opencl_backend.hpp"
+
+#include <stdexcept>
+
+#include "cl_runtime.hpp"
+
+extern const char esoc_lam_cl_source[];
+
+namespace esoc {
+namespace {
+
+std::vector<cl::Event> deps_of(std::initializer_list<const cl::Event*> events) {
+  std::vector<cl::Event> out;
+  for (const cl::Event* e : events)
+    if ((*e)()) out.push_back(*e);
+  return out;
+}
+
+std::string build_options(const Params& p) {
+  return "-cl-std=CL1.2 -DESOC_INPUT_CAP=" + std::to_string(p.input_capacity) +
+         "u -DESOC_QUAD_CAP=" + std::to_string(p.quadrant_capacity) +
+         "u -DESOC_VOXEL_CAP=" + std::to_string(p.voxel_capacity) +
+         "u -DESOC_MAP_CAP=" + std::to_string(p.map_capacity) + "u";
+}
+
+}  // namespace
+
+OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options) : params_(params) {
+  params_.validate();
+  const auto entry = cl_runtime::choose_device(options.device);
+  device_ = entry.device;
+  try {
+    context_ = cl::Context(device_);
+    const auto supported = device_.getInfo<CL_DEVICE_QUEUE_PROPERTIES>();
+    cl_command_queue_properties props = CL_QUEUE_PROFILING_ENABLE;
+    const bool out_of_order = !options.in_order && (supported & CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE);
+    if (out_of_order) props |= CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE;
+    queue_ = cl::CommandQueue(context_, device_, props);
+    description_ = "opencl: " + entry.platform_name + " / " + entry.device_name +
+                   (out_of_order ? " (out-of-order queue)" : " (in-order queue)");
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("setting up " + entry.device_name, e);
+  }
+  program_ = cl_runtime::build_program(context_, device_, esoc_lam_cl_source, build_options(params_));
+  try {
+    scope_ = cl::Kernel(program_, "scope_limit");
+    scatter_ = cl::Kernel(program_, "quadrant_scatter");
+    voxel_ = cl::Kernel(program_, "voxel_filter");
+    init_ = cl::Kernel(program_, "map_init");
+    transform_ = cl::Kernel(program_, "map_transform");
+    update_ = cl::Kernel(program_, "map_update");
+    const auto f = sizeof(float), i = sizeof(cl_int);
+    raw_ = cl::Buffer(context_, CL_MEM_READ_ONLY, f * 3 * params_.raw_capacity);
+    kept_ = cl::Buffer(context_, CL_MEM_READ_WRITE, f * 3 * params_.input_capacity);
+    quadrants_ = cl::Buffer(context_, CL_MEM_READ_WRITE, i * 12 * params_.quadrant_capacity);
+    voxels_ = cl::Buffer(context_, CL_MEM_READ_WRITE, i * 12 * params_.voxel_capacity);
+    map_ = cl::Buffer(context_, CL_MEM_READ_WRITE, f * 3 * params_.map_capacity);
+    counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint) * ESOC_C_COUNT);
+    const Counters zero{};
+    queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(zero), zero.data());
+
+    // Arguments that never change are set once.
+    scope_.setArg(0, raw_);
+    scope_.setArg(2, params_.max_range_sq());
+    scope_.setArg(3, kept_);
+    scope_.setArg(4, counters_);
+    scatter_.setArg(0, kept_);
+    scatter_.setArg(1, params_.scale_f());
+    scatter_.setArg(2, static_cast<cl_int>(params_.floor_fixed()));
+    scatter_.setArg(3, quadrants_);
+    scatter_.setArg(4, counters_);
+    voxel_.setArg(0, quadrants_);
+    voxel_.setArg(2, static_cast<cl_int>(params_.neighbour_fixed()));
+    voxel_.setArg(3, voxels_);
+    voxel_.setArg(4, counters_);
+    init_.setArg(0, voxels_);
+    init_.setArg(1, params_.inv_scale());
+    init_.setArg(2, map_);
+    init_.setArg(3, counters_);
+    transform_.setArg(0, map_);
+    transform_.setArg(5, counters_);
+    update_.setArg(0, voxels_);
+    update_.setArg(1, params_.inv_scale());
+    update_.setArg(2, params_.match_tolerance());
+    update_.setArg(3, map_);
+    update_.setArg(4, counters_);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("allocating buffers and kernels on " + entry.device_name, e);
+  }
+}
+
+cl::Event OpenClBackend::launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps) {
+  cl::Event done;
+  try {
+    // A single work-item launch: the kernels are written as tasks.
+    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(1), cl::NDRange(1), &deps, &done);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error(std::string("launching ") + stage_name(stage), e);
+  }
+  launched_.emplace_back(stage, done);
+  return done;
+}
+
+void OpenClBackend::scope_limit(const float* xyz, std::uint32_t n) {
+  require_raw_fits(params_, n);
+  cl::Event written;
+  try {
+    const auto deps = deps_of({&scan_done_});
+    if (n > 0) queue_.enqueueWriteBuffer(raw_, CL_FALSE, 0, sizeof(float) * 3 * n, xyz, &deps, &written);
+    scope_.setArg(1, static_cast<cl_uint>(n));
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
+  }
+  // The upload is non-blocking: finish() waits for it before `xyz` may go.
+  scan_done_ = launch(scope_, Stage::ScopeLimit, deps_of({&written, &scan_done_}));
+}
+
+void OpenClBackend::quadrant_scatter() {
+  scan_done_ = launch(scatter_, Stage::QuadrantScatter, deps_of({&scan_done_}));
+}
+
+void OpenClBackend::voxel_filter() {
+  const auto deps = deps_of({&scan_done_});
+  voxels_done_.clear();
+  for (cl_uint q = 0; q < 4; ++q) {
+    voxel_.setArg(1, q);  // captured at enqueue time
+    voxels_done_.push_back(launch(voxel_, static_cast<Stage>(static_cast<int>(Stage::VoxelQ1) + q), deps));
+  }
+}
+
+void OpenClBackend::map_init() {
+  auto deps = voxels_done_;
+  if (map_done_()) deps.push_back(map_done_);
+  map_done_ = scan_done_ = launch(init_, Stage::MapInit, deps);
+}
+
+void OpenClBackend::map_transform(const esoc_motion& m) {
+  transform_.setArg(1, m.diff_x);
+  transform_.setArg(2, m.diff_y);
+  transform_.setArg(3, m.sin_theta);
+  transform_.setArg(4, m.cos_theta);
+  map_done_ = launch(transform_, Stage::MapTransform, deps_of({&map_done_}));
+}
+
+void OpenClBackend::map_update() {
+  auto deps = voxels_done_;
+  if (map_done_()) deps.push_back(map_done_);
+  map_done_ = scan_done_ = launch(update_, Stage::MapUpdate, deps);
+}
+
+void OpenClBackend::load_map(const std::vector<float>& xyz) {
+  if (xyz.size() % 3 != 0 || xyz.size() / 3 > params_.map_capacity)
+    throw std::length_error("map of " + std::to_string(xyz.size() / 3) + " points exceeds the map capacity of " +
+                            std::to_string(params_.map_capacity));
+  const auto size = static_cast<cl_uint>(xyz.size() / 3);
+  try {
+    queue_.finish();
+    if (size > 0) queue_.enqueueWriteBuffer(map_, CL_TRUE, 0, sizeof(float) * xyz.size(), xyz.data());
+    queue_.enqueueWriteBuffer(counters_, CL_TRUE, sizeof(cl_uint) * ESOC_C_MAP_SIZE, sizeof(cl_uint), &size);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("loading a map of " + std::to_string(size) + " points", e);
+  }
+}
+
+Counters OpenClBackend::finish(StageTimes* times) {
+  Counters c{};
+  try {
+    const auto deps = deps_of({&scan_done_, &map_done_});
+    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(c), c.data(), &deps);
+    queue_.finish();
+    if (times) {
+      times->fill(-1.0);
+      for (auto& [stage, ev] : launched_) {
+        const auto start = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+        const auto end = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+        double& t = (*times)[static_cast<int>(stage)];
+        t = (t < 0 ? 0 : t) + static_cast<double>(end - start) * 1e-6;
+      }
+    }
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("waiting for the pipeline", e);
+  }
+  launched_.clear();
+  voxels_done_.clear();
+  scan_done_ = map_done_ = cl::Event();
+  return c;
+}
+
+std::vector<float> OpenClBackend::read_map() {
+  const Counters c = finish(nullptr);
+  std::vector<float> xyz(3 * std::size_t{c[ESOC_C_MAP_SIZE]});
+  try {
+    if (!xyz.empty()) queue_.enqueueReadBuffer(map_, CL_TRUE, 0, sizeof(float) * xyz.size(), xyz.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the map back", e);
+  }
+  return xyz;
+}
+
+StageBuffers OpenClBackend::read_buffers() {
+  StageBuffers b = allocate_buffers(params_);
+  b.counters = finish(nullptr);
+  try {
+    queue_.enqueueReadBuffer(kept_, CL_TRUE, 0, sizeof(float) * b.kept.size(), b.kept.data());
+    queue_.enqueueReadBuffer(quadrants_, CL_TRUE, 0, sizeof(cl_int) * b.quadrants.size(), b.quadrants.data());
+    queue_.enqueueReadBuffer(voxels_, CL_TRUE, 0, sizeof(cl_int) * b.voxels.size(), b.voxels.data());
+    queue_.enqueueReadBuffer(map_, CL_TRUE, 0, sizeof(float) * b.map.size(), b.map.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the buffers back", e);
+  }
+  return b;
+}
+
+}  // namespace esoc

@@ -1,0 +1,57 @@
+// The pipeline's stages as OpenCL kernels (kernels/*.cl) on one command queue
+// with profiling. Buffers are allocated once at capacity. Stages are enqueued
+// with explicit event dependencies, so that an out-of-order queue overlaps the
+// map transform with the scan stages and the four voxel filters with each
+// other (paper 4.3: concurrent voxel_quadrant instances), while an in-order
+// queue simply runs them in turn.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "backend.hpp"
+#include "cl.hpp"
+
+namespace esoc {
+
+struct OpenClOptions {
+  std::string device;     // platform or device name to match; empty: first
+  bool in_order = false;  // force an in-order queue
+};
+
+class OpenClBackend final : public Backend {
+ public:
+  OpenClBackend(const Params& params, const OpenClOptions& options);
+
+  std::string describe() const override { return description_; }
+  void scope_limit(const float* xyz, std::uint32_t n) override;
+  void quadrant_scatter() override;
+  void voxel_filter() override;
+  void map_init() override;
+  void map_transform(const esoc_motion& motion) override;
+  void map_update() override;
+  void load_map(const std::vector<float>& xyz) override;
+  Counters finish(StageTimes* times) override;
+  std::vector<float> read_map() override;
+  StageBuffers read_buffers() override;
+
+ private:
+  cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
+
+  Params params_;
+  std::string description_;
+  cl::Context context_;
+  cl::Device device_;
+  cl::CommandQueue queue_;
+  cl::Program program_;
+  cl::Kernel scope_, scatter_, voxel_, init_, transform_, update_;
+  cl::Buffer raw_, kept_, quadrants_, voxels_, map_, counters_;
+  // Last event of the scan stages and of the map, the two chains that an
+  // out-of-order queue may overlap.
+  cl::Event scan_done_, map_done_;
+  std::vector<cl::Event> voxels_done_;
+  std::vector<std::pair<Stage, cl::Event>> launched_;
+};
+
+}  // namespace esoc

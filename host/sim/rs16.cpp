@@ -1,0 +1,27 @@
+#include "rs16.hpp"
+
+#include <cmath>
+
+namespace esoc::sim {
+
+std::vector<float> scan(const World& world, const Pose3& pose, const Rs16& sensor, std::mt19937_64& rng) {
+  std::normal_distribution<double> noise(0.0, sensor.range_noise_m);
+  std::vector<float> xyz;
+  xyz.reserve(std::size_t(3) * sensor.beams * sensor.azimuth_steps);
+  const Eigen::Vector3d origin = pose.translation();
+  for (int a = 0; a < sensor.azimuth_steps; ++a) {
+    const double az = 2.0 * M_PI * a / sensor.azimuth_steps;
+    for (int b = 0; b < sensor.beams; ++b) {
+      const double el = (sensor.lowest_deg + sensor.step_deg * b) * M_PI / 180.0;
+      const Eigen::Vector3d local(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      double range = cast_ray(world, origin, pose.linear() * local);
+      if (sensor.range_noise_m > 0) range += noise(rng);
+      if (!(range > 0 && range <= sensor.max_range_m)) continue;
+      const Eigen::Vector3d p = local * range;
+      xyz.insert(xyz.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
+    }
+  }
+  return xyz;
+}
+
+}  // namespace esoc::sim

@@ -1,0 +1,25 @@
+// A simulated RoboSense RS-16: 16 beams from -15 to +15 degrees in 2 degree
+// steps, 1800 azimuth steps (0.2 degrees), 360 degrees per scan.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "pose.hpp"
+#include "world.hpp"
+
+namespace esoc::sim {
+
+struct Rs16 {
+  int beams = 16;
+  double lowest_deg = -15.0, step_deg = 2.0;
+  int azimuth_steps = 1800;
+  double max_range_m = 150.0;   // RS-16 datasheet
+  double range_noise_m = 0.0;   // standard deviation, Gaussian
+};
+
+// One scan from `pose` (world_T_lidar), packed xyz in the LiDAR frame; rays
+// with no return within range are omitted.
+std::vector<float> scan(const World& world, const Pose3& pose, const Rs16& sensor, std::mt19937_64& rng);
+
+}  // namespace esoc::sim

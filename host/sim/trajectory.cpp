@@ -1,0 +1,41 @@
+#include "trajectory.hpp"
+
+#include <cmath>
+
+namespace esoc::sim {
+namespace {
+
+Pose3 pose_at(double x, double y, double yaw, double z) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
+}  // namespace
+
+std::vector<Pose3> loop_around_table(const Drive& d) {
+  const double corners[4][2] = {{1.5, 1.5}, {5.5, 1.5}, {5.5, 3.5}, {1.5, 3.5}};
+  const double step = d.speed_mps / d.scan_rate_hz, turn = d.turn_rate_radps / d.scan_rate_hz;
+  std::vector<Pose3> poses;
+  double yaw = 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    const double* a = corners[leg];
+    const double* b = corners[(leg + 1) % 4];
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const int steps = static_cast<int>(std::ceil(length / step));
+    for (int i = 0; i < steps; ++i) {
+      const double s = static_cast<double>(i) / steps;
+      poses.push_back(pose_at(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), yaw, d.sensor_height_m));
+    }
+    const double target = yaw + M_PI / 2;
+    const int turns = static_cast<int>(std::ceil((M_PI / 2) / turn));
+    for (int i = 0; i < turns; ++i)
+      poses.push_back(pose_at(b[0], b[1], yaw + (target - yaw) * i / turns, d.sensor_height_m));
+    yaw = target;
+  }
+  poses.push_back(pose_at(corners[0][0], corners[0][1], yaw, d.sensor_height_m));
+  return poses;
+}
+
+}  // namespace esoc::sim

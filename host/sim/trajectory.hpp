@@ -1,0 +1,22 @@
+// A TurtleBot-like drive: straight runs at constant speed and turns in place,
+// sampled at the LiDAR's scan rate.
+#pragma once
+
+#include <vector>
+
+#include "pose.hpp"
+
+namespace esoc::sim {
+
+struct Drive {
+  double speed_mps = 0.25;        // TurtleBot2 cruise
+  double turn_rate_radps = 0.6;
+  double scan_rate_hz = 10.0;     // RS-16 at 600 rpm
+  double sensor_height_m = 0.40;  // above the floor
+};
+
+// One loop round the rectangle (1.5, 1.5) - (5.5, 3.5), counter-clockwise,
+// turning 90 degrees in place at each corner, back to the start.
+std::vector<Pose3> loop_around_table(const Drive& drive);
+
+}  // namespace esoc::sim

@@ -1,0 +1,31 @@
+/* One algorithm, two languages: this header lets the per-point functions in
+ * esoc_point.h compile unchanged as OpenCL C 1.2 (PoCL, aoc) and as C++17
+ * (CPU reference, HLS components through g++ or i++). */
+#ifndef ESOC_COMPAT_H
+#define ESOC_COMPAT_H
+
+#if defined(__OPENCL_C_VERSION__) || defined(__OPENCL_VERSION__)
+#define ESOC_OPENCL 1
+typedef int esoc_i32;
+typedef uint esoc_u32;
+typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */
+#define ESOC_FN static inline
+#define esoc_fabsf(v) fabs(v)
+#define esoc_isfinite(v) isfinite(v)
+/* DESIGN.md step 3: round half to even, as convert_int_rte. */
+#define esoc_round_to_int(v) convert_int_rte(v)
+#else
+#include <cmath>
+#include <cstdint>
+typedef std::int32_t esoc_i32;
+typedef std::uint32_t esoc_u32;
+typedef std::int64_t esoc_i64;
+#define ESOC_FN static inline
+#define esoc_fabsf(v) std::fabs(v)
+#define esoc_isfinite(v) std::isfinite(v)
+/* std::nearbyint rounds half to even in the default rounding mode, which the
+ * host never changes. */
+#define esoc_round_to_int(v) static_cast<esoc_i32>(std::nearbyint(v))
+#endif
+
+#endif /* ESOC_COMPAT_H */

@@ -1,0 +1,63 @@
+/* Kernel-side glue: contraction off (DESIGN.md: bit-exact across backends),
+ * FPGA attributes only where aoc compiles, and packed 96-bit point access
+ * (the paper's on-chip word: three 32-bit coordinates). */
+#ifndef ESOC_KERNEL_H
+#define ESOC_KERNEL_H
+
+#pragma OPENCL FP_CONTRACT OFF
+
+#include "esoc_counters.h"
+#include "esoc_point.h"
+
+#ifdef INTELFPGA_CL
+/* Single work-item kernels: aoc pipelines their loops (one iteration per
+ * clock where dependencies allow) instead of building an NDRange datapath. */
+#define ESOC_TASK __attribute__((max_global_work_dim(0)))
+#else
+#define ESOC_TASK
+#endif
+
+/* Capacities are build-time constants so that aoc can size on-chip memory;
+ * the host passes them with -D when it builds the program. */
+#ifndef ESOC_INPUT_CAP
+#error "ESOC_INPUT_CAP must be defined when building the kernels"
+#endif
+#ifndef ESOC_QUAD_CAP
+#error "ESOC_QUAD_CAP must be defined when building the kernels"
+#endif
+#ifndef ESOC_VOXEL_CAP
+#error "ESOC_VOXEL_CAP must be defined when building the kernels"
+#endif
+#ifndef ESOC_MAP_CAP
+#error "ESOC_MAP_CAP must be defined when building the kernels"
+#endif
+
+ESOC_FN esoc_p3f esoc_load_p3f(__global const float *b, uint i) {
+  esoc_p3f p;
+  p.x = b[3 * i];
+  p.y = b[3 * i + 1];
+  p.z = b[3 * i + 2];
+  return p;
+}
+
+ESOC_FN void esoc_store_p3f(__global float *b, uint i, esoc_p3f p) {
+  b[3 * i] = p.x;
+  b[3 * i + 1] = p.y;
+  b[3 * i + 2] = p.z;
+}
+
+ESOC_FN esoc_p3i esoc_load_p3i(__global const int *b, uint i) {
+  esoc_p3i p;
+  p.x = b[3 * i];
+  p.y = b[3 * i + 1];
+  p.z = b[3 * i + 2];
+  return p;
+}
+
+ESOC_FN void esoc_store_p3i(__global int *b, uint i, esoc_p3i p) {
+  b[3 * i] = p.x;
+  b[3 * i + 1] = p.y;
+  b[3 * i + 2] = p.z;
+}
+
+#endif /* ESOC_KERNEL_H */

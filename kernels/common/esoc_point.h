@@ -1,0 +1,93 @@
+/* The per-point pure functions of eSoC-SLAM, written once for every backend
+ * (OpenCL kernels, CPU reference, HLS). DESIGN.md fixes their semantics; the
+ * stage loops that call them live in the kernels/ stage files and in
+ * host/core/reference_stages.cpp. Float work must be compiled with contraction
+ * off. */
+#ifndef ESOC_POINT_H
+#define ESOC_POINT_H
+
+#include "esoc_compat.h"
+
+typedef struct { float x, y, z; } esoc_p3f;
+typedef struct { esoc_i32 x, y, z; } esoc_p3i;
+
+/* Relative motion from the map's frame j to the current frame k (4.3.4). */
+typedef struct { float diff_x, diff_y, sin_theta, cos_theta; } esoc_motion;
+
+#define ESOC_SCOPE_KEEP 0
+#define ESOC_SCOPE_NONFINITE 1
+#define ESOC_SCOPE_OUT_OF_RANGE 2
+
+/* Scope limiter (4.2.1): keep finite points whose 3D range is at most R.
+ * The squared range avoids sqrt, which OpenCL does not round correctly. */
+ESOC_FN int esoc_scope_class(float x, float y, float z, float max_range_sq) {
+  if (!esoc_isfinite(x) || !esoc_isfinite(y) || !esoc_isfinite(z)) return ESOC_SCOPE_NONFINITE;
+  float r2 = x * x + y * y + z * z;
+  return r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
+}
+
+/* Decimation stride when more points are in scope than fit: keep every k-th. */
+ESOC_FN esoc_u32 esoc_decimation_stride(esoc_u32 in_scope, esoc_u32 capacity) {
+  return in_scope > capacity ? (in_scope + capacity - 1u) / capacity : 1u;
+}
+
+/* Quadrant scatter (4.3.2): metres to integer fixed point (mm by default). */
+ESOC_FN esoc_p3i esoc_to_fixed(esoc_p3f p, float scale) {
+  esoc_p3i r;
+  r.x = esoc_round_to_int(p.x * scale);
+  r.y = esoc_round_to_int(p.y * scale);
+  r.z = esoc_round_to_int(p.z * scale);
+  return r;
+}
+
+/* Quadrant index 0..3 for Q1..Q4, decided on the integer coordinates. */
+ESOC_FN int esoc_quadrant(esoc_p3i p) {
+  if (p.x >= 0) return p.y >= 0 ? 0 : 3;
+  return p.y >= 0 ? 1 : 2;
+}
+
+ESOC_FN esoc_i32 esoc_abs_diff(esoc_i32 a, esoc_i32 b) { return a > b ? a - b : b - a; }
+
+/* Voxel filter (4.3.3): per-axis neighbourhood of the anchor, inclusive. */
+ESOC_FN int esoc_is_neighbour(esoc_p3i anchor, esoc_p3i p, esoc_i32 radius) {
+  return esoc_abs_diff(anchor.x, p.x) <= radius && esoc_abs_diff(anchor.y, p.y) <= radius &&
+         esoc_abs_diff(anchor.z, p.z) <= radius;
+}
+
+/* Centroid of a voxel: 64-bit sums, integer division truncating toward zero. */
+ESOC_FN esoc_p3i esoc_centroid(esoc_i64 sx, esoc_i64 sy, esoc_i64 sz, esoc_i64 count) {
+  esoc_p3i r;
+  r.x = (esoc_i32)(sx / count);
+  r.y = (esoc_i32)(sy / count);
+  r.z = (esoc_i32)(sz / count);
+  return r;
+}
+
+/* Map init/update: fixed point back to metres. Multiply by the inverse scale,
+ * never divide (OpenCL division is not correctly rounded). */
+ESOC_FN esoc_p3f esoc_to_metres(esoc_p3i v, float inv_scale) {
+  esoc_p3f r;
+  r.x = (float)v.x * inv_scale;
+  r.y = (float)v.y * inv_scale;
+  r.z = (float)v.z * inv_scale;
+  return r;
+}
+
+/* Map transform (4.3.4, DESIGN.md step 5): a point of frame j into frame k. */
+ESOC_FN esoc_p3f esoc_transform(esoc_p3f p, esoc_motion m) {
+  float tx = p.x - m.diff_x;
+  float ty = p.y - m.diff_y;
+  esoc_p3f r;
+  r.x = m.cos_theta * tx + m.sin_theta * ty;
+  r.y = m.cos_theta * ty - m.sin_theta * tx;
+  r.z = p.z;
+  return r;
+}
+
+/* Map update (4.3.4): same voxel when every axis is within the tolerance. */
+ESOC_FN int esoc_matches(esoc_p3f map_point, esoc_p3f v, float tolerance) {
+  return esoc_fabsf(map_point.x - v.x) <= tolerance && esoc_fabsf(map_point.y - v.y) <= tolerance &&
+         esoc_fabsf(map_point.z - v.z) <= tolerance;
+}
+
+#endif /* ESOC_POINT_H */

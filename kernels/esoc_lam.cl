@@ -1,0 +1,8 @@
+/* The eSoC-SLAM program: every stage in one compilation unit, so that aoc
+ * builds one .aocx and the host builds one program. */
+#include "scope_limit.cl"
+#include "quadrant_scatter.cl"
+#include "voxel_filter.cl"
+#include "map_init.cl"
+#include "map_transform.cl"
+#include "map_update.cl"
