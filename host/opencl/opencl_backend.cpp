@@ -165,9 +165,8 @@ void OpenClBackend::load_map(const std::vector<float>& xyz) {
 Counters OpenClBackend::finish(StageTimes* times) {
   Counters c{};
   try {
-    const auto deps = deps_of({&scan_done_, &map_done_});
-    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(c), c.data(), &deps);
-    queue_.finish();
+    queue_.finish();  // every launched stage, whatever the queue's order
+    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(c), c.data());
     if (times) {
       times->fill(-1.0);
       for (auto& [stage, ev] : launched_) {

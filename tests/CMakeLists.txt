@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(esoc_test_support STATIC support.cpp)
+target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim GTest::gtest)
+target_compile_definitions(esoc_test_support PUBLIC
+  ESOC_SHARED_DATA="${ESOC_SHARED_DATA}"
+  ESOC_CLI="$<TARGET_FILE:esoc-lam>")
+
+# One executable per concern; each test is registered with ctest by name.
+foreach(name
+    stages_match_reference_test
+    gate_test
+    transform_test
+    pipeline_test)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()

@@ -1,0 +1,103 @@
+// The whole pipeline on a simulated sequence: the OpenCL map equals the
+// reference map bit for bit, scan for scan.
+#include "opencl_backend.hpp"
+#include "pipeline.hpp"
+#include "rs16.hpp"
+#include "summary.hpp"
+#include "support.hpp"
+#include "trajectory.hpp"
+
+namespace esoc::test {
+namespace {
+
+struct MappedRun {
+  std::vector<ScanRecord> records;
+  std::vector<float> world_map, lidar_map;
+};
+
+MappedRun map_simulated(const std::string& backend, const Params& params, std::size_t scans) {
+  const sim::World world = sim::furnished_room(3);
+  std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
+  poses.resize(std::min(poses.size(), scans));
+  std::mt19937_64 rng(3);
+  sim::Rs16 sensor;
+  sensor.range_noise_m = 0.01;
+  Pipeline pipeline(params, make_backend(backend, params));
+  MappedRun run;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    run.records.push_back(pipeline.process(i, sim::scan(world, poses[i], sensor, rng), poses[i]));
+  run.world_map = pipeline.map(Frame::World);
+  run.lidar_map = pipeline.map(Frame::Lidar);
+  return run;
+}
+
+void expect_same_runs(const MappedRun& a, const MappedRun& b) {
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    SCOPED_TRACE("scan " + std::to_string(i));
+    EXPECT_EQ(a.records[i].outcome, b.records[i].outcome);
+    EXPECT_EQ(a.records[i].counters, b.records[i].counters);
+  }
+  EXPECT_TRUE(same_bits(a.lidar_map, b.lidar_map));
+  EXPECT_TRUE(same_bits(a.world_map, b.world_map));
+}
+
+TEST(Pipeline, OpenClMapEqualsReferenceMapOnSimulatedSequence) {
+  const Params p;
+  const MappedRun ref = map_simulated("reference", p, 260);
+  const MappedRun cl = map_simulated("opencl", p, 260);
+  expect_same_runs(ref, cl);
+  const Summary s = summarize(ref.records);
+  EXPECT_EQ(s.outcomes.at("init"), 1u);
+  EXPECT_GT(s.outcomes.at("integrated"), 20u);
+  EXPECT_GT(s.outcomes.at("revisit"), 10u);  // the turns in place
+  EXPECT_GT(s.outcomes.at("skipped"), 100u);
+  EXPECT_GT(ref.lidar_map.size() / 3, 1000u);
+}
+
+TEST(Pipeline, OpenClMapEqualsReferenceMapAtFiveMetresWithCapacityDrops) {
+  Params p;
+  p.max_range_m = 5.0;
+  const MappedRun ref = map_simulated("reference", p, 80);
+  const MappedRun cl = map_simulated("opencl", p, 80);
+  expect_same_runs(ref, cl);
+  const Summary s = summarize(ref.records);
+  std::uint64_t quadrant = 0;
+  for (const auto& [name, n] : s.drops)
+    if (name == "quadrant_capacity") quadrant = n;
+  EXPECT_GT(quadrant, 0u);
+}
+
+TEST(Pipeline, InOrderAndOutOfOrderQueuesGiveTheSameMap) {
+  const Params p;
+  OpenClOptions in_order;
+  in_order.in_order = true;
+  const auto cloud = random_cloud(9, 20000, 2.5f);
+  Pose3 second = Pose3::Identity();
+  second.translation() = Eigen::Vector3d(0.2, 0.1, 0);
+  std::vector<float> maps[2];
+  for (int k = 0; k < 2; ++k) {
+    auto backend = k == 0 ? make_backend("opencl", p) : std::unique_ptr<Backend>(new OpenClBackend(p, in_order));
+    Pipeline pipeline(p, std::move(backend));
+    pipeline.process(0, cloud, Pose3::Identity());
+    EXPECT_EQ(pipeline.process(1, random_cloud(10, 20000, 2.5f), second).outcome, Outcome::Integrated);
+    maps[k] = pipeline.map(Frame::Lidar);
+  }
+  EXPECT_TRUE(same_bits(maps[0], maps[1]));
+}
+
+TEST(Pipeline, WorldExportAppliesTheLastTriggeredPose) {
+  Params p;
+  Pipeline pipeline(p, make_backend("reference", p));
+  Pose3 pose = Pose3::Identity();
+  pose.translation() = Eigen::Vector3d(10, 20, 0.4);
+  pipeline.process(0, {0.5f, 0.5f, 0.1f}, pose);
+  const auto world = pipeline.map(Frame::World);
+  ASSERT_EQ(world.size(), 3u);
+  EXPECT_FLOAT_EQ(world[0], 10.5f);
+  EXPECT_FLOAT_EQ(world[1], 20.5f);
+  EXPECT_FLOAT_EQ(world[2], 0.5f);
+}
+
+}  // namespace
+}  // namespace esoc::test

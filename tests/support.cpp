@@ -1,0 +1,96 @@
+#include "support.hpp"
+
+#include <cstring>
+#include <filesystem>
+
+#include "opencl_backend.hpp"
+#include "reference_backend.hpp"
+
+namespace esoc::test {
+
+std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-extent, extent);
+  std::vector<float> xyz(3 * n);
+  for (auto& v : xyz) v = u(rng);
+  return xyz;
+}
+
+std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params) {
+  if (name == "reference") return std::make_unique<ReferenceBackend>(params);
+  return std::make_unique<OpenClBackend>(params, OpenClOptions{});
+}
+
+StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud) {
+  backend.scope_limit(cloud.data(), static_cast<std::uint32_t>(cloud.size() / 3));
+  backend.quadrant_scatter();
+  backend.voxel_filter();
+  return backend.read_buffers();
+}
+
+namespace {
+
+template <class T>
+::testing::AssertionResult same_prefix(const char* what, const std::vector<T>& a, const std::vector<T>& b,
+                                       std::size_t offset, std::size_t count) {
+  if (std::memcmp(a.data() + offset, b.data() + offset, count * sizeof(T)) == 0) return ::testing::AssertionSuccess();
+  for (std::size_t i = offset; i < offset + count; ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0)
+      return ::testing::AssertionFailure() << what << " differ at element " << i << ": " << a[i] << " vs " << b[i];
+  return ::testing::AssertionFailure() << what << " differ";
+}
+
+}  // namespace
+
+::testing::AssertionResult same_buffers(const Params& p, const StageBuffers& a, const StageBuffers& b) {
+  for (int i = 0; i < ESOC_C_COUNT; ++i)
+    if (a.counters[i] != b.counters[i])
+      return ::testing::AssertionFailure() << "counter " << i << " differs: " << a.counters[i] << " vs "
+                                           << b.counters[i];
+  const Counters& c = a.counters;
+  if (auto r = same_prefix("kept points", a.kept, b.kept, 0, 3 * std::size_t{c[ESOC_C_KEPT]}); !r) return r;
+  for (int q = 0; q < 4; ++q) {
+    if (auto r = same_prefix("quadrant points", a.quadrants, b.quadrants, 3 * std::size_t{p.quadrant_capacity} * q,
+                             3 * std::size_t{c[ESOC_C_QUAD_COUNT + q]});
+        !r)
+      return r << " (quadrant " << q + 1 << ")";
+    if (auto r = same_prefix("voxels", a.voxels, b.voxels, 3 * std::size_t{p.voxel_capacity} * q,
+                             3 * std::size_t{c[ESOC_C_VOXEL_COUNT + q]});
+        !r)
+      return r << " (quadrant " << q + 1 << ")";
+  }
+  return same_prefix("map points", a.map, b.map, 0, 3 * std::size_t{c[ESOC_C_MAP_SIZE]});
+}
+
+::testing::AssertionResult same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
+  return same_prefix("points", a, b, 0, a.size());
+}
+
+std::string temp_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / "esoc-lam-tests" /
+                       (std::string(info->test_suite_name()) + "." + info->name()) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string shared_data(const std::string& relative) {
+  const std::string path = std::string(ESOC_SHARED_DATA) + "/" + relative;
+  if (!std::filesystem::exists(path)) ADD_FAILURE() << "test data missing: " << path;
+  return path;
+}
+
+Params small_capacities() {
+  Params p;
+  p.input_capacity = 1000;
+  p.quadrant_capacity = 100;
+  p.voxel_capacity = 20;
+  p.map_capacity = 300;
+  p.raw_capacity = 20000;
+  return p;
+}
+
+}  // namespace esoc::test

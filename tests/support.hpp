@@ -1,0 +1,46 @@
+// Shared test helpers: seeded clouds, both backends, buffer comparisons.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "backend.hpp"
+#include "gate.hpp"
+#include "params.hpp"
+
+namespace esoc {
+inline void PrintTo(Outcome o, std::ostream* os) { *os << outcome_name(o); }
+}  // namespace esoc
+
+namespace esoc::test {
+
+// Seeded uniform points in a cube of half-width `extent` metres (packed xyz).
+std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent);
+
+// Builds "reference" or "opencl" (PoCL in CI).
+std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params);
+
+// Runs the scan stages (scope limiter, scatter, voxel filter) on `cloud`.
+StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud);
+
+// Equal counters and equal valid prefixes of every buffer, bit for bit.
+::testing::AssertionResult same_buffers(const Params& p, const StageBuffers& a, const StageBuffers& b);
+
+// Bitwise equality of packed float arrays.
+::testing::AssertionResult same_bits(const std::vector<float>& a, const std::vector<float>& b);
+
+// A fresh empty directory under the test's temporary root.
+std::string temp_dir(const std::string& name);
+
+// ESOC_SHARED_DATA/relative; fails the test (does not skip) when missing.
+std::string shared_data(const std::string& relative);
+
+// Paper-default parameters with the capacities small enough to overflow in tests.
+Params small_capacities();
+
+}  // namespace esoc::test

@@ -1,0 +1,74 @@
+// The transform property (DESIGN.md step 5): a static world scanned from two
+// poses lands on the same map points after the map transform.
+#include <cmath>
+
+#include "pose.hpp"
+#include "support.hpp"
+
+namespace esoc::test {
+namespace {
+
+Pose3 planar_pose(double x, double y, double yaw) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, 0.4);
+  return p;
+}
+
+std::vector<float> in_frame(const std::vector<Eigen::Vector3d>& world, const Pose3& pose) {
+  std::vector<float> xyz;
+  for (const auto& w : world) {
+    const Eigen::Vector3d p = pose.inverse() * w;
+    xyz.insert(xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
+  }
+  return xyz;
+}
+
+class TransformProperty : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TransformProperty, StaticWorldSeenFromTwoPosesLandsOnTheSamePoints) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-4.0, 4.0), z(0.0, 2.0);
+  std::vector<Eigen::Vector3d> world(3000);
+  for (auto& w : world) w = Eigen::Vector3d(u(rng), u(rng), z(rng));
+  const Pose3 poses[][2] = {{planar_pose(0, 0, 0), planar_pose(0.3, 0, 0)},
+                            {planar_pose(1.0, -2.0, 0.3), planar_pose(1.2, -1.9, 0.5)},
+                            {planar_pose(-3.0, 2.0, 3.1), planar_pose(-3.1, 2.2, -3.0)},  // across +-pi
+                            {planar_pose(2.0, 2.0, -1.5), planar_pose(2.0, 2.0, 0.2)}};   // turn in place
+  for (const auto& pair : poses) {
+    auto backend = make_backend(GetParam(), Params{});
+    backend->load_map(in_frame(world, pair[0]));
+    backend->map_transform(relative_motion(planar(pair[0]), planar(pair[1])));
+    const std::vector<float> moved = backend->read_map();
+    const std::vector<float> expected = in_frame(world, pair[1]);
+    ASSERT_EQ(moved.size(), expected.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < moved.size(); ++i) worst = std::max(worst, double(std::fabs(moved[i] - expected[i])));
+    EXPECT_LT(worst, 1e-3) << "worst axis error " << worst << " m";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TransformProperty, ::testing::Values("reference", "opencl"));
+
+TEST(RelativeMotion, IsTheInverseOfThePoseChangeInFrameJ) {
+  const PlanarPose j{1.0, 2.0, M_PI / 2}, k{1.0, 3.0, M_PI};
+  const esoc_motion m = relative_motion(j, k);
+  EXPECT_NEAR(m.diff_x, 1.0, 1e-7);  // one metre ahead of j
+  EXPECT_NEAR(m.diff_y, 0.0, 1e-7);
+  EXPECT_NEAR(m.sin_theta, 1.0, 1e-7);
+  EXPECT_NEAR(m.cos_theta, 0.0, 1e-7);
+}
+
+TEST(Planar, YawIsTheHeadingOfTheLidarXAxis) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()))
+                   .toRotationMatrix();
+  p.translation() = Eigen::Vector3d(4, 5, 6);
+  const PlanarPose q = planar(p);
+  EXPECT_DOUBLE_EQ(q.x, 4);
+  EXPECT_DOUBLE_EQ(q.y, 5);
+  EXPECT_NEAR(q.yaw, 0.7, 1e-12);
+}
+
+}  // namespace
+}  // namespace esoc::test
