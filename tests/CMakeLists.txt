@@ -12,8 +12,15 @@ foreach(name
     stages_match_reference_test
     gate_test
     transform_test
-    pipeline_test)
+    pipeline_test
+    pcd_test
+    sequence_test
+    real_data_test
+    cli_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The command-line tests run the built binary.
+add_dependencies(cli_test esoc-lam)

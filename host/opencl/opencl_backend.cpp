@@ -87,6 +87,16 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   } catch (const cl::Error& e) {
     throw cl_runtime::error("allocating buffers and kernels on " + entry.device_name, e);
   }
+  // Run every stage once on an empty scan: PoCL compiles a kernel for the
+  // device at its first launch (hundreds of ms), which belongs to start-up,
+  // not to the first scan's latency. The map is left empty.
+  scope_limit(nullptr, 0);
+  quadrant_scatter();
+  voxel_filter();
+  map_init();
+  map_transform({0.0f, 0.0f, 0.0f, 1.0f});
+  map_update();
+  finish(nullptr);
 }
 
 cl::Event OpenClBackend::launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps) {

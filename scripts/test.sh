@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, builds with the tests, and
+# runs them with ctest (the kernels on PoCL, the real data from ../shared/data).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh -DESOC_BUILD_TESTS=ON
+ctest --test-dir build --output-on-failure -j "$(nproc)"

@@ -1,0 +1,176 @@
+// The esoc-lam command line, run as a user would: outputs on success; on bad
+// input a message naming the file and line, a non-zero exit, and no output.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "support.hpp"
+#include "text.hpp"
+
+namespace esoc::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ESOC_CLI) + " " + args + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), p)) > 0;) out.append(buf, n);
+  const int status = ::pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// A short simulated sequence, made once per test.
+std::string simulated(const std::string& name, int scans) {
+  const std::string dir = temp_dir(name) + "/seq";
+  const Result r = run("simulate --out " + dir + " --scans " + std::to_string(scans) + " --seed 4");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return dir;
+}
+
+TEST(Cli, MapWritesTheSameMapOnBothBackendsAndAReport) {
+  const std::string seq = simulated("sim", 90);
+  const std::string out = fs::path(seq).parent_path().string();
+  const Result ref = run("map --input " + seq + " --out " + out + "/ref.pcd --backend reference --report " + out +
+                         "/ref.json");
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  const Result cl = run("map --input " + seq + " --out " + out + "/cl.pcd --report " + out + "/cl.json");
+  ASSERT_EQ(cl.exit_code, 0) << cl.output;
+  EXPECT_EQ(read_file(out + "/ref.pcd"), read_file(out + "/cl.pcd"));
+  EXPECT_NE(cl.output.find("latency integrated"), std::string::npos) << cl.output;
+  EXPECT_NE(cl.output.find("map: "), std::string::npos);
+  const std::string report = read_file(out + "/cl.json");
+  for (const char* key : {"\"outcome\": \"init\"", "\"outcome\": \"integrated\"", "\"outcome\": \"skipped\"",
+                          "\"device_ms\": {\"scope_limit\"", "\"voxel_filter_q4\"", "\"map_update\"", "\"totals\"",
+                          "\"p95_ms\"", "\"quadrant_capacity\""})
+    EXPECT_NE(report.find(key), std::string::npos) << key;
+}
+
+TEST(Cli, LidarFrameMapDiffersFromWorldFrameMap) {
+  const std::string seq = simulated("sim", 40);
+  const std::string out = fs::path(seq).parent_path().string();
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + out + "/w.pcd").exit_code, 0);
+  ASSERT_EQ(run("map --backend reference --frame lidar --input " + seq + " --out " + out + "/l.pcd").exit_code, 0);
+  EXPECT_EQ(fs::file_size(out + "/w.pcd"), fs::file_size(out + "/l.pcd"));
+  EXPECT_NE(read_file(out + "/w.pcd"), read_file(out + "/l.pcd"));
+}
+
+TEST(Cli, SimulateIsDeterministicForASeed) {
+  const std::string a = temp_dir("a") + "/seq", b = temp_dir("b") + "/seq";
+  ASSERT_EQ(run("simulate --out " + a + " --scans 3 --seed 9 --range-noise 0.02").exit_code, 0);
+  ASSERT_EQ(run("simulate --out " + b + " --scans 3 --seed 9 --range-noise 0.02").exit_code, 0);
+  EXPECT_EQ(read_file(a + "/velodyne/000002.bin"), read_file(b + "/velodyne/000002.bin"));
+  EXPECT_EQ(read_file(a + "/poses.txt"), read_file(b + "/poses.txt"));
+  EXPECT_EQ(fs::file_size(a + "/velodyne/000000.bin") % 16, 0u);
+}
+
+TEST(Cli, SimulateRefusesToReplaceADirectoryItDidNotWrite) {
+  const std::string dir = temp_dir("mine");
+  std::ofstream(dir + "/precious.txt") << "keep";
+  const Result r = run("simulate --out " + dir + " --scans 2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("not replacing it"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/precious.txt"));
+}
+
+// Bad inputs: the message names the file (and line), the exit is non-zero and
+// no map is left behind.
+void expect_clean_failure(const std::string& seq, const std::string& message, const std::string& extra = "") {
+  const std::string out = fs::path(seq).parent_path().string() + "/map.pcd";
+  for (const char* backend : {"reference", "opencl"}) {
+    SCOPED_TRACE(backend);
+    const Result r = run(std::string("map --backend ") + backend + " --input " + seq + " --out " + out +
+                         " --report " + out + ".json " + extra);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out + ".json"));
+  }
+}
+
+TEST(Cli, TruncatedScanFailsNamingTheFile) {
+  const std::string seq = simulated("sim", 30);
+  fs::resize_file(seq + "/velodyne/000020.bin", 1001);
+  expect_clean_failure(seq, seq + "/velodyne/000020.bin: 1001 bytes is not a whole number of 16-byte points");
+}
+
+TEST(Cli, FewerPosesThanScansFailsNamingTheScanAndPoseFile) {
+  const std::string seq = simulated("sim", 12);
+  std::string poses = read_file(seq + "/poses.txt");
+  poses.resize(poses.rfind('\n', poses.size() - 2) + 1);  // drop the last line
+  std::ofstream(seq + "/poses.txt", std::ios::trunc) << poses;
+  expect_clean_failure(seq, "000011.bin: needs pose 11 but " + seq + "/poses.txt has only 11 poses");
+}
+
+TEST(Cli, NonNumericPoseFailsNamingLineAndField) {
+  const std::string seq = simulated("sim", 5);
+  std::ofstream(seq + "/poses.txt", std::ios::app) << "1 0 0 abc 0 1 0 0 0 0 1 0\n";
+  expect_clean_failure(seq, seq + "/poses.txt:6: field 4: 'abc' is not a finite number");
+}
+
+TEST(Cli, BadPcdHeaderFailsNamingFileAndLine) {
+  const std::string dir = temp_dir("pcd") + "/seq";
+  fs::create_directories(dir + "/scans");
+  std::ofstream(dir + "/scans/000000.pcd") << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  std::ofstream(dir + "/scans/000001.pcd") << "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  std::ofstream(dir + "/poses.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n";
+  expect_clean_failure(dir, dir + "/scans/000001.pcd:5: FIELDS, SIZE and TYPE must list the same number of fields");
+}
+
+TEST(Cli, MissingInputFailsNamingIt) {
+  const std::string dir = temp_dir("missing");
+  expect_clean_failure(dir + "/nothing-here", dir + "/nothing-here: not a directory");
+}
+
+TEST(Cli, EmptyMapIsAnErrorNotASilentOutput) {
+  const std::string seq = simulated("sim", 3);
+  expect_clean_failure(seq, "the map is empty: every point was dropped", "--range 0.05");
+}
+
+TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {
+  const std::string seq = simulated("sim", 3);
+  expect_clean_failure(seq, "000000.bin: scan of", "--raw-capacity 1000");
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("map --input x --out y --frobnicate 3").exit_code, 2);
+  EXPECT_NE(run("map --input x --out y --frobnicate 3").output.find("unknown option --frobnicate"), std::string::npos);
+  EXPECT_EQ(run("map --input x").exit_code, 2);
+  EXPECT_EQ(run("map --input x --out y --range -1").exit_code, 2);
+  EXPECT_EQ(run("map --input x --out y --voxel-capacity lots").exit_code, 2);
+  EXPECT_EQ(run("teleport").exit_code, 2);
+  EXPECT_EQ(run("--help").exit_code, 0);
+}
+
+TEST(Cli, UnknownDeviceListsTheDevicesPresent) {
+  const std::string seq = simulated("sim", 2);
+  const Result r = run("map --input " + seq + " --out /tmp/never.pcd --device no-such-fpga");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no OpenCL device matches --device 'no-such-fpga'; devices present:"), std::string::npos)
+      << r.output;
+  const Result d = run("devices");
+  EXPECT_EQ(d.exit_code, 0);
+  EXPECT_NE(d.output.find("Portable Computing Language"), std::string::npos) << d.output;
+}
+
+TEST(Cli, SnapshotsAreWrittenEveryNMappedScans) {
+  const std::string seq = simulated("sim", 60);
+  const std::string snaps = fs::path(seq).parent_path().string() + "/snaps";
+  fs::create_directories(snaps);
+  const Result r = run("map --backend reference --input " + seq + " --out " + snaps + "/../m.pcd --snapshot-every 5 "
+                       "--snapshot-dir " + snaps);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(std::distance(fs::directory_iterator(snaps), fs::directory_iterator{}), 2);
+}
+
+}  // namespace
+}  // namespace esoc::test

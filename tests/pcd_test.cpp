@@ -1,0 +1,203 @@
+// PCD reading (ascii, binary, binary_compressed, any extra fields) and
+// writing, with clear errors for malformed files.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "lzf.hpp"
+#include "pcd.hpp"
+#include "support.hpp"
+
+namespace esoc::test {
+namespace {
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+template <class T>
+void append(std::string& s, T v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof(v));
+}
+
+// A greedy LZF compressor, enough to produce literal runs, short and long
+// back-references for the decoder under test.
+std::vector<std::uint8_t> lzf_compress(const std::vector<std::uint8_t>& in) {
+  std::vector<std::uint8_t> out, literals;
+  auto flush = [&] {
+    for (std::size_t i = 0; i < literals.size(); i += 32) {
+      const std::size_t n = std::min<std::size_t>(32, literals.size() - i);
+      out.push_back(static_cast<std::uint8_t>(n - 1));
+      out.insert(out.end(), literals.begin() + i, literals.begin() + i + n);
+    }
+    literals.clear();
+  };
+  std::size_t i = 0;
+  while (i < in.size()) {
+    std::size_t best = 0, best_d = 0;
+    for (std::size_t d = 1; d <= std::min<std::size_t>(i, 8192); ++d) {
+      std::size_t len = 0;
+      while (i + len < in.size() && len < 264 && in[i + len] == in[i + len - d]) ++len;
+      if (len > best) best = len, best_d = d;
+    }
+    if (best < 3) {
+      literals.push_back(in[i++]);
+      continue;
+    }
+    flush();
+    const std::size_t len = best - 2, off = best_d - 1;
+    if (len < 7) {
+      out.push_back(static_cast<std::uint8_t>((len << 5) | (off >> 8)));
+    } else {
+      out.push_back(static_cast<std::uint8_t>((7 << 5) | (off >> 8)));
+      out.push_back(static_cast<std::uint8_t>(len - 7));
+    }
+    out.push_back(static_cast<std::uint8_t>(off & 0xff));
+    i += best;
+  }
+  flush();
+  return out;
+}
+
+// Fields of the VLP-16 files in shared/data: x y z intensity ring azimuth
+// distance return_type time_stamp, sizes 4 4 4 4 2 4 4 1 8.
+const char* kMixedFields =
+    "FIELDS x y z intensity ring azimuth distance return_type time_stamp\n"
+    "SIZE 4 4 4 4 2 4 4 1 8\nTYPE F F F F U F F U F\nCOUNT 1 1 1 1 1 1 1 1 1\n";
+constexpr std::size_t kMixedRecord = 35;
+
+std::string mixed_record(float x, float y, float z) {
+  std::string r;
+  append(r, x), append(r, y), append(r, z), append(r, 7.0f), append<std::uint16_t>(r, 3);
+  append(r, 1.5f), append(r, 2.5f), append<std::uint8_t>(r, 1), append(r, 12345.0);
+  return r;
+}
+
+TEST(Pcd, ReadsBinaryWithMixedFieldsAndWidthZero) {
+  const std::string path = temp_dir("pcd") + "/mixed.pcd";
+  std::string s = std::string("# .PCD v0.7\nVERSION 0.7\n") + kMixedFields +
+                  "WIDTH 0\nHEIGHT 0\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA binary\n";
+  s += mixed_record(1, 2, 3) + mixed_record(-4, 5.5f, -6);
+  write_bytes(path, s);
+  EXPECT_EQ(read_pcd(path), (std::vector<float>{1, 2, 3, -4, 5.5f, -6}));
+}
+
+TEST(Pcd, ReadsAsciiWithCountsAndNan) {
+  const std::string path = temp_dir("pcd") + "/ascii.pcd";
+  write_bytes(path,
+              "VERSION 0.7\nFIELDS rgb x normal y z\nSIZE 4 4 4 4 8\nTYPE U F F F F\nCOUNT 1 1 3 1 1\n"
+              "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n"
+              "1 0.5 0 0 0 1.25 -2\n\n2 nan 0 0 0 1 1\r\n3 1e-3 0 0 0 -1 2\n");
+  const auto xyz = read_pcd(path);
+  ASSERT_EQ(xyz.size(), 9u);
+  EXPECT_EQ(xyz[0], 0.5f);
+  EXPECT_EQ(xyz[1], 1.25f);
+  EXPECT_EQ(xyz[2], -2.0f);
+  EXPECT_TRUE(std::isnan(xyz[3]));
+  EXPECT_EQ(xyz[6], 1e-3f);
+  EXPECT_EQ(xyz[8], 2.0f);
+}
+
+TEST(Pcd, ReadsBinaryCompressedFieldMajor) {
+  const std::string path = temp_dir("pcd") + "/compressed.pcd";
+  const std::size_t n = 500;
+  std::vector<float> expected;
+  std::vector<std::uint8_t> soa(n * kMixedRecord);
+  // Field-major: every point's x, then every y, ... (PCL's layout).
+  std::size_t at = 0;
+  const std::size_t sizes[] = {4, 4, 4, 4, 2, 4, 4, 1, 8};
+  for (int f = 0; f < 9; ++f) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string rec = mixed_record(0.01f * i, -0.02f * (i % 7), 1.0f + (i % 3));
+      std::size_t off = 0;
+      for (int g = 0; g < f; ++g) off += sizes[g];
+      std::memcpy(&soa[at], rec.data() + off, sizes[f]);
+      at += sizes[f];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) expected.insert(expected.end(), {0.01f * i, -0.02f * (i % 7), 1.0f + (i % 3)});
+  const auto packed = lzf_compress(soa);
+  ASSERT_LT(packed.size(), soa.size());  // the back-reference paths were used
+  std::string s = std::string("VERSION 0.7\n") + kMixedFields + "WIDTH 500\nHEIGHT 1\nPOINTS 500\nDATA binary_compressed\n";
+  append<std::uint32_t>(s, static_cast<std::uint32_t>(packed.size()));
+  append<std::uint32_t>(s, static_cast<std::uint32_t>(soa.size()));
+  s.append(packed.begin(), packed.end());
+  write_bytes(path, s);
+  EXPECT_EQ(read_pcd(path), expected);
+}
+
+TEST(Pcd, ReadsDoublePrecisionCoordinates) {
+  const std::string path = temp_dir("pcd") + "/double.pcd";
+  std::string s = "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nDATA binary\n";  // no POINTS
+  append(s, 0.25), append(s, -1.5), append(s, 3.0);
+  write_bytes(path, s);
+  EXPECT_EQ(read_pcd(path), (std::vector<float>{0.25f, -1.5f, 3.0f}));
+}
+
+TEST(Pcd, WrittenMapReadsBackBitForBit) {
+  const std::string path = temp_dir("pcd") + "/map.pcd";
+  const auto xyz = random_cloud(3, 1000, 5.0f);
+  write_pcd(path, xyz);
+  EXPECT_TRUE(same_bits(read_pcd(path), xyz));
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+TEST(Pcd, WriteToAMissingDirectoryFailsAndLeavesNothing) {
+  const std::string dir = temp_dir("pcd");
+  EXPECT_THROW(write_pcd(dir + "/missing/map.pcd", {1, 2, 3}), std::runtime_error);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+// Each malformed file fails with a message naming the file, the line and
+// what was expected.
+struct Malformed {
+  const char* name;
+  std::string bytes;
+  const char* message;
+};
+
+class PcdMalformed : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(PcdMalformed, FailsNamingFileLineAndField) {
+  const std::string path = temp_dir("pcd") + "/" + GetParam().name + ".pcd";
+  write_bytes(path, GetParam().bytes);
+  try {
+    read_pcd(path);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+}
+
+const std::string kHeader = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, PcdMalformed,
+    ::testing::Values(
+        Malformed{"no_data", kHeader, "without a DATA line"},
+        Malformed{"bad_data", kHeader + "DATA binary_lz4\n", "DATA: expected ascii, binary or binary_compressed"},
+        Malformed{"no_z", "FIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 1\nDATA ascii\n1 2\n", "no field 'z'"},
+        Malformed{"size_mismatch", "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n", "same number of fields"},
+        Malformed{"float_of_two_bytes", "FIELDS x y z\nSIZE 2 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n",
+                  "SIZE of field 'x': 2 bytes is not valid for TYPE F"},
+        Malformed{"integer_x", "FIELDS x y z\nSIZE 4 4 4\nTYPE I F F\nPOINTS 1\nDATA ascii\n",
+                  "field 'x': expected TYPE F with COUNT 1"},
+        Malformed{"bad_points", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS many\nDATA ascii\n",
+                  "POINTS: expected a non-negative integer"},
+        Malformed{"truncated_binary", kHeader + "DATA binary\n" + std::string(20, '\0'),
+                  "expected 24 bytes (2 points of 12 bytes), found 20"},
+        Malformed{"ascii_short_line", kHeader + "DATA ascii\n1 2 3\n4 5\n", ":9: expected 3 values, found 2"},
+        Malformed{"ascii_not_a_number", kHeader + "DATA ascii\n1 2 3\n4 five 6\n", ":9: field 'y': 'five' is not a number"},
+        Malformed{"ascii_too_few", kHeader + "DATA ascii\n1 2 3\n", "expected 2 points (POINTS), found 1"},
+        Malformed{"compressed_sizes", kHeader + "DATA binary_compressed\n" + std::string(8, '\0'),
+                  "uncompressed size 0 does not match 2 points"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Lzf, RejectsAReferenceBeforeTheStart) {
+  const std::uint8_t bad[] = {0x20, 0x05};  // a match 6 bytes back at output position 0
+  EXPECT_THROW(lzf_decompress(bad, sizeof(bad), 3), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace esoc::test

@@ -1,0 +1,109 @@
+// Real recordings from ../shared/data: every scan parses and both backends
+// agree on it; the BALM sequence maps to the end with equal maps.
+#include <filesystem>
+
+#include "pcd.hpp"
+#include "pipeline.hpp"
+#include "sequence.hpp"
+#include "summary.hpp"
+#include "support.hpp"
+#include "text.hpp"
+
+namespace esoc::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> nebula_scans() {
+  std::vector<std::string> out;
+  for (const char* sensor : {"nebula_16beam/vlp16", "nebula_16beam/helios16p"})
+    for (const auto& e : fs::directory_iterator(shared_data(sensor))) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(RealData, EveryNebulaScanParsesWithPointsCount) {
+  const auto scans = nebula_scans();
+  ASSERT_EQ(scans.size(), 9u);
+  for (const auto& path : scans) {
+    SCOPED_TRACE(path);
+    const PcdHeader h = parse_pcd_header(read_file(path), path);
+    const auto xyz = read_pcd(path);
+    EXPECT_EQ(xyz.size(), 3 * h.points);
+    EXPECT_GT(h.points, 14000u);
+  }
+}
+
+TEST(RealData, EveryNebulaScanVoxelisesEquallyOnBothBackends) {
+  for (const double range : {2.0, 10.0}) {
+    Params p;
+    p.max_range_m = range;
+    auto ref = make_backend("reference", p);
+    auto cl = make_backend("opencl", p);
+    for (const auto& path : nebula_scans()) {
+      SCOPED_TRACE(path + " at " + std::to_string(range) + " m");
+      const auto xyz = read_pcd(path);
+      const StageBuffers a = run_scan_stages(*ref, xyz);
+      EXPECT_TRUE(same_buffers(p, a, run_scan_stages(*cl, xyz)));
+      std::uint32_t voxels = 0;
+      for (int q = 0; q < 4; ++q) voxels += a.counters[ESOC_C_VOXEL_COUNT + q];
+      EXPECT_GT(voxels, 0u);
+    }
+  }
+}
+
+struct BalmRun {
+  std::vector<ScanRecord> records;
+  std::vector<float> map;
+};
+
+BalmRun map_balm(const std::string& backend, const Params& p) {
+  const Sequence seq = Sequence::open(shared_data("balm_realworld_os0_indoor"));
+  Pipeline pipeline(p, make_backend(backend, p));
+  BalmRun run;
+  for (std::size_t i = 0; i < seq.size(); ++i) run.records.push_back(pipeline.process(i, seq.load(i), seq.scan(i).pose));
+  run.map = pipeline.map(Frame::World);
+  return run;
+}
+
+class Balm : public ::testing::TestWithParam<double> {};
+
+TEST_P(Balm, MapsToTheEndWithEqualMapsAndConsistentTotals) {
+  Params p;
+  p.max_range_m = GetParam();
+  const BalmRun ref = map_balm("reference", p);
+  const BalmRun cl = map_balm("opencl", p);
+  ASSERT_EQ(ref.records.size(), 24u);
+  for (std::size_t i = 0; i < ref.records.size(); ++i) {
+    SCOPED_TRACE("scan " + std::to_string(i));
+    const ScanRecord& r = ref.records[i];
+    EXPECT_EQ(r.outcome, cl.records[i].outcome);
+    EXPECT_EQ(r.counters, cl.records[i].counters);
+    if (r.outcome == Outcome::Init || r.outcome == Outcome::Integrated) {
+      const Counters& c = r.counters;
+      EXPECT_EQ(c[ESOC_C_POINTS_IN], r.points_in);
+      EXPECT_EQ(r.points_in, c[ESOC_C_NONFINITE] + c[ESOC_C_OUT_OF_RANGE] + c[ESOC_C_INPUT_CAP] + c[ESOC_C_KEPT]);
+    }
+  }
+  EXPECT_TRUE(same_bits(ref.map, cl.map));
+  ASSERT_FALSE(ref.map.empty());
+
+  const Summary s = summarize(ref.records);
+  std::size_t scans = 0;
+  for (const auto& [o, n] : s.outcomes) scans += n;
+  EXPECT_EQ(scans, 24u);
+  EXPECT_EQ(s.map_size, ref.map.size() / 3);
+  std::uint64_t points = 0, out_of_range = 0;
+  for (const auto& r : ref.records) {
+    points += r.points_in;
+    out_of_range += r.counters[ESOC_C_OUT_OF_RANGE];
+  }
+  EXPECT_EQ(s.points_in, points);
+  EXPECT_EQ(s.drops[1].first, "out_of_range");
+  EXPECT_EQ(s.drops[1].second, out_of_range);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ranges, Balm, ::testing::Values(2.0, 5.0));
+
+}  // namespace
+}  // namespace esoc::test

@@ -1,0 +1,156 @@
+// Pose files (KITTI, TUM, BALM's 4x4 CSV) and sequence discovery: scans
+// paired with poses, or a clear error naming the file and line.
+#include <filesystem>
+#include <fstream>
+
+#include "kitti_bin.hpp"
+#include "pcd.hpp"
+#include "poses.hpp"
+#include "sequence.hpp"
+#include "support.hpp"
+
+namespace esoc::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Poses, ReadsKittiRowsAndDetectsTheFormat) {
+  const std::string path = temp_dir("poses") + "/poses.txt";
+  write_text(path, "1 0 0 1.5 0 1 0 -2 0 0 1 0.4\n0 -1 0 3 1 0 0 4 0 0 1 0.4\n");
+  const PoseFile f = read_poses(path);
+  EXPECT_EQ(f.format, PoseFormat::Kitti);
+  ASSERT_EQ(f.poses.size(), 2u);
+  EXPECT_EQ(f.poses[0].pose.translation(), Eigen::Vector3d(1.5, -2, 0.4));
+  EXPECT_NEAR(planar(f.poses[1].pose).yaw, M_PI / 2, 1e-12);
+}
+
+TEST(Poses, ReadsTumWithComments) {
+  const std::string path = temp_dir("poses") + "/poses.tum";
+  write_text(path, "# timestamp tx ty tz qx qy qz qw\n100.5 1 2 3 0 0 0.7071067811865476 0.7071067811865476\n");
+  const PoseFile f = read_poses(path);
+  EXPECT_EQ(f.format, PoseFormat::Tum);
+  ASSERT_EQ(f.poses.size(), 1u);
+  EXPECT_DOUBLE_EQ(f.poses[0].time, 100.5);
+  EXPECT_NEAR(planar(f.poses[0].pose).yaw, M_PI / 2, 1e-12);
+}
+
+TEST(Poses, ReadsTheBalmCsvWithTimestampsInTheLastRow) {
+  const PoseFile f = read_poses(shared_data("balm_realworld_os0_indoor/alidarPose.csv"));
+  EXPECT_EQ(f.format, PoseFormat::Csv4x4);
+  ASSERT_EQ(f.poses.size(), 177u);
+  EXPECT_DOUBLE_EQ(f.poses[0].time, 1630577758.569490);
+  EXPECT_DOUBLE_EQ(f.poses[0].pose.translation().x(), -0.005801);
+  EXPECT_DOUBLE_EQ(f.poses[0].pose.matrix()(3, 3), 1.0);  // the timestamp is not part of the pose
+}
+
+struct BadPose {
+  const char* name;
+  const char* text;
+  const char* message;
+};
+
+class PosesMalformed : public ::testing::TestWithParam<BadPose> {};
+
+TEST_P(PosesMalformed, FailNamingFileLineAndField) {
+  const std::string path = temp_dir("poses") + "/" + GetParam().name + ".txt";
+  write_text(path, GetParam().text);
+  const std::string e = error_of([&] { read_poses(path); });
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find(GetParam().message), std::string::npos) << e;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, PosesMalformed,
+    ::testing::Values(BadPose{"non_numeric", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 x 0 1 0 0 0 0 1 0\n",
+                              ":2: field 4: 'x' is not a finite number"},
+                      BadPose{"short_kitti", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n",
+                              ":2: expected 12 numbers (a 3x4 row-major pose), found 11"},
+                      BadPose{"unknown", "1 2 3\n", ":1: cannot tell the pose format"},
+                      BadPose{"csv_rows", "1,0,0,0,\n0,1,0,0,\n0,0,1,0,\n", "expected 4 lines per pose"},
+                      BadPose{"csv_last_row", "1,0,0,0,\n0,1,0,0,\n0,0,1,0,\n0,1,0,5,\n", ":4: the last row"},
+                      BadPose{"tum_zero_quaternion", "1 0 0 0 0 0 0 0\n", ":1: quaternion"},
+                      BadPose{"empty", "# nothing\n", "no poses"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// A KITTI sequence of `scans` scans with `poses` poses.
+std::string kitti_sequence(std::size_t scans, std::size_t poses) {
+  const std::string dir = temp_dir("kitti");
+  fs::create_directories(dir + "/velodyne");
+  for (std::size_t i = 0; i < scans; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/velodyne/%06zu.bin", i);
+    write_kitti_bin(dir + name, random_cloud(i, 10, 1.0f), 0.0f);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < poses; ++i) text += "1 0 0 " + std::to_string(i) + " 0 1 0 0 0 0 1 0\n";
+  write_text(dir + "/poses.txt", text);
+  return dir;
+}
+
+TEST(Sequence, PairsKittiScansWithTheirPoseLines) {
+  const Sequence seq = Sequence::open(kitti_sequence(3, 3));
+  ASSERT_EQ(seq.size(), 3u);
+  EXPECT_EQ(seq.scan(2).pose.translation().x(), 2.0);
+  EXPECT_TRUE(same_bits(seq.load(1), random_cloud(1, 10, 1.0f)));
+}
+
+TEST(Sequence, FewerPosesThanScansIsAnErrorNamingTheScan) {
+  const std::string dir = kitti_sequence(3, 2);
+  const std::string e = error_of([&] { Sequence::open(dir); });
+  EXPECT_NE(e.find("000002.bin: needs pose 2 but " + dir + "/poses.txt has only 2 poses"), std::string::npos) << e;
+}
+
+TEST(Sequence, TruncatedBinIsAnErrorNamingTheFile) {
+  const std::string dir = kitti_sequence(1, 1);
+  const std::string bin = dir + "/velodyne/000000.bin";
+  fs::resize_file(bin, 150);
+  const Sequence seq = Sequence::open(dir);
+  const std::string e = error_of([&] { seq.load(0); });
+  EXPECT_NE(e.find(bin + ": 150 bytes is not a whole number of 16-byte points"), std::string::npos) << e;
+}
+
+TEST(Sequence, MissingDirectoryAndMissingPosesAreErrors) {
+  EXPECT_NE(error_of([] { Sequence::open("/nonexistent/seq"); }).find("/nonexistent/seq: not a directory"),
+            std::string::npos);
+  const std::string dir = kitti_sequence(1, 1);
+  fs::remove(dir + "/poses.txt");
+  EXPECT_NE(error_of([&] { Sequence::open(dir); }).find("no pose file"), std::string::npos);
+}
+
+TEST(Sequence, PairsPcdScansWithTumPosesByTimeFromTheirNames) {
+  const std::string dir = temp_dir("tum");
+  write_pcd(dir + "/1691031766781547066.pcd", {1, 2, 3});
+  write_pcd(dir + "/1691031766880833506.pcd", {4, 5, 6});
+  write_text(dir + "/poses.txt",
+             "1691031766.78 0 0 0 0 0 0 1\n1691031766.83 5 0 0 0 0 0 1\n1691031766.88 9 0 0 0 0 0 1\n");
+  const Sequence seq = Sequence::open(dir);
+  ASSERT_EQ(seq.size(), 2u);
+  EXPECT_EQ(seq.scan(0).pose.translation().x(), 0.0);
+  EXPECT_EQ(seq.scan(1).pose.translation().x(), 9.0);
+  SequenceOptions strict;
+  strict.time_tolerance_s = 0.0001;
+  EXPECT_NE(error_of([&] { Sequence::open(dir, strict); }).find("no pose in"), std::string::npos);
+}
+
+TEST(Sequence, OpensTheBalmLayoutWithItsCsvPoses) {
+  const Sequence seq = Sequence::open(shared_data("balm_realworld_os0_indoor"));
+  ASSERT_EQ(seq.size(), 24u);
+  EXPECT_NE(seq.scan(0).path.find("full127.pcd"), std::string::npos);
+  const PoseFile poses = read_poses(seq.pose_path());
+  EXPECT_TRUE(seq.scan(0).pose.isApprox(poses.poses[127].pose));
+  EXPECT_TRUE(seq.scan(23).pose.isApprox(poses.poses[150].pose));
+}
+
+}  // namespace
+}  // namespace esoc::test
