@@ -28,7 +28,7 @@ add_custom_command(
 add_library(esoc_kernel_source STATIC "${embedded}")
 add_library(esoc::kernel_source ALIAS esoc_kernel_source)
 
-# The per-point headers, shared by the kernels, the reference and HLS.
+# The per-point headers, shared by the kernels and the CPU reference.
 add_library(esoc_point_headers INTERFACE)
 add_library(esoc::point_headers ALIAS esoc_point_headers)
 target_include_directories(esoc_point_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/common")

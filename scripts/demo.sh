@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh -DESOC_BUILD_TESTS=OFF
+scripts/build.sh --target esoc-lam
 mkdir -p build/demo
 build/host/esoc-lam simulate --out build/demo/sequence --seed 1
 build/host/esoc-lam map --input build/demo/sequence --out build/demo/map.pcd --report build/demo/report.json "$@"

@@ -4,5 +4,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh -DESOC_BUILD_TESTS=ON
+scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"

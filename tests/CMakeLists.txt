@@ -16,7 +16,8 @@ foreach(name
     pcd_test
     sequence_test
     real_data_test
-    cli_test)
+    cli_test
+    opencl_runtime_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

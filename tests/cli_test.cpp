@@ -141,6 +141,17 @@ TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {
   expect_clean_failure(seq, "000000.bin: scan of", "--raw-capacity 1000");
 }
 
+TEST(Cli, MissingOutputDirectoryFailsBeforeMapping) {
+  const std::string seq = simulated("sim", 3);
+  const Result r = run("map --backend reference --input " + seq + " --out " + seq + "/no/such/dir/map.pcd");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/no/such/dir does not exist"), std::string::npos) << r.output;
+  const Result q = run("map --backend reference --input " + seq + " --out " + seq + "/m.pcd --report " + seq +
+                       "/nope/r.json");
+  EXPECT_EQ(q.exit_code, 1);
+  EXPECT_FALSE(fs::exists(seq + "/m.pcd"));
+}
+
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("map --input x --out y --frobnicate 3").exit_code, 2);
   EXPECT_NE(run("map --input x --out y --frobnicate 3").output.find("unknown option --frobnicate"), std::string::npos);

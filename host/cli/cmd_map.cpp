@@ -46,6 +46,14 @@ Params read_params(Args& args) {
   return p;
 }
 
+// Fails before any work when an output could not be written at the end.
+void require_writable_dir(const std::string& file, const char* option) {
+  const auto dir = std::filesystem::absolute(file).parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error(std::string("--") + option + " " + file + ": directory " + dir.string() +
+                             " does not exist");
+}
+
 std::string snapshot_name(const std::string& dir, std::size_t index) {
   char name[32];
   std::snprintf(name, sizeof(name), "map_%06zu.pcd", index);
@@ -102,6 +110,11 @@ int run_map(const std::vector<std::string>& tokens) {
   const Params params = read_params(args);
   args.finish();
 
+  require_writable_dir(out, "out");
+  if (!report.empty()) require_writable_dir(report, "report");
+  if (!snapshot_dir.empty() && !std::filesystem::is_directory(snapshot_dir))
+    throw std::runtime_error("--snapshot-dir " + snapshot_dir + ": not a directory");
+
   const auto t0 = std::chrono::steady_clock::now();
   const Sequence seq = Sequence::open(input, so);
   std::unique_ptr<Backend> backend;
@@ -139,7 +152,12 @@ int run_map(const std::vector<std::string>& tokens) {
                              " points in; drops:" + why + "); nothing written");
   }
   write_pcd(out, map);
-  if (!report.empty()) write_report(report, {input, backend_name, device, frame_name, params}, records);
+  try {
+    if (!report.empty()) write_report(report, {input, backend_name, device, frame_name, params}, records);
+  } catch (...) {
+    std::filesystem::remove(out);  // all outputs or none
+    throw;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("input: %s (%zu scans, poses %s [%s])\nbackend: %s\n", input.c_str(), seq.size(),
               seq.pose_path().c_str(), pose_format_name(seq.pose_format()), device.c_str());

@@ -26,4 +26,11 @@ void require_raw_fits(const Params& params, std::uint32_t n) {
                             std::to_string(params.raw_capacity) + " (raise --raw-capacity)");
 }
 
+void require_map_fits(const Params& params, const std::vector<float>& xyz) {
+  if (xyz.size() % 3 != 0) throw std::length_error("a map must hold whole points (3 floats each)");
+  if (xyz.size() / 3 > params.map_capacity)
+    throw std::length_error("map of " + std::to_string(xyz.size() / 3) + " points exceeds the map capacity of " +
+                            std::to_string(params.map_capacity));
+}
+
 }  // namespace esoc

@@ -35,8 +35,10 @@ struct StageBuffers {
 
 StageBuffers allocate_buffers(const Params& params);
 
-// Throws when a raw scan does not fit the raw buffer.
+// Throw std::length_error when a raw scan does not fit the raw buffer, or a
+// map (packed xyz) the map buffer.
 void require_raw_fits(const Params& params, std::uint32_t n);
+void require_map_fits(const Params& params, const std::vector<float>& xyz);
 
 class Backend {
  public:

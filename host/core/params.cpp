@@ -31,7 +31,9 @@ void Params::validate() const {
   // Buffers are indexed with 32-bit integers on the device.
   require(raw_capacity <= (1u << 26), "raw-capacity", "at most 2^26 points");
   require(input_capacity <= (1u << 26), "input-capacity", "at most 2^26 points");
-  require(quadrant_capacity <= (1u << 24), "quadrant-capacity", "at most 2^24 points");
+  // The voxel filter keeps one consumed flag per quadrant point in private
+  // (on the FPGA, on-chip) memory.
+  require(quadrant_capacity <= (1u << 16), "quadrant-capacity", "at most 65536 points");
   require(voxel_capacity <= (1u << 24), "voxel-capacity", "at most 2^24 voxels");
   require(map_capacity <= (1u << 26), "map-capacity", "at most 2^26 points");
   require(std::isfinite(gate_translation_m) && gate_translation_m >= 0, "gate-translation",

@@ -46,9 +46,7 @@ void ReferenceBackend::map_update() {
 }
 
 void ReferenceBackend::load_map(const std::vector<float>& xyz) {
-  if (xyz.size() % 3 != 0 || xyz.size() / 3 > params_.map_capacity)
-    throw std::length_error("map of " + std::to_string(xyz.size() / 3) + " points exceeds the map capacity of " +
-                            std::to_string(params_.map_capacity));
+  require_map_fits(params_, xyz);
   std::copy(xyz.begin(), xyz.end(), buffers_.map.begin());
   buffers_.counters[ESOC_C_MAP_SIZE] = static_cast<std::uint32_t>(xyz.size() / 3);
 }

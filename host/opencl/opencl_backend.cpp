@@ -159,9 +159,7 @@ void OpenClBackend::map_update() {
 }
 
 void OpenClBackend::load_map(const std::vector<float>& xyz) {
-  if (xyz.size() % 3 != 0 || xyz.size() / 3 > params_.map_capacity)
-    throw std::length_error("map of " + std::to_string(xyz.size() / 3) + " points exceeds the map capacity of " +
-                            std::to_string(params_.map_capacity));
+  require_map_fits(params_, xyz);
   const auto size = static_cast<cl_uint>(xyz.size() / 3);
   try {
     queue_.finish();

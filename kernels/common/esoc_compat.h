@@ -1,6 +1,6 @@
 /* One algorithm, two languages: this header lets the per-point functions in
  * esoc_point.h compile unchanged as OpenCL C 1.2 (PoCL, aoc) and as C++17
- * (CPU reference, HLS components through g++ or i++). */
+ * (the CPU reference; Intel HLS components are C++ too). */
 #ifndef ESOC_COMPAT_H
 #define ESOC_COMPAT_H
 

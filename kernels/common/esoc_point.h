@@ -1,5 +1,5 @@
 /* The per-point pure functions of eSoC-SLAM, written once for every backend
- * (OpenCL kernels, CPU reference, HLS). DESIGN.md fixes their semantics; the
+ * (OpenCL kernels, CPU reference). DESIGN.md fixes their semantics; the
  * stage loops that call them live in the kernels/ stage files and in
  * host/core/reference_stages.cpp. Float work must be compiled with contraction
  * off. */
