@@ -30,13 +30,15 @@ add_library(esoc_io STATIC
   io/poses.cpp
   io/report.cpp
   io/sequence.cpp
-  io/text.cpp)
+  io/text.cpp
+  io/world_file.cpp)
 add_library(esoc::io ALIAS esoc_io)
 target_include_directories(esoc_io PUBLIC io)
-target_link_libraries(esoc_io PUBLIC esoc::core)
+target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim)
 
 # The simulated RS-16 in a furnished room.
 add_library(esoc_sim STATIC
+  sim/odometry.cpp
   sim/rs16.cpp
   sim/trajectory.cpp
   sim/world.cpp)
@@ -44,13 +46,26 @@ add_library(esoc::sim ALIAS esoc_sim)
 target_include_directories(esoc_sim PUBLIC sim)
 target_link_libraries(esoc_sim PUBLIC esoc::core)
 
+# Map quality: error against the truth, coverage, the naive baseline.
+find_package(nanoflann REQUIRED)
+add_library(esoc_eval STATIC
+  eval/nearest.cpp
+  eval/quality.cpp
+  eval/reference.cpp
+  eval/voxel_grid.cpp)
+add_library(esoc::eval ALIAS esoc_eval)
+target_include_directories(esoc_eval PUBLIC eval)
+target_link_libraries(esoc_eval PUBLIC esoc::core PRIVATE nanoflann::nanoflann)
+
 add_executable(esoc-lam
   cli/args.cpp
   cli/cmd_devices.cpp
+  cli/cmd_evaluate.cpp
   cli/cmd_map.cpp
   cli/cmd_simulate.cpp
   cli/main.cpp
+  cli/params_flags.cpp
   cli/progress.cpp
   cli/usage.cpp)
-target_link_libraries(esoc-lam PRIVATE esoc::opencl esoc::io esoc::sim)
+target_link_libraries(esoc-lam PRIVATE esoc::opencl esoc::io esoc::sim esoc::eval)
 install(TARGETS esoc-lam)

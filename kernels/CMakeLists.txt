@@ -6,6 +6,7 @@ set(ESOC_KERNEL_SOURCES
   voxel_filter.cl
   map_init.cl
   map_transform.cl
+  map_transform_rigid.cl
   map_update.cl
   common/esoc_compat.h
   common/esoc_counters.h

@@ -5,4 +5,5 @@
 #include "voxel_filter.cl"
 #include "map_init.cl"
 #include "map_transform.cl"
+#include "map_transform_rigid.cl"
 #include "map_update.cl"

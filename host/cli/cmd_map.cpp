@@ -6,6 +6,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "opencl_backend.hpp"
+#include "params_flags.hpp"
 #include "pcd.hpp"
 #include "pipeline.hpp"
 #include "progress.hpp"
@@ -16,35 +17,6 @@
 
 namespace esoc::cli {
 namespace {
-
-std::uint32_t capacity(Args& args, const char* name, std::uint32_t fallback) {
-  const std::uint64_t v = args.count(name, fallback);
-  if (v > 0xffffffffu) throw UsageError(std::string("--") + name + ": too large");
-  return static_cast<std::uint32_t>(v);
-}
-
-Params read_params(Args& args) {
-  Params p;
-  p.max_range_m = args.number("range", p.max_range_m);
-  p.scale = args.number("scale", p.scale);
-  p.floor_z_m = args.number("floor", p.floor_z_m);
-  p.neighbour_m = args.number("neighbour", p.neighbour_m);
-  p.match_m = args.number("match", p.match_m);
-  p.raw_capacity = capacity(args, "raw-capacity", p.raw_capacity);
-  p.input_capacity = capacity(args, "input-capacity", p.input_capacity);
-  p.quadrant_capacity = capacity(args, "quadrant-capacity", p.quadrant_capacity);
-  p.voxel_capacity = capacity(args, "voxel-capacity", p.voxel_capacity);
-  p.map_capacity = capacity(args, "map-capacity", p.map_capacity);
-  p.gate_translation_m = args.number("gate-translation", p.gate_translation_m);
-  p.gate_rotation_deg = args.number("gate-rotation", p.gate_rotation_deg);
-  p.revisit_m = args.number("revisit", p.revisit_m);
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  return p;
-}
 
 // Fails before any work when an output could not be written at the end.
 void require_writable_dir(const std::string& file, const char* option) {

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -8,10 +9,12 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "kitti_bin.hpp"
+#include "odometry.hpp"
 #include "poses.hpp"
 #include "progress.hpp"
 #include "rs16.hpp"
 #include "trajectory.hpp"
+#include "world_file.hpp"
 
 namespace esoc::cli {
 namespace fs = std::filesystem;
@@ -24,17 +27,31 @@ constexpr const char* kMarker = ".esoc-lam-simulated";
 }  // namespace
 
 int run_simulate(const std::vector<std::string>& tokens) {
-  Args args(tokens, {});
+  Args args(tokens, {"realistic"});
   const fs::path out = args.required("out");
   const std::uint64_t seed = args.count("seed", 1);
+  // --realistic: the RS-16 datasheet's +-2 cm range accuracy (as one sigma)
+  // and TurtleBot-like odometry: 2 % wheel scale, 1 % gyro scale, gyro bias
+  // walk 0.002 rad/s per sqrt(s). Each can be set on its own.
+  const bool realistic = args.enabled("realistic");
   sim::Rs16 sensor;
-  sensor.range_noise_m = args.number("range-noise", 0.0);
+  sensor.range_noise_m = args.number("range-noise", realistic ? 0.02 : 0.0);
+  sim::OdometryErrors odo;
+  odo.wheel_scale = args.number("wheel-scale", realistic ? 0.02 : 0.0);
+  odo.gyro_scale = args.number("gyro-scale", realistic ? 0.01 : 0.0);
+  odo.gyro_walk = args.number("gyro-walk", realistic ? 0.002 : 0.0);
+  sim::Drive drive;
+  drive.mount_pitch_deg = args.number("tilt", 0.0);
   if (sensor.range_noise_m < 0) throw UsageError("--range-noise: expected a non-negative standard deviation");
-  std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
+  if (odo.gyro_walk < 0) throw UsageError("--gyro-walk: expected a non-negative density");
+  if (std::fabs(drive.mount_pitch_deg) > 60) throw UsageError("--tilt: expected at most 60 degrees");
+  std::vector<Pose3> poses = sim::loop_around_table(drive);
   const std::uint64_t scans = args.count("scans", poses.size());
   if (scans == 0) throw UsageError("--scans: expected at least 1");
   if (scans < poses.size()) poses.resize(scans);
   args.finish();
+  odo.scan_period_s = 1.0 / drive.scan_rate_hz;
+  const std::vector<Pose3> odometry = sim::dead_reckon(poses, odo, seed);
 
   if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(out / kMarker))
     throw std::runtime_error(out.string() + ": exists and was not written by esoc-lam simulate; not replacing it");
@@ -52,13 +69,14 @@ int run_simulate(const std::vector<std::string>& tokens) {
       std::snprintf(name, sizeof(name), "%06zu.bin", i);
       write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(world, poses[i], sensor, rng), 0.0f);
       char t[32];
-      std::snprintf(t, sizeof(t), "%.6f\n", static_cast<double>(i) / sim::Drive{}.scan_rate_hz);
+      std::snprintf(t, sizeof(t), "%.6f\n", static_cast<double>(i) / drive.scan_rate_hz);
       times += t;
       progress.update(i + 1, "");
     }
     progress.done();
-    write_kitti_poses((tmp / "poses.txt").string(), poses);
-    write_kitti_poses((tmp / "gt_poses.txt").string(), poses);
+    write_kitti_poses((tmp / "poses.txt").string(), odometry);  // what the robot believes
+    write_kitti_poses((tmp / "gt_poses.txt").string(), poses);  // where it was
+    write_world((tmp / "world.txt").string(), world);
     write_atomically((tmp / "times.txt").string(), [&](std::ostream& o) { o << times; });
     write_atomically((tmp / kMarker).string(), [&](std::ostream& o) { o << "seed " << seed << "\n"; });
     fs::remove_all(out);
@@ -68,8 +86,10 @@ int run_simulate(const std::vector<std::string>& tokens) {
     fs::remove_all(tmp, ignored);
     throw;
   }
-  std::printf("simulated %zu RS-16 scans (seed %llu, range noise %.3f m) into %s\n", poses.size(),
-              static_cast<unsigned long long>(seed), sensor.range_noise_m, out.string().c_str());
+  std::printf("simulated %zu RS-16 scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
+              "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg)\n",
+              poses.size(), out.string().c_str(), static_cast<unsigned long long>(seed), sensor.range_noise_m,
+              odo.wheel_scale, odo.gyro_scale, odo.gyro_walk, drive.mount_pitch_deg);
   return 0;
 }
 

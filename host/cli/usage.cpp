@@ -30,12 +30,19 @@ esoc-lam map --input DIR --out MAP.pcd [options]
   --input-capacity N [16384]  --quadrant-capacity N [2048]
   --voxel-capacity N [256]  --map-capacity N [16384]  --raw-capacity N [262144]
   --gate-translation M [0.10]  --gate-rotation DEG [1.0]  --revisit M [0.10]
+  --transform planar|6dof [planar]: 6dof moves the map with the full relative
+                         pose (tilted or hand-held sensors; beyond the paper)
 
-esoc-lam simulate --out DIR [--seed N] [--range-noise M] [--scans N]
-  writes DIR/velodyne/NNNNNN.bin, poses.txt, gt_poses.txt and times.txt of a
-  simulated RS-16 0.40 m above the floor of a furnished room, driven round a
-  table (straight runs, turns in place). Deterministic for a seed.
-  --seed N [1]  --range-noise M [0] (standard deviation)  --scans N [all]
+esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
+  writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),
+  times.txt and world.txt of a simulated RS-16 0.40 m above the floor of a
+  furnished room, driven round a table (straight runs, turns in place).
+  Deterministic for a seed.
+  --seed N [1]  --scans N [all]  --tilt DEG [0] (sensor pitched down on its mount)
+  --realistic            range noise 0.02, wheel scale 0.02, gyro scale 0.01,
+                         gyro walk 0.002 (each overridable):
+  --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
+  --gyro-walk RAD_PER_S_SQRT_S [0]
 
 esoc-lam devices
   lists every OpenCL platform and device (the names --device matches)

@@ -52,6 +52,7 @@ class Backend {
   virtual void voxel_filter() = 0;  // the four quadrants, independently
   virtual void map_init() = 0;
   virtual void map_transform(const esoc_motion& motion) = 0;
+  virtual void map_transform_rigid(const esoc_rigid& motion) = 0;  // 6-DoF mode
   virtual void map_update() = 0;
 
   // Replaces the map (packed xyz); for tests and for resuming a map.

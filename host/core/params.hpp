@@ -20,6 +20,7 @@ struct Params {
   double gate_translation_m = 0.10;  // gate per axis (4.2.2)
   double gate_rotation_deg = 1.0;    // gate on yaw (4.2.2)
   double revisit_m = 0.10;           // revisit radius per axis (DESIGN.md step 1)
+  bool six_dof = false;              // map transform: planar (paper) or full 6-DoF
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;

@@ -24,7 +24,10 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   }
   require_raw_fits(params_, r.points_in);
   const auto t0 = std::chrono::steady_clock::now();
-  if (r.outcome != Outcome::Init) backend_->map_transform(relative_motion(previous, current));
+  if (r.outcome != Outcome::Init) {
+    if (params_.six_dof) backend_->map_transform_rigid(relative_rigid(map_pose_, pose));
+    else backend_->map_transform(relative_motion(previous, current));
+  }
   if (r.outcome != Outcome::Revisit) {
     backend_->scope_limit(xyz.data(), r.points_in);
     backend_->quadrant_scatter();

@@ -25,4 +25,8 @@ double wrap_angle(double a);
 // the map transform as four floats (DESIGN.md step 5).
 esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k);
 
+// The full rigid motion taking points of frame j into frame k (T_k^-1 T_j),
+// in double, handed over as floats (6-DoF mode).
+esoc_rigid relative_rigid(const Pose3& j, const Pose3& k);
+
 }  // namespace esoc

@@ -41,6 +41,10 @@ void ReferenceBackend::map_transform(const esoc_motion& motion) {
   timed(Stage::MapTransform, [&] { reference::map_transform(motion, buffers_); });
 }
 
+void ReferenceBackend::map_transform_rigid(const esoc_rigid& motion) {
+  timed(Stage::MapTransform, [&] { reference::map_transform_rigid(motion, buffers_); });
+}
+
 void ReferenceBackend::map_update() {
   timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_); });
 }

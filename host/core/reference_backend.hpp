@@ -16,6 +16,7 @@ class ReferenceBackend final : public Backend {
   void voxel_filter() override;
   void map_init() override;
   void map_transform(const esoc_motion& motion) override;
+  void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;

@@ -121,6 +121,11 @@ void map_transform(const esoc_motion& m, StageBuffers& b) {
   for (std::uint32_t i = 0; i < b.counters[ESOC_C_MAP_SIZE]; ++i) store(b.map, i, esoc_transform(load(b.map, i), m));
 }
 
+void map_transform_rigid(const esoc_rigid& m, StageBuffers& b) {
+  for (std::uint32_t i = 0; i < b.counters[ESOC_C_MAP_SIZE]; ++i)
+    store(b.map, i, esoc_transform_rigid(load(b.map, i), m));
+}
+
 void map_update(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;

@@ -14,6 +14,7 @@ void quadrant_scatter(const Params& p, StageBuffers& b);
 void voxel_filter(const Params& p, int quadrant, StageBuffers& b);
 void map_init(const Params& p, StageBuffers& b);
 void map_transform(const esoc_motion& m, StageBuffers& b);
+void map_transform_rigid(const esoc_rigid& m, StageBuffers& b);
 void map_update(const Params& p, StageBuffers& b);
 
 }  // namespace esoc::reference

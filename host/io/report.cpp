@@ -78,6 +78,7 @@ void write_report(const std::string& path, const RunInfo& info, const std::vecto
         << ", \"voxel_capacity\": " << p.voxel_capacity << ", \"map_capacity\": " << p.map_capacity
         << ", \"gate_translation_m\": " << number(p.gate_translation_m)
         << ", \"gate_rotation_deg\": " << number(p.gate_rotation_deg) << ", \"revisit_m\": " << number(p.revisit_m)
+        << ", \"transform\": " << quoted(p.six_dof ? "6dof" : "planar")
         << "},\n  \"scans\": [\n";
     for (std::size_t i = 0; i < records.size(); ++i) {
       write_record(out, records[i]);

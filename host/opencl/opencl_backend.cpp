@@ -48,6 +48,7 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     voxel_ = cl::Kernel(program_, "voxel_filter");
     init_ = cl::Kernel(program_, "map_init");
     transform_ = cl::Kernel(program_, "map_transform");
+    rigid_ = cl::Kernel(program_, "map_transform_rigid");
     update_ = cl::Kernel(program_, "map_update");
     const auto f = sizeof(float), i = sizeof(cl_int);
     raw_ = cl::Buffer(context_, CL_MEM_READ_ONLY, f * 3 * params_.raw_capacity);
@@ -79,6 +80,8 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     init_.setArg(3, counters_);
     transform_.setArg(0, map_);
     transform_.setArg(5, counters_);
+    rigid_.setArg(0, map_);
+    rigid_.setArg(4, counters_);
     update_.setArg(0, voxels_);
     update_.setArg(1, params_.inv_scale());
     update_.setArg(2, params_.match_tolerance());
@@ -95,6 +98,7 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   voxel_filter();
   map_init();
   map_transform({0.0f, 0.0f, 0.0f, 1.0f});
+  map_transform_rigid({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   map_update();
   finish(nullptr);
 }
@@ -150,6 +154,13 @@ void OpenClBackend::map_transform(const esoc_motion& m) {
   transform_.setArg(3, m.sin_theta);
   transform_.setArg(4, m.cos_theta);
   map_done_ = launch(transform_, Stage::MapTransform, deps_of({&map_done_}));
+}
+
+void OpenClBackend::map_transform_rigid(const esoc_rigid& m) {
+  rigid_.setArg(1, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+  rigid_.setArg(2, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+  rigid_.setArg(3, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+  map_done_ = launch(rigid_, Stage::MapTransform, deps_of({&map_done_}));
 }
 
 void OpenClBackend::map_update() {

@@ -30,6 +30,7 @@ class OpenClBackend final : public Backend {
   void voxel_filter() override;
   void map_init() override;
   void map_transform(const esoc_motion& motion) override;
+  void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;
@@ -45,7 +46,7 @@ class OpenClBackend final : public Backend {
   cl::Device device_;
   cl::CommandQueue queue_;
   cl::Program program_;
-  cl::Kernel scope_, scatter_, voxel_, init_, transform_, update_;
+  cl::Kernel scope_, scatter_, voxel_, init_, transform_, rigid_, update_;
   cl::Buffer raw_, kept_, quadrants_, voxels_, map_, counters_;
   // Last event of the scan stages and of the map, the two chains that an
   // out-of-order queue may overlap.

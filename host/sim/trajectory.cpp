@@ -5,10 +5,14 @@
 namespace esoc::sim {
 namespace {
 
-Pose3 pose_at(double x, double y, double yaw, double z) {
+// The LiDAR's pose: the robot's planar pose, then the sensor's mounting tilt.
+Pose3 pose_at(double x, double y, double yaw, const Drive& d) {
   Pose3 p = Pose3::Identity();
-  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, z);
+  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(d.mount_pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(d.mount_roll_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, d.sensor_height_m);
   return p;
 }
 
@@ -26,15 +30,15 @@ std::vector<Pose3> loop_around_table(const Drive& d) {
     const int steps = static_cast<int>(std::ceil(length / step));
     for (int i = 0; i < steps; ++i) {
       const double s = static_cast<double>(i) / steps;
-      poses.push_back(pose_at(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), yaw, d.sensor_height_m));
+      poses.push_back(pose_at(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), yaw, d));
     }
     const double target = yaw + M_PI / 2;
     const int turns = static_cast<int>(std::ceil((M_PI / 2) / turn));
     for (int i = 0; i < turns; ++i)
-      poses.push_back(pose_at(b[0], b[1], yaw + (target - yaw) * i / turns, d.sensor_height_m));
+      poses.push_back(pose_at(b[0], b[1], yaw + (target - yaw) * i / turns, d));
     yaw = target;
   }
-  poses.push_back(pose_at(corners[0][0], corners[0][1], yaw, d.sensor_height_m));
+  poses.push_back(pose_at(corners[0][0], corners[0][1], yaw, d));
   return poses;
 }
 

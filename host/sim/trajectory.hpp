@@ -13,6 +13,8 @@ struct Drive {
   double turn_rate_radps = 0.6;
   double scan_rate_hz = 10.0;     // RS-16 at 600 rpm
   double sensor_height_m = 0.40;  // above the floor
+  double mount_pitch_deg = 0.0;   // sensor tilt on its mount (positive: looking down)
+  double mount_roll_deg = 0.0;
 };
 
 // One loop round the rectangle (1.5, 1.5) - (5.5, 3.5), counter-clockwise,

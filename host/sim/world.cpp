@@ -29,6 +29,13 @@ double hit_box(const Box& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d)
   return t0;
 }
 
+// Distance to the surface of an axis-aligned box, from inside or outside.
+double box_surface_distance(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d outside = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  if (outside.maxCoeff() > 0) return outside.norm();
+  return (p - lo).cwiseMin(hi - p).minCoeff();
+}
+
 }  // namespace
 
 World furnished_room(std::uint64_t seed) {
@@ -69,6 +76,12 @@ double cast_ray(const World& world, const Eigen::Vector3d& o, const Eigen::Vecto
   }
   for (const auto& b : world.boxes) t = std::min(t, hit_box(b, o, d));
   return t;
+}
+
+double surface_distance(const World& world, const Eigen::Vector3d& p) {
+  double d = box_surface_distance(Eigen::Vector3d::Zero(), world.room, p);
+  for (const auto& b : world.boxes) d = std::min(d, box_surface_distance(b.min, b.max, p));
+  return d;
 }
 
 }  // namespace esoc::sim

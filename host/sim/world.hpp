@@ -27,4 +27,8 @@ World furnished_room(std::uint64_t seed);
 // the first surface: a box, a wall, the floor or the ceiling.
 double cast_ray(const World& world, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
 
+// Distance from `p` to the nearest surface of the world (a face of a box or
+// of the room): the ground truth of a map point's error.
+double surface_distance(const World& world, const Eigen::Vector3d& p);
+
 }  // namespace esoc::sim

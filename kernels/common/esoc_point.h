@@ -14,6 +14,10 @@ typedef struct { esoc_i32 x, y, z; } esoc_p3i;
 /* Relative motion from the map's frame j to the current frame k (4.3.4). */
 typedef struct { float diff_x, diff_y, sin_theta, cos_theta; } esoc_motion;
 
+/* The same, as a full rigid motion p_k = R p_j + t (6-DoF mode, beyond the
+ * paper): rows of [R | t]. */
+typedef struct { float r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz; } esoc_rigid;
+
 #define ESOC_SCOPE_KEEP 0
 #define ESOC_SCOPE_NONFINITE 1
 #define ESOC_SCOPE_OUT_OF_RANGE 2
@@ -81,6 +85,15 @@ ESOC_FN esoc_p3f esoc_transform(esoc_p3f p, esoc_motion m) {
   r.x = m.cos_theta * tx + m.sin_theta * ty;
   r.y = m.cos_theta * ty - m.sin_theta * tx;
   r.z = p.z;
+  return r;
+}
+
+/* 6-DoF map transform: evaluated left to right, contraction off. */
+ESOC_FN esoc_p3f esoc_transform_rigid(esoc_p3f p, esoc_rigid m) {
+  esoc_p3f r;
+  r.x = m.r00 * p.x + m.r01 * p.y + m.r02 * p.z + m.tx;
+  r.y = m.r10 * p.x + m.r11 * p.y + m.r12 * p.z + m.ty;
+  r.z = m.r20 * p.x + m.r21 * p.y + m.r22 * p.z + m.tz;
   return r;
 }
 

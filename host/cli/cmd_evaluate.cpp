@@ -1,0 +1,115 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "args.hpp"
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "nearest.hpp"
+#include "params_flags.hpp"
+#include "pcd.hpp"
+#include "quality.hpp"
+#include "reference.hpp"
+#include "sequence.hpp"
+#include "world_file.hpp"
+
+namespace esoc::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::vector<Pose3> poses_of(const Sequence& seq) {
+  std::vector<Pose3> out;
+  for (std::size_t i = 0; i < seq.size(); ++i) out.push_back(seq.scan(i).pose);
+  return out;
+}
+
+std::string json(const eval::CloudQuality& q) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "{\"points\": %zu, \"error_share\": %.6f, \"mean_error_m\": %.6f, \"coverage_share\": %.6f, "
+                "\"bbox_min\": [%.4f, %.4f, %.4f], \"bbox_max\": [%.4f, %.4f, %.4f], \"mean_spacing_m\": %.6f}",
+                q.points, q.error_share, q.mean_error_m, q.coverage_share, q.min.x(), q.min.y(), q.min.z(), q.max.x(),
+                q.max.y(), q.max.z(), q.mean_spacing_m);
+  return buf;
+}
+
+void print(const char* what, const eval::CloudQuality& q) {
+  std::printf("%-9s %7zu points  error %6.2f %%  mean error %.3f m  coverage %6.2f %%  spacing %.3f m  "
+              "bbox [%.2f %.2f %.2f]..[%.2f %.2f %.2f]\n",
+              what, q.points, 100 * q.error_share, q.mean_error_m, 100 * q.coverage_share, q.mean_spacing_m, q.min.x(),
+              q.min.y(), q.min.z(), q.max.x(), q.max.y(), q.max.z());
+}
+
+}  // namespace
+
+int run_evaluate(const std::vector<std::string>& tokens) {
+  Args args(tokens, {});
+  if (args.positional().size() != 1) throw UsageError("expected one map file: esoc-lam evaluate MAP.pcd --input SEQ");
+  const std::string map_path = args.positional()[0];
+  const std::string input = args.required("input");
+  std::string world_path = args.text("world", "");
+  std::string gt_path = args.text("gt-poses", "");
+  const std::string out = args.text("out", "");
+  const std::string row = args.text("row", "");
+  eval::QualityOptions qo;
+  qo.error_threshold_m = args.number("error-threshold", qo.error_threshold_m);
+  qo.coverage_radius_m = args.number("coverage-radius", qo.coverage_radius_m);
+  SequenceOptions so;
+  so.poses = args.text("poses", "");
+  const Params params = read_params(args);
+  args.finish();
+  if (!(qo.error_threshold_m > 0) || !(qo.coverage_radius_m > 0))
+    throw UsageError("--error-threshold and --coverage-radius must be positive");
+
+  if (world_path.empty() && fs::exists(fs::path(input) / "world.txt")) world_path = (fs::path(input) / "world.txt").string();
+  if (gt_path.empty() && fs::exists(fs::path(input) / "gt_poses.txt")) gt_path = (fs::path(input) / "gt_poses.txt").string();
+  const std::vector<float> map = read_pcd(map_path);
+  if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
+  const Sequence seq = Sequence::open(input, so);
+  SequenceOptions gso = so;
+  if (!gt_path.empty()) gso.poses = gt_path;
+  const std::vector<Pose3> odometry = poses_of(seq);
+  const std::vector<Pose3> truth = gt_path.empty() ? odometry : poses_of(Sequence::open(input, gso));
+
+  // One pass over the scans: the reference cloud (truth poses, 2 cm) and the
+  // naive baseline (odometry poses, 10 cm).
+  eval::VoxelAverage reference_grid(0.02), baseline_grid(0.10);
+  const eval::ScanSource scans{seq.size(), [&](std::size_t i) { return seq.load(i); }};
+  eval::accumulate(scans, params, {{truth, reference_grid}, {odometry, baseline_grid}});
+  const std::vector<float> reference = reference_grid.centroids(), baseline = baseline_grid.centroids();
+
+  std::vector<Eigen::Vector3d> mapped;
+  for (const std::size_t i : eval::mapped_scans(odometry, params)) mapped.push_back(truth[i].translation());
+  const std::vector<float> observed = eval::within_range(reference, mapped, params.max_range_m);
+
+  eval::SurfaceDistance surface;
+  std::unique_ptr<eval::Nearest> near_reference;
+  if (!world_path.empty()) {
+    const sim::World world = read_world(world_path);
+    surface = [world](const Eigen::Vector3d& p) { return sim::surface_distance(world, p); };
+  } else {
+    near_reference = std::make_unique<eval::Nearest>(reference);
+    surface = [&](const Eigen::Vector3d& p) { return near_reference->distance(float(p.x()), float(p.y()), float(p.z())); };
+  }
+  const eval::CloudQuality mq = eval::assess(map, surface, observed, qo);
+  const eval::CloudQuality bq = eval::assess(baseline, surface, observed, qo);
+
+  const std::string truth_name = world_path.empty() ? "reference cloud" : world_path;
+  std::printf("map %s against %s (%s poses; observed surface %zu points within %.2f m of %zu mapped scans)\n",
+              map_path.c_str(), truth_name.c_str(), gt_path.empty() ? "sequence" : "ground-truth", observed.size() / 3,
+              params.max_range_m, mapped.size());
+  print("map", mq);
+  print("baseline", bq);
+  if (!row.empty())
+    std::printf("| %s | %.2f %% | %.1f %% | %zu | %.2f %% | %.1f %% | %zu |\n", row.c_str(), 100 * mq.error_share,
+                100 * mq.coverage_share, mq.points, 100 * bq.error_share, 100 * bq.coverage_share, bq.points);
+  if (!out.empty())
+    write_atomically(out, [&](std::ostream& o) {
+      o << "{\n  \"map\": \"" << map_path << "\",\n  \"truth\": \"" << truth_name << "\",\n  \"error_threshold_m\": "
+        << qo.error_threshold_m << ",\n  \"coverage_radius_m\": " << qo.coverage_radius_m
+        << ",\n  \"observed_points\": " << observed.size() / 3 << ",\n  \"mapped_scans\": " << mapped.size()
+        << ",\n  \"map_quality\": " << json(mq) << ",\n  \"baseline_quality\": " << json(bq) << "\n}\n";
+    });
+  return 0;
+}
+
+}  // namespace esoc::cli

@@ -1,0 +1,45 @@
+#include "reference.hpp"
+
+#include "gate.hpp"
+#include "nearest.hpp"
+
+namespace esoc::eval {
+
+void accumulate(const ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
+  const double r2 = params.max_range_m * params.max_range_m;
+  for (std::size_t i = 0; i < scans.count; ++i) {
+    const std::vector<float> xyz = scans.load(i);
+    for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
+      const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
+      if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.floor_z_m) continue;
+      for (const Placement& to : into) {
+        const Eigen::Vector3d w = to.poses.at(i) * p;
+        to.grid.add(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
+      }
+    }
+  }
+}
+
+std::vector<std::size_t> mapped_scans(const std::vector<Pose3>& odometry, const Params& params) {
+  Gate gate(params);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < odometry.size(); ++i) {
+    const Outcome o = gate.decide(planar(odometry[i]));
+    if (o == Outcome::Init || o == Outcome::Integrated) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<float> within_range(const std::vector<float>& cloud, const std::vector<Eigen::Vector3d>& positions,
+                                double range) {
+  std::vector<float> centres;
+  for (const auto& p : positions) centres.insert(centres.end(), {float(p.x()), float(p.y()), float(p.z())});
+  const Nearest near(centres);
+  std::vector<float> out;
+  for (std::size_t i = 0; i + 2 < cloud.size(); i += 3)
+    if (near.distance(cloud[i], cloud[i + 1], cloud[i + 2]) <= range)
+      out.insert(out.end(), {cloud[i], cloud[i + 1], cloud[i + 2]});
+  return out;
+}
+
+}  // namespace esoc::eval

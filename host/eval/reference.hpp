@@ -1,0 +1,39 @@
+// What a map is judged against when there is no world model, and what it is
+// compared with: clouds accumulated from every scan of a sequence.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "params.hpp"
+#include "pose.hpp"
+#include "voxel_grid.hpp"
+
+namespace esoc::eval {
+
+struct ScanSource {
+  std::size_t count = 0;
+  std::function<std::vector<float>(std::size_t)> load;  // packed xyz, LiDAR frame
+};
+
+// Where accumulated points go: placed with `poses`, averaged in `grid`.
+struct Placement {
+  const std::vector<Pose3>& poses;
+  VoxelAverage& grid;
+};
+
+// Every scan, scope-limited and floor-cut as the pipeline does (finite, range
+// <= R, z >= floor in the LiDAR frame), into each placement: with the
+// ground-truth poses on 2 cm the reference cloud, with the odometry on 10 cm
+// the naive baseline. One pass over the scans serves them all.
+void accumulate(const ScanSource& scans, const Params& params, const std::vector<Placement>& into);
+
+// The scans the pipeline maps (init and integrated) for these odometry poses.
+std::vector<std::size_t> mapped_scans(const std::vector<Pose3>& odometry, const Params& params);
+
+// The points of `cloud` within `range` of any of `positions`: the surface the
+// mapped scans observed.
+std::vector<float> within_range(const std::vector<float>& cloud, const std::vector<Eigen::Vector3d>& positions,
+                                double range);
+
+}  // namespace esoc::eval
