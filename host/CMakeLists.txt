@@ -21,12 +21,20 @@ add_library(esoc::opencl ALIAS esoc_opencl)
 target_include_directories(esoc_opencl PUBLIC opencl)
 target_link_libraries(esoc_opencl PUBLIC esoc::core OpenCL::OpenCL PRIVATE esoc::kernel_source)
 
+# Top-down pictures of a map (pixels only; io/png writes them).
+add_library(esoc_render STATIC render/raster.cpp)
+add_library(esoc::render ALIAS esoc_render)
+target_include_directories(esoc_render PUBLIC render)
+target_link_libraries(esoc_render PUBLIC Eigen3::Eigen)
+target_compile_features(esoc_render PUBLIC cxx_std_17)
+
 # Point-cloud, pose and report files.
 add_library(esoc_io STATIC
   io/atomic_file.cpp
   io/kitti_bin.cpp
   io/lzf.cpp
   io/pcd.cpp
+  io/png.cpp
   io/poses.cpp
   io/report.cpp
   io/sequence.cpp
@@ -34,7 +42,8 @@ add_library(esoc_io STATIC
   io/world_file.cpp)
 add_library(esoc::io ALIAS esoc_io)
 target_include_directories(esoc_io PUBLIC io)
-target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim)
+find_package(PNG REQUIRED)
+target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG)
 
 # The simulated RS-16 in a furnished room.
 add_library(esoc_sim STATIC
@@ -49,19 +58,21 @@ target_link_libraries(esoc_sim PUBLIC esoc::core)
 # Map quality: error against the truth, coverage, the naive baseline.
 find_package(nanoflann REQUIRED)
 add_library(esoc_eval STATIC
+  eval/evaluate.cpp
   eval/nearest.cpp
   eval/quality.cpp
   eval/reference.cpp
   eval/voxel_grid.cpp)
 add_library(esoc::eval ALIAS esoc_eval)
 target_include_directories(esoc_eval PUBLIC eval)
-target_link_libraries(esoc_eval PUBLIC esoc::core PRIVATE nanoflann::nanoflann)
+target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::nanoflann)
 
 add_executable(esoc-lam
   cli/args.cpp
   cli/cmd_devices.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_map.cpp
+  cli/cmd_render.cpp
   cli/cmd_simulate.cpp
   cli/main.cpp
   cli/params_flags.cpp

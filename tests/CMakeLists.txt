@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(esoc_test_support STATIC support.cpp)
-target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim GTest::gtest)
+target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest)
 target_compile_definitions(esoc_test_support PUBLIC
   ESOC_SHARED_DATA="${ESOC_SHARED_DATA}"
   ESOC_CLI="$<TARGET_FILE:esoc-lam>")
@@ -17,7 +17,9 @@ foreach(name
     sequence_test
     real_data_test
     cli_test
-    opencl_runtime_test)
+    opencl_runtime_test
+    eval_test
+    accuracy_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -152,6 +152,41 @@ TEST(Cli, MissingOutputDirectoryFailsBeforeMapping) {
   EXPECT_FALSE(fs::exists(seq + "/m.pcd"));
 }
 
+TEST(Cli, EvaluateScoresAMapAndWritesJson) {
+  const std::string seq = simulated("sim", 120);
+  const std::string dir = fs::path(seq).parent_path().string();
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  const Result r = run("evaluate " + dir + "/m.pcd --input " + seq + " --out " + dir + "/q.json --row clean");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("against " + seq + "/world.txt (ground-truth poses"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| clean | 0.00 % |"), std::string::npos) << r.output;
+  const std::string json = read_file(dir + "/q.json");
+  EXPECT_NE(json.find("\"map_quality\": {\"points\": "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"baseline_quality\""), std::string::npos) << json;
+}
+
+TEST(Cli, EvaluateRejectsAnEmptyMap) {
+  const std::string seq = simulated("sim", 3);
+  const std::string dir = fs::path(seq).parent_path().string();
+  std::ofstream(dir + "/empty.pcd") << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n";
+  const Result r = run("evaluate " + dir + "/empty.pcd --input " + seq + " --out " + dir + "/q.json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("the map is empty"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/q.json"));
+}
+
+TEST(Cli, RenderDrawsAPng) {
+  const std::string seq = simulated("sim", 60);
+  const std::string dir = fs::path(seq).parent_path().string();
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  const Result r = run("render " + dir + "/m.pcd --out " + dir + "/m.png --input " + seq + " --pixels 300");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string png = read_file(dir + "/m.png");
+  ASSERT_GT(png.size(), 100u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(r.output.find("300x"), std::string::npos) << r.output;
+}
+
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("map --input x --out y --frobnicate 3").exit_code, 2);
   EXPECT_NE(run("map --input x --out y --frobnicate 3").output.find("unknown option --frobnicate"), std::string::npos);

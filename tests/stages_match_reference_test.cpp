@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pose.hpp"
 #include "support.hpp"
 
 namespace esoc::test {
@@ -179,6 +180,26 @@ TEST(MapStages, TransformAndUpdateMatchReferenceOnSeededMaps) {
     const float theta = a(rng);
     const esoc_motion m{u(rng), u(rng), std::sin(theta), std::cos(theta)};
     expect_map_stages_match(Params{}, {random_cloud(seed, 5000, 2.0f), random_cloud(seed + 100, 6000, 2.0f)}, m);
+  }
+}
+
+TEST(MapStages, RigidTransformMatchesReferenceOnSeededMaps) {
+  for (std::uint64_t seed = 51; seed <= 54; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    Pose3 j = Pose3::Identity(), k = Pose3::Identity();
+    k.linear() = Eigen::AngleAxisd(u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized()).toRotationMatrix();
+    k.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    auto ref = make_backend("reference", Params{});
+    auto cl = make_backend("opencl", Params{});
+    for (Backend* b : {ref.get(), cl.get()}) {
+      b->load_map(random_cloud(seed, 7000, 3.0f));
+      b->map_transform_rigid(relative_rigid(j, k));
+    }
+    const std::vector<float> a = ref->read_map();
+    EXPECT_TRUE(same_bits(a, cl->read_map()));
+    EXPECT_FALSE(same_bits(a, random_cloud(seed, 7000, 3.0f)));
   }
 }
 

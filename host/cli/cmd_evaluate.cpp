@@ -4,11 +4,9 @@
 #include "args.hpp"
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#include "nearest.hpp"
+#include "evaluate.hpp"
 #include "params_flags.hpp"
 #include "pcd.hpp"
-#include "quality.hpp"
-#include "reference.hpp"
 #include "sequence.hpp"
 #include "world_file.hpp"
 
@@ -70,33 +68,16 @@ int run_evaluate(const std::vector<std::string>& tokens) {
   const std::vector<Pose3> odometry = poses_of(seq);
   const std::vector<Pose3> truth = gt_path.empty() ? odometry : poses_of(Sequence::open(input, gso));
 
-  // One pass over the scans: the reference cloud (truth poses, 2 cm) and the
-  // naive baseline (odometry poses, 10 cm).
-  eval::VoxelAverage reference_grid(0.02), baseline_grid(0.10);
+  std::optional<sim::World> world;
+  if (!world_path.empty()) world = read_world(world_path);
   const eval::ScanSource scans{seq.size(), [&](std::size_t i) { return seq.load(i); }};
-  eval::accumulate(scans, params, {{truth, reference_grid}, {odometry, baseline_grid}});
-  const std::vector<float> reference = reference_grid.centroids(), baseline = baseline_grid.centroids();
-
-  std::vector<Eigen::Vector3d> mapped;
-  for (const std::size_t i : eval::mapped_scans(odometry, params)) mapped.push_back(truth[i].translation());
-  const std::vector<float> observed = eval::within_range(reference, mapped, params.max_range_m);
-
-  eval::SurfaceDistance surface;
-  std::unique_ptr<eval::Nearest> near_reference;
-  if (!world_path.empty()) {
-    const sim::World world = read_world(world_path);
-    surface = [world](const Eigen::Vector3d& p) { return sim::surface_distance(world, p); };
-  } else {
-    near_reference = std::make_unique<eval::Nearest>(reference);
-    surface = [&](const Eigen::Vector3d& p) { return near_reference->distance(float(p.x()), float(p.y()), float(p.z())); };
-  }
-  const eval::CloudQuality mq = eval::assess(map, surface, observed, qo);
-  const eval::CloudQuality bq = eval::assess(baseline, surface, observed, qo);
+  const eval::Evaluation e = eval::evaluate(map, scans, odometry, truth, world, params, qo);
+  const eval::CloudQuality &mq = e.map, &bq = e.baseline;
 
   const std::string truth_name = world_path.empty() ? "reference cloud" : world_path;
   std::printf("map %s against %s (%s poses; observed surface %zu points within %.2f m of %zu mapped scans)\n",
-              map_path.c_str(), truth_name.c_str(), gt_path.empty() ? "sequence" : "ground-truth", observed.size() / 3,
-              params.max_range_m, mapped.size());
+              map_path.c_str(), truth_name.c_str(), gt_path.empty() ? "sequence" : "ground-truth", e.observed_points,
+              params.max_range_m, e.mapped_scans);
   print("map", mq);
   print("baseline", bq);
   if (!row.empty())
@@ -106,7 +87,7 @@ int run_evaluate(const std::vector<std::string>& tokens) {
     write_atomically(out, [&](std::ostream& o) {
       o << "{\n  \"map\": \"" << map_path << "\",\n  \"truth\": \"" << truth_name << "\",\n  \"error_threshold_m\": "
         << qo.error_threshold_m << ",\n  \"coverage_radius_m\": " << qo.coverage_radius_m
-        << ",\n  \"observed_points\": " << observed.size() / 3 << ",\n  \"mapped_scans\": " << mapped.size()
+        << ",\n  \"observed_points\": " << e.observed_points << ",\n  \"mapped_scans\": " << e.mapped_scans
         << ",\n  \"map_quality\": " << json(mq) << ",\n  \"baseline_quality\": " << json(bq) << "\n}\n";
     });
   return 0;

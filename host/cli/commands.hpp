@@ -10,6 +10,7 @@ int run_map(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_devices(const std::vector<std::string>& args);
 int run_evaluate(const std::vector<std::string>& args);
+int run_render(const std::vector<std::string>& args);
 
 extern const char* const kUsage;
 

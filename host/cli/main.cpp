@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     if (command == "simulate") return run_simulate(args);
     if (command == "devices") return run_devices(args);
     if (command == "evaluate") return run_evaluate(args);
+    if (command == "render") return run_render(args);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;

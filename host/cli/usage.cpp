@@ -7,6 +7,8 @@ const char* const kUsage = R"(usage: esoc-lam COMMAND [options]
 commands:
   map       map a sequence of scans into a 3D voxel map
   simulate  write a simulated RS-16 sequence (KITTI layout)
+  evaluate  score a map against the truth: error, coverage, naive baseline
+  render    draw a map top-down as a PNG
   devices   list the OpenCL platforms and devices
 
 esoc-lam map --input DIR --out MAP.pcd [options]
@@ -43,6 +45,19 @@ esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
                          gyro walk 0.002 (each overridable):
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
   --gyro-walk RAD_PER_S_SQRT_S [0]
+
+esoc-lam evaluate MAP.pcd --input SEQ [--out Q.json] [--world FILE] [--gt-poses FILE]
+  the map's error (share of points farther than --error-threshold [0.05] m from
+  the true surface: SEQ/world.txt when present, else the reference cloud of all
+  scans placed with SEQ/gt_poses.txt or the sequence's poses), coverage (share
+  of the surface the mapped scans observed with a map point within
+  --coverage-radius [0.15] m), size, bounding box and spacing; the same for the
+  naive baseline (all scans on the odometry, averaged on a 10 cm grid). Takes
+  the map's --range, --floor and gate flags. --row LABEL prints a table row.
+
+esoc-lam render MAP.pcd --out map.png [--input SEQ] [--range M] [--circles N] [--pixels N]
+  a top-down picture: map points coloured by height (blue low, yellow high),
+  with SEQ's trajectory (red) and the scope circle at N mapped poses (grey)
 
 esoc-lam devices
   lists every OpenCL platform and device (the names --device matches)

@@ -1,0 +1,54 @@
+#include <cstdio>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "params_flags.hpp"
+#include "pcd.hpp"
+#include "png.hpp"
+#include "raster.hpp"
+#include "reference.hpp"
+#include "sequence.hpp"
+
+namespace esoc::cli {
+
+int run_render(const std::vector<std::string>& tokens) {
+  Args args(tokens, {});
+  if (args.positional().size() != 1) throw UsageError("expected one map file: esoc-lam render MAP.pcd --out map.png");
+  const std::string map_path = args.positional()[0];
+  const std::string out = args.required("out");
+  const std::string input = args.text("input", "");
+  const std::uint64_t circles = args.count("circles", 6);
+  const std::uint64_t pixels = args.count("pixels", 900);
+  SequenceOptions so;
+  so.poses = args.text("poses", "");
+  const Params params = read_params(args);  // range and gate, to place the scope circles
+  args.finish();
+  if (pixels < 64 || pixels > 8192) throw UsageError("--pixels: expected 64 to 8192");
+
+  render::TopDown scene;
+  scene.map = read_pcd(map_path);
+  scene.max_pixels = static_cast<int>(pixels);
+  scene.scope_radius_m = params.max_range_m;
+  if (!input.empty()) {
+    const Sequence seq = Sequence::open(input, so);
+    std::vector<Pose3> poses;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      poses.push_back(seq.scan(i).pose);
+      scene.trajectory.emplace_back(poses.back().translation().head<2>());
+    }
+    // The scope circle at evenly spaced mapped scans.
+    const auto mapped = eval::mapped_scans(poses, params);
+    for (std::uint64_t c = 0; c < circles && !mapped.empty(); ++c) {
+      const std::size_t at = mapped[c * (mapped.size() - 1) / std::max<std::uint64_t>(1, circles - 1)];
+      scene.scope_centres.emplace_back(poses[at].translation().head<2>());
+    }
+  }
+  if (scene.map.empty()) throw std::runtime_error(map_path + ": the map is empty: nothing to draw");
+  const render::Image image = render::draw(scene);
+  write_png(out, image);
+  std::printf("%s: %dx%d pixels, %zu map points%s\n", out.c_str(), image.width, image.height, scene.map.size() / 3,
+              input.empty() ? "" : ", with the trajectory and scope circles");
+  return 0;
+}
+
+}  // namespace esoc::cli

@@ -1,0 +1,12 @@
+// PNG output through libpng, written atomically.
+#pragma once
+
+#include <string>
+
+#include "raster.hpp"
+
+namespace esoc {
+
+void write_png(const std::string& path, const render::Image& image);
+
+}  // namespace esoc

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The README's accuracy table: maps simulated and real sequences with the
+# paper's parameters at 2 m and 5 m and scores each map and its naive baseline
+# with `esoc-lam evaluate`. Prints the table rows; work files go to build/accuracy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh --target esoc-lam
+lam=build/host/esoc-lam
+work=build/accuracy
+data=${ESOC_SHARED_DATA:-../shared/data}
+mkdir -p "$work"
+
+$lam simulate --out "$work/clean" --seed 1 > /dev/null
+$lam simulate --out "$work/drift" --seed 1 --realistic > /dev/null
+$lam simulate --out "$work/tilted" --seed 1 --tilt 8 > /dev/null
+
+echo "| sequence | map error | map coverage | map points | baseline error | baseline coverage | baseline points |"
+echo "|---|---|---|---|---|---|---|"
+row() {  # label input transform range
+  local map="$work/$(echo "$1" | tr ' ,()' '____').pcd"
+  $lam map --input "$2" --transform "$3" --range "$4" --out "$map" > /dev/null
+  $lam evaluate "$map" --input "$2" --range "$4" --row "$1" --out "${map%.pcd}.json" | tail -n 1
+}
+for r in 2 5; do
+  row "simulated clean, ${r} m" "$work/clean" planar "$r"
+  row "simulated realistic drift, ${r} m" "$work/drift" planar "$r"
+  row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" planar "$r"
+  row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" 6dof "$r"
+  row "BALM (real), planar, ${r} m" "$data/balm_realworld_os0_indoor" planar "$r"
+  row "BALM (real), 6-DoF, ${r} m" "$data/balm_realworld_os0_indoor" 6dof "$r"
+done
