@@ -16,10 +16,11 @@ target_compile_features(esoc_core PUBLIC cxx_std_17)
 # The OpenCL backend and runtime wrapper.
 add_library(esoc_opencl STATIC
   opencl/cl_runtime.cpp
-  opencl/opencl_backend.cpp)
+  opencl/opencl_backend.cpp
+  opencl/program_file.cpp)
 add_library(esoc::opencl ALIAS esoc_opencl)
 target_include_directories(esoc_opencl PUBLIC opencl)
-target_link_libraries(esoc_opencl PUBLIC esoc::core OpenCL::OpenCL PRIVATE esoc::kernel_source)
+target_link_libraries(esoc_opencl PUBLIC esoc_core OpenCL::OpenCL PRIVATE esoc_kernel_source esoc_io)
 
 # Top-down pictures of a map (pixels only; io/png writes them).
 add_library(esoc_render STATIC render/raster.cpp)

@@ -1,6 +1,7 @@
 # The OpenCL program, embedded in the host as one expanded source string.
 set(ESOC_KERNEL_SOURCES
   esoc_lam.cl
+  build_info.cl
   scope_limit.cl
   quadrant_scatter.cl
   voxel_filter.cl

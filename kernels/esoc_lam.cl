@@ -7,3 +7,4 @@
 #include "map_transform.cl"
 #include "map_transform_rigid.cl"
 #include "map_update.cl"
+#include "build_info.cl"

@@ -2,6 +2,9 @@
 // reference map bit for bit, scan for scan.
 #include "opencl_backend.hpp"
 #include "pipeline.hpp"
+#include "program_file.hpp"
+#include "text.hpp"
+#include <fstream>
 #include "rs16.hpp"
 #include "summary.hpp"
 #include "support.hpp"
@@ -84,6 +87,62 @@ TEST(Pipeline, InOrderAndOutOfOrderQueuesGiveTheSameMap) {
     maps[k] = pipeline.map(Frame::Lidar);
   }
   EXPECT_TRUE(same_bits(maps[0], maps[1]));
+}
+
+// The SoC configurations (precompiled program, zero-copy buffers) against the
+// default one, on the same simulated drive.
+std::vector<float> map_with(const OpenClOptions& options, std::size_t scans) {
+  const Params p;
+  const sim::World world = sim::furnished_room(6);
+  std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
+  poses.resize(scans);
+  std::mt19937_64 rng(6);
+  Pipeline pipeline(p, std::make_unique<OpenClBackend>(p, options));
+  for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Rs16{}, rng), poses[i]);
+  return pipeline.map(Frame::World);
+}
+
+TEST(Pipeline, ZeroCopyBuffersGiveTheSameMap) {
+  OpenClOptions zero_copy;
+  zero_copy.buffers = BufferMode::ZeroCopy;
+  const auto a = map_with({}, 120), b = map_with(zero_copy, 120);
+  EXPECT_GT(a.size(), 3000u);
+  EXPECT_TRUE(same_bits(a, b));
+}
+
+TEST(Pipeline, PrecompiledProgramGivesTheSameMap) {
+  const std::string path = temp_dir("binary") + "/esoc_lam.bin";
+  write_program_file(path, OpenClBackend(Params{}, {}).program_binary());
+  OpenClOptions binary;
+  binary.binary = path;
+  EXPECT_TRUE(same_bits(map_with({}, 60), map_with(binary, 60)));
+}
+
+TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {
+  const std::string path = temp_dir("binary") + "/esoc_lam.bin";
+  write_program_file(path, OpenClBackend(Params{}, {}).program_binary());
+  Params p;
+  p.voxel_capacity = 128;
+  OpenClOptions binary;
+  binary.binary = path;
+  try {
+    OpenClBackend backend(p, binary);
+    FAIL() << "accepted a binary built for other capacities";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + " was built with ESOC_VOXEL_CAP=256 but --voxel-capacity is 128"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Pipeline, TruncatedProgramBinaryIsAnErrorNotACrash) {
+  const std::string dir = temp_dir("binary");
+  write_program_file(dir + "/good.bin", OpenClBackend(Params{}, {}).program_binary());
+  const std::string bytes = read_file(dir + "/good.bin");
+  std::ofstream(dir + "/cut.bin", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  OpenClOptions binary;
+  binary.binary = dir + "/cut.bin";
+  EXPECT_THROW(OpenClBackend(Params{}, binary), std::runtime_error);
 }
 
 TEST(Pipeline, WorldExportAppliesTheLastTriggeredPose) {

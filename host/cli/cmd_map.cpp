@@ -18,6 +18,12 @@
 namespace esoc::cli {
 namespace {
 
+BufferMode buffer_mode(const std::string& name) {
+  if (name == "device") return BufferMode::Device;
+  if (name == "zero-copy") return BufferMode::ZeroCopy;
+  throw UsageError("--buffers: expected device or zero-copy, found '" + name + "'");
+}
+
 // Fails before any work when an output could not be written at the end.
 void require_writable_dir(const std::string& file, const char* option) {
   const auto dir = std::filesystem::absolute(file).parent_path();
@@ -66,6 +72,8 @@ int run_map(const std::vector<std::string>& tokens) {
   OpenClOptions cl;
   cl.device = args.text("device", "");
   cl.in_order = args.enabled("in-order");
+  cl.binary = args.text("binary", "");
+  cl.buffers = buffer_mode(args.text("buffers", "device"));
   SequenceOptions so;
   so.poses = args.text("poses", "");
   try {

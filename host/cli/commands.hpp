@@ -9,6 +9,7 @@ namespace esoc::cli {
 int run_map(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_devices(const std::vector<std::string>& args);
+int run_compile(const std::vector<std::string>& args);
 int run_evaluate(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args);
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     if (command == "map") return run_map(args);
     if (command == "simulate") return run_simulate(args);
     if (command == "devices") return run_devices(args);
+    if (command == "compile") return run_compile(args);
     if (command == "evaluate") return run_evaluate(args);
     if (command == "render") return run_render(args);
     if (command == "--help" || command == "-h" || command == "help") {

@@ -9,6 +9,7 @@ commands:
   simulate  write a simulated RS-16 sequence (KITTI layout)
   evaluate  score a map against the truth: error, coverage, naive baseline
   render    draw a map top-down as a PNG
+  compile   build the kernels for a device and save the program binary
   devices   list the OpenCL platforms and devices
 
 esoc-lam map --input DIR --out MAP.pcd [options]
@@ -20,6 +21,10 @@ esoc-lam map --input DIR --out MAP.pcd [options]
   --backend opencl|reference   default opencl
   --device NAME          OpenCL platform or device name to match (default: first)
   --in-order             force an in-order command queue
+  --binary FILE          load a precompiled program (.aocx for the FPGA, or one
+                         written by esoc-lam compile) instead of the source
+  --buffers device|zero-copy   zero-copy: host-visible buffers, map/unmap
+                         (CL_MEM_ALLOC_HOST_PTR: no copies on the SoC's shared DDR)
   --poses FILE           pose file (default: DIR/poses.txt, DIR/poses.csv, DIR/*.csv)
   --pose-format auto|kitti|tum|csv   default auto
   --time-tolerance S     TUM pose pairing tolerance, seconds (0.05)
@@ -58,6 +63,10 @@ esoc-lam evaluate MAP.pcd --input SEQ [--out Q.json] [--world FILE] [--gt-poses 
 esoc-lam render MAP.pcd --out map.png [--input SEQ] [--range M] [--circles N] [--pixels N]
   a top-down picture: map points coloured by height (blue low, yellow high),
   with SEQ's trajectory (red) and the scope circle at N mapped poses (grey)
+
+esoc-lam compile --out FILE [--device NAME] [capacity flags]
+  builds the kernels for a device and writes the program binary, for --binary
+  (for the FPGA, aoc builds the .aocx instead: board/de1soc)
 
 esoc-lam devices
   lists every OpenCL platform and device (the names --device matches)

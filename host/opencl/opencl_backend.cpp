@@ -1,8 +1,10 @@
 #include "opencl_backend.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "cl_runtime.hpp"
+#include "program_file.hpp"
 
 extern const char esoc_lam_cl_source[];
 
@@ -23,9 +25,22 @@ std::string build_options(const Params& p) {
          "u -DESOC_MAP_CAP=" + std::to_string(p.map_capacity) + "u";
 }
 
+cl::Program load_binary(const cl::Context& context, const cl::Device& device, const std::string& path) {
+  const cl::Program::Binaries binaries{read_program_file(path)};
+  std::vector<cl_int> status;
+  try {
+    cl::Program program(context, {device}, binaries, &status);
+    program.build({device});
+    return program;
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error(path + ": loading the program binary (built for another device or SDK version?)", e);
+  }
+}
+
 }  // namespace
 
-OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options) : params_(params) {
+OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
+    : params_(params), buffers_(options.buffers) {
   params_.validate();
   const auto entry = cl_runtime::choose_device(options.device);
   device_ = entry.device;
@@ -37,11 +52,18 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     if (out_of_order) props |= CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE;
     queue_ = cl::CommandQueue(context_, device_, props);
     description_ = "opencl: " + entry.platform_name + " / " + entry.device_name +
-                   (out_of_order ? " (out-of-order queue)" : " (in-order queue)");
+                   (out_of_order ? " (out-of-order queue" : " (in-order queue") +
+                   (buffers_ == BufferMode::ZeroCopy ? ", zero-copy buffers)" : ")");
   } catch (const cl::Error& e) {
     throw cl_runtime::error("setting up " + entry.device_name, e);
   }
-  program_ = cl_runtime::build_program(context_, device_, esoc_lam_cl_source, build_options(params_));
+  if (options.binary.empty()) {
+    program_ = cl_runtime::build_program(context_, device_, esoc_lam_cl_source, build_options(params_));
+  } else {
+    program_ = load_binary(context_, device_, options.binary);
+    description_ += ", program " + options.binary;
+  }
+  check_build_info(options.binary.empty() ? "the embedded program" : options.binary);
   try {
     scope_ = cl::Kernel(program_, "scope_limit");
     scatter_ = cl::Kernel(program_, "quadrant_scatter");
@@ -51,14 +73,17 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     rigid_ = cl::Kernel(program_, "map_transform_rigid");
     update_ = cl::Kernel(program_, "map_update");
     const auto f = sizeof(float), i = sizeof(cl_int);
-    raw_ = cl::Buffer(context_, CL_MEM_READ_ONLY, f * 3 * params_.raw_capacity);
+    // The buffers the host touches (scan in, map and counters out) are
+    // host-visible in zero-copy mode; the stage-to-stage ones stay on the device.
+    const cl_mem_flags shared = buffers_ == BufferMode::ZeroCopy ? CL_MEM_ALLOC_HOST_PTR : 0;
+    raw_ = cl::Buffer(context_, CL_MEM_READ_ONLY | shared, f * 3 * params_.raw_capacity);
     kept_ = cl::Buffer(context_, CL_MEM_READ_WRITE, f * 3 * params_.input_capacity);
     quadrants_ = cl::Buffer(context_, CL_MEM_READ_WRITE, i * 12 * params_.quadrant_capacity);
     voxels_ = cl::Buffer(context_, CL_MEM_READ_WRITE, i * 12 * params_.voxel_capacity);
-    map_ = cl::Buffer(context_, CL_MEM_READ_WRITE, f * 3 * params_.map_capacity);
-    counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint) * ESOC_C_COUNT);
+    map_ = cl::Buffer(context_, CL_MEM_READ_WRITE | shared, f * 3 * params_.map_capacity);
+    counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE | shared, sizeof(cl_uint) * ESOC_C_COUNT);
     const Counters zero{};
-    queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(zero), zero.data());
+    upload(counters_, sizeof(zero), zero.data(), {}, nullptr);
 
     // Arguments that never change are set once.
     scope_.setArg(0, raw_);
@@ -103,6 +128,68 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   finish(nullptr);
 }
 
+void OpenClBackend::check_build_info(const std::string& source) {
+  cl_uint caps[4] = {0, 0, 0, 0};
+  try {
+    cl::Kernel info(program_, "build_info");
+    cl::Buffer out(context_, CL_MEM_WRITE_ONLY, sizeof(caps));
+    info.setArg(0, out);
+    cl::Event done;
+    queue_.enqueueNDRangeKernel(info, cl::NullRange, cl::NDRange(1), cl::NDRange(1), nullptr, &done);
+    const std::vector<cl::Event> deps{done};  // the queue may be out of order
+    queue_.enqueueReadBuffer(out, CL_TRUE, 0, sizeof(caps), caps, &deps);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error(source + ": reading the program's build info", e);
+  }
+  const struct {
+    const char *define, *flag;
+    cl_uint wanted;
+  } expected[4] = {{"ESOC_INPUT_CAP", "--input-capacity", params_.input_capacity},
+                   {"ESOC_QUAD_CAP", "--quadrant-capacity", params_.quadrant_capacity},
+                   {"ESOC_VOXEL_CAP", "--voxel-capacity", params_.voxel_capacity},
+                   {"ESOC_MAP_CAP", "--map-capacity", params_.map_capacity}};
+  for (int k = 0; k < 4; ++k)
+    if (caps[k] != expected[k].wanted)
+      throw std::runtime_error(source + " was built with " + expected[k].define + "=" + std::to_string(caps[k]) +
+                               " but " + expected[k].flag + " is " + std::to_string(expected[k].wanted) +
+                               "; rebuild it or pass " + expected[k].flag + " " + std::to_string(caps[k]));
+}
+
+void OpenClBackend::upload(const cl::Buffer& buffer, std::size_t bytes, const void* data,
+                           const std::vector<cl::Event>& deps, cl::Event* done) {
+  if (buffers_ == BufferMode::Device) {
+    // Without an event to wait on, the caller's data may go at once: block.
+    queue_.enqueueWriteBuffer(buffer, done ? CL_FALSE : CL_TRUE, 0, bytes, data, &deps, done);
+    return;
+  }
+  // Zero copy: the host writes into the buffer's own memory between map and unmap.
+  void* p = queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_WRITE_INVALIDATE_REGION, 0, bytes, &deps);
+  std::memcpy(p, data, bytes);
+  queue_.enqueueUnmapMemObject(buffer, p, nullptr, done);
+}
+
+void OpenClBackend::download(const cl::Buffer& buffer, std::size_t bytes, void* data) {
+  if (buffers_ == BufferMode::Device) {
+    queue_.enqueueReadBuffer(buffer, CL_TRUE, 0, bytes, data);
+    return;
+  }
+  void* p = queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_READ, 0, bytes);
+  std::memcpy(data, p, bytes);
+  cl::Event unmapped;
+  queue_.enqueueUnmapMemObject(buffer, p, nullptr, &unmapped);
+  unmapped.wait();
+}
+
+std::vector<unsigned char> OpenClBackend::program_binary() const {
+  try {
+    const auto binaries = program_.getInfo<CL_PROGRAM_BINARIES>();
+    if (binaries.empty() || binaries.front().empty()) throw std::runtime_error("the device returned no program binary");
+    return binaries.front();
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the program binary", e);
+  }
+}
+
 cl::Event OpenClBackend::launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps) {
   cl::Event done;
   try {
@@ -120,7 +207,7 @@ void OpenClBackend::scope_limit(const float* xyz, std::uint32_t n) {
   cl::Event written;
   try {
     const auto deps = deps_of({&scan_done_});
-    if (n > 0) queue_.enqueueWriteBuffer(raw_, CL_FALSE, 0, sizeof(float) * 3 * n, xyz, &deps, &written);
+    if (n > 0) upload(raw_, sizeof(float) * 3 * n, xyz, deps, &written);
     scope_.setArg(1, static_cast<cl_uint>(n));
   } catch (const cl::Error& e) {
     throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
@@ -174,8 +261,9 @@ void OpenClBackend::load_map(const std::vector<float>& xyz) {
   const auto size = static_cast<cl_uint>(xyz.size() / 3);
   try {
     queue_.finish();
-    if (size > 0) queue_.enqueueWriteBuffer(map_, CL_TRUE, 0, sizeof(float) * xyz.size(), xyz.data());
+    if (size > 0) upload(map_, sizeof(float) * xyz.size(), xyz.data(), {}, nullptr);
     queue_.enqueueWriteBuffer(counters_, CL_TRUE, sizeof(cl_uint) * ESOC_C_MAP_SIZE, sizeof(cl_uint), &size);
+    queue_.finish();
   } catch (const cl::Error& e) {
     throw cl_runtime::error("loading a map of " + std::to_string(size) + " points", e);
   }
@@ -185,7 +273,7 @@ Counters OpenClBackend::finish(StageTimes* times) {
   Counters c{};
   try {
     queue_.finish();  // every launched stage, whatever the queue's order
-    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(c), c.data());
+    download(counters_, sizeof(c), c.data());
     if (times) {
       times->fill(-1.0);
       for (auto& [stage, ev] : launched_) {
@@ -208,7 +296,7 @@ std::vector<float> OpenClBackend::read_map() {
   const Counters c = finish(nullptr);
   std::vector<float> xyz(3 * std::size_t{c[ESOC_C_MAP_SIZE]});
   try {
-    if (!xyz.empty()) queue_.enqueueReadBuffer(map_, CL_TRUE, 0, sizeof(float) * xyz.size(), xyz.data());
+    if (!xyz.empty()) download(map_, sizeof(float) * xyz.size(), xyz.data());
   } catch (const cl::Error& e) {
     throw cl_runtime::error("reading the map back", e);
   }

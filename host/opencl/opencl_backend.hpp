@@ -15,9 +15,17 @@
 
 namespace esoc {
 
+enum class BufferMode {
+  Device,    // buffers in device memory; explicit writes and reads
+  ZeroCopy,  // host-visible buffers (CL_MEM_ALLOC_HOST_PTR), mapped and unmapped:
+             // no copy on the SoC, where the FPGA and the ARM share DDR
+};
+
 struct OpenClOptions {
   std::string device;     // platform or device name to match; empty: first
   bool in_order = false;  // force an in-order queue
+  std::string binary;     // a precompiled program (.aocx); empty: build the embedded source
+  BufferMode buffers = BufferMode::Device;
 };
 
 class OpenClBackend final : public Backend {
@@ -37,10 +45,20 @@ class OpenClBackend final : public Backend {
   std::vector<float> read_map() override;
   StageBuffers read_buffers() override;
 
+  // The program as the device built it (clGetProgramInfo), for --binary.
+  std::vector<unsigned char> program_binary() const;
+
  private:
+  // Host to buffer; non-blocking only when `done` is given to wait on.
+  void upload(const cl::Buffer& buffer, std::size_t bytes, const void* data, const std::vector<cl::Event>& deps,
+              cl::Event* done);
+  void download(const cl::Buffer& buffer, std::size_t bytes, void* data);
+  void check_build_info(const std::string& source);
+
   cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
 
   Params params_;
+  BufferMode buffers_;
   std::string description_;
   cl::Context context_;
   cl::Device device_;

@@ -1,0 +1,10 @@
+/* The capacities a program was built with, so that the host can refuse a
+ * precompiled binary (.aocx) whose buffers do not match its parameters. */
+#include "common/esoc_kernel.h"
+
+ESOC_TASK __kernel void build_info(__global uint *restrict out) {
+  out[0] = ESOC_INPUT_CAP;
+  out[1] = ESOC_QUAD_CAP;
+  out[2] = ESOC_VOXEL_CAP;
+  out[3] = ESOC_MAP_CAP;
+}
