@@ -7,8 +7,14 @@
 ESOC_TASK __kernel void voxel_filter(__global const int *restrict quadrants, uint q, int radius,
                                      __global int *restrict voxels, __global uint *restrict counters) {
   uint n = counters[ESOC_C_QUAD_COUNT + q];
-  __global const int *pts = quadrants + (size_t)q * ESOC_QUAD_CAP * 3;
+  __global const int *src = quadrants + (size_t)q * ESOC_QUAD_CAP * 3;
   __global int *out = voxels + (size_t)q * ESOC_VOXEL_CAP * 3;
+#ifdef ESOC_ONCHIP
+  __local int pts[3 * ESOC_QUAD_CAP]; /* mem_quadrant_i of the paper */
+  for (uint i = 0; i < 3 * n; ++i) pts[i] = src[i];
+#else
+  __global const int *pts = src;
+#endif
   uchar consumed[ESOC_QUAD_CAP];
   for (uint i = 0; i < n; ++i) consumed[i] = 0;
 
@@ -20,11 +26,11 @@ ESOC_TASK __kernel void voxel_filter(__global const int *restrict quadrants, uin
       continue;
     }
     consumed[a] = 1;
-    esoc_p3i anchor = esoc_load_p3i(pts, a);
+    esoc_p3i anchor = ESOC_P3I_AT(pts, a);
     long sx = anchor.x, sy = anchor.y, sz = anchor.z, count = 1;
     for (uint b = a + 1; b < n; ++b) {
       if (consumed[b]) continue;
-      esoc_p3i p = esoc_load_p3i(pts, b);
+      esoc_p3i p = ESOC_P3I_AT(pts, b);
       if (esoc_is_neighbour(anchor, p, radius)) {
         sx += p.x;
         sy += p.y;

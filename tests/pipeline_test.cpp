@@ -50,6 +50,7 @@ TEST(Pipeline, OpenClMapEqualsReferenceMapOnSimulatedSequence) {
   const MappedRun ref = map_simulated("reference", p, 260);
   const MappedRun cl = map_simulated("opencl", p, 260);
   expect_same_runs(ref, cl);
+  expect_same_runs(ref, map_simulated("opencl-onchip", p, 260));
   const Summary s = summarize(ref.records);
   EXPECT_EQ(s.outcomes.at("init"), 1u);
   EXPECT_GT(s.outcomes.at("integrated"), 20u);

@@ -9,13 +9,18 @@
 namespace esoc::test {
 namespace {
 
-// Runs the scan stages on both backends and compares every buffer.
+// Both kernel variants: the PoCL one and the FPGA (on-chip) one.
+const char* const kKernelVariants[] = {"opencl", "opencl-onchip"};
+
+// Runs the scan stages on the reference and on each kernel variant and
+// compares every buffer.
 StageBuffers expect_scan_stages_match(const Params& p, const std::vector<float>& cloud) {
   auto ref = make_backend("reference", p);
-  auto cl = make_backend("opencl", p);
   const StageBuffers a = run_scan_stages(*ref, cloud);
-  const StageBuffers b = run_scan_stages(*cl, cloud);
-  EXPECT_TRUE(same_buffers(p, a, b));
+  for (const char* variant : kKernelVariants) {
+    auto cl = make_backend(variant, p);
+    EXPECT_TRUE(same_buffers(p, a, run_scan_stages(*cl, cloud))) << variant;
+  }
   return a;
 }
 
@@ -161,7 +166,8 @@ struct MapCase {
 void expect_map_stages_match(const Params& p, const MapCase& mc, const esoc_motion& m) {
   auto ref = make_backend("reference", p);
   auto cl = make_backend("opencl", p);
-  for (Backend* b : {ref.get(), cl.get()}) {
+  auto onchip = make_backend("opencl-onchip", p);
+  for (Backend* b : {ref.get(), cl.get(), onchip.get()}) {
     b->load_map(mc.map);
     b->map_transform(m);
     b->scope_limit(mc.scan.data(), static_cast<std::uint32_t>(mc.scan.size() / 3));
@@ -169,7 +175,9 @@ void expect_map_stages_match(const Params& p, const MapCase& mc, const esoc_moti
     b->voxel_filter();
     b->map_update();
   }
-  EXPECT_TRUE(same_buffers(p, ref->read_buffers(), cl->read_buffers()));
+  const StageBuffers expected = ref->read_buffers();
+  EXPECT_TRUE(same_buffers(p, expected, cl->read_buffers()));
+  EXPECT_TRUE(same_buffers(p, expected, onchip->read_buffers())) << "on-chip variant";
 }
 
 TEST(MapStages, TransformAndUpdateMatchReferenceOnSeededMaps) {

@@ -18,7 +18,9 @@ std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent)
 
 std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params) {
   if (name == "reference") return std::make_unique<ReferenceBackend>(params);
-  return std::make_unique<OpenClBackend>(params, OpenClOptions{});
+  OpenClOptions options;
+  options.onchip = name == "opencl-onchip";
+  return std::make_unique<OpenClBackend>(params, options);
 }
 
 StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud) {

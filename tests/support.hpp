@@ -22,7 +22,8 @@ namespace esoc::test {
 // Seeded uniform points in a cube of half-width `extent` metres (packed xyz).
 std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent);
 
-// Builds "reference" or "opencl" (PoCL in CI).
+// Builds "reference", "opencl" (PoCL in CI) or "opencl-onchip" (the FPGA
+// variant of the kernels, built for PoCL).
 std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params);
 
 // Runs the scan stages (scope limiter, scatter, voxel filter) on `cloud`.

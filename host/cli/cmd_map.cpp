@@ -59,7 +59,7 @@ void print_summary(const Summary& s, const std::string& out, double wall_s) {
 }  // namespace
 
 int run_map(const std::vector<std::string>& tokens) {
-  Args args(tokens, {"in-order"});
+  Args args(tokens, {"in-order", "onchip"});
   const std::string input = args.required("input");
   const std::string out = args.required("out");
   const std::string report = args.text("report", "");
@@ -73,6 +73,7 @@ int run_map(const std::vector<std::string>& tokens) {
   cl.device = args.text("device", "");
   cl.in_order = args.enabled("in-order");
   cl.binary = args.text("binary", "");
+  cl.onchip = args.enabled("onchip");
   cl.buffers = buffer_mode(args.text("buffers", "device"));
   SequenceOptions so;
   so.poses = args.text("poses", "");

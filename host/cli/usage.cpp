@@ -21,6 +21,7 @@ esoc-lam map --input DIR --out MAP.pcd [options]
   --backend opencl|reference   default opencl
   --device NAME          OpenCL platform or device name to match (default: first)
   --in-order             force an in-order command queue
+  --onchip               build the FPGA variant of the kernels (on-chip copies)
   --binary FILE          load a precompiled program (.aocx for the FPGA, or one
                          written by esoc-lam compile) instead of the source
   --buffers device|zero-copy   zero-copy: host-visible buffers, map/unmap

@@ -18,8 +18,8 @@ std::vector<cl::Event> deps_of(std::initializer_list<const cl::Event*> events) {
   return out;
 }
 
-std::string build_options(const Params& p) {
-  return "-cl-std=CL1.2 -DESOC_INPUT_CAP=" + std::to_string(p.input_capacity) +
+std::string build_options(const Params& p, bool onchip) {
+  return std::string(onchip ? "-DESOC_ONCHIP=1 " : "") + "-cl-std=CL1.2 -DESOC_INPUT_CAP=" + std::to_string(p.input_capacity) +
          "u -DESOC_QUAD_CAP=" + std::to_string(p.quadrant_capacity) +
          "u -DESOC_VOXEL_CAP=" + std::to_string(p.voxel_capacity) +
          "u -DESOC_MAP_CAP=" + std::to_string(p.map_capacity) + "u";
@@ -53,12 +53,13 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     queue_ = cl::CommandQueue(context_, device_, props);
     description_ = "opencl: " + entry.platform_name + " / " + entry.device_name +
                    (out_of_order ? " (out-of-order queue" : " (in-order queue") +
-                   (buffers_ == BufferMode::ZeroCopy ? ", zero-copy buffers)" : ")");
+                   (buffers_ == BufferMode::ZeroCopy ? ", zero-copy buffers" : "") +
+                   (options.onchip ? ", on-chip variant)" : ")");
   } catch (const cl::Error& e) {
     throw cl_runtime::error("setting up " + entry.device_name, e);
   }
   if (options.binary.empty()) {
-    program_ = cl_runtime::build_program(context_, device_, esoc_lam_cl_source, build_options(params_));
+    program_ = cl_runtime::build_program(context_, device_, esoc_lam_cl_source, build_options(params_, options.onchip));
   } else {
     program_ = load_binary(context_, device_, options.binary);
     description_ += ", program " + options.binary;

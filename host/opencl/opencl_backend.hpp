@@ -26,6 +26,7 @@ struct OpenClOptions {
   bool in_order = false;  // force an in-order queue
   std::string binary;     // a precompiled program (.aocx); empty: build the embedded source
   BufferMode buffers = BufferMode::Device;
+  bool onchip = false;    // build the FPGA variant (-DESOC_ONCHIP=1) for this device
 };
 
 class OpenClBackend final : public Backend {

@@ -17,6 +17,20 @@
 #define ESOC_TASK
 #endif
 
+/* ESOC_ONCHIP: the FPGA variant. The quadratic stages (voxel filter, map
+ * update) work on on-chip copies of their inputs, as the paper's M10K
+ * memories, reading DDR once instead of once per comparison. On by default
+ * for aoc; -DESOC_ONCHIP=1 builds the same variant for PoCL, so that CI runs
+ * the FPGA code path too. */
+#if defined(INTELFPGA_CL) && !defined(ESOC_ONCHIP)
+#define ESOC_ONCHIP 1
+#endif
+
+/* A packed point from any address space (the FPGA variant reads __local). */
+#define ESOC_P3I_AT(b, i) ((esoc_p3i){(b)[3 * (i)], (b)[3 * (i) + 1], (b)[3 * (i) + 2]})
+#define ESOC_P3F_AT(b, i) ((esoc_p3f){(b)[3 * (i)], (b)[3 * (i) + 1], (b)[3 * (i) + 2]})
+#define ESOC_STORE_P3F(b, i, p) ((b)[3 * (i)] = (p).x, (b)[3 * (i) + 1] = (p).y, (b)[3 * (i) + 2] = (p).z)
+
 /* Capacities are build-time constants so that aoc can size on-chip memory;
  * the host passes them with -D when it builds the program. */
 #ifndef ESOC_INPUT_CAP
