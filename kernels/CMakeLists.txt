@@ -14,6 +14,7 @@ set(ESOC_KERNEL_SOURCES
   common/esoc_kernel.h
   common/esoc_point.h)
 list(TRANSFORM ESOC_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+set(ESOC_KERNEL_SOURCES ${ESOC_KERNEL_SOURCES} PARENT_SCOPE)  # for board/de1soc
 
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/esoc_lam_cl.cpp")
 add_custom_command(

@@ -1,0 +1,51 @@
+# The DE1-SoC (Cyclone V 5CSEMA5F31C6) build of the kernels with the Intel FPGA
+# SDK for OpenCL 18.1 Standard and the de1soc_sharedonly BSP. Enabled only when
+# the SDK is found (INTELFPGAOCLSDKROOT set and aoc on PATH):
+#   esoc_aocx_emulator  aoc -march=emulator: the x86 emulator, also run by ctest
+#   esoc_aoc_report     aoc -rtl -report: RTL and the HTML area/loop report (minutes)
+#   esoc_aocx           aoc: the hardware bitstream esoc_lam.aocx (hours)
+# The capacities are baked into a program; the host checks them when it loads it.
+
+set(ESOC_AOC_BOARD "de1soc_sharedonly" CACHE STRING "aoc -board= for the DE1-SoC")
+find_program(ESOC_AOC aoc HINTS "$ENV{INTELFPGAOCLSDKROOT}/bin")
+if(NOT DEFINED ENV{INTELFPGAOCLSDKROOT} OR NOT ESOC_AOC)
+  message(STATUS "esoc-lam: Intel FPGA SDK for OpenCL not found (INTELFPGAOCLSDKROOT unset or no aoc on PATH): "
+                 "the DE1-SoC targets esoc_aocx_emulator, esoc_aoc_report and esoc_aocx are not available")
+  return()
+endif()
+message(STATUS "esoc-lam: aoc found at ${ESOC_AOC}; board ${ESOC_AOC_BOARD}")
+
+set(kernels "${PROJECT_SOURCE_DIR}/kernels")
+# The paper's capacities unless configured otherwise; no -fp-relaxed or -fpc,
+# which would reorder or fuse float operations and break bit-exactness.
+set(ESOC_AOC_CAPACITIES -DESOC_INPUT_CAP=16384u -DESOC_QUAD_CAP=2048u -DESOC_VOXEL_CAP=256u -DESOC_MAP_CAP=16384u
+    CACHE STRING "capacity definitions the bitstream is built with")
+set(aoc_common "-I${kernels}" ${ESOC_AOC_CAPACITIES} -board=${ESOC_AOC_BOARD} "${kernels}/esoc_lam.cl")
+set(sources ${ESOC_KERNEL_SOURCES})
+
+add_custom_command(OUTPUT esoc_lam_emulator.aocx
+  COMMAND ${ESOC_AOC} -march=emulator ${aoc_common} -o esoc_lam_emulator.aocx
+  DEPENDS ${sources} VERBATIM COMMENT "aoc: emulator build")
+if(ESOC_BUILD_TESTS)
+  add_custom_target(esoc_aocx_emulator ALL DEPENDS esoc_lam_emulator.aocx)  # the emulator test needs it
+else()
+  add_custom_target(esoc_aocx_emulator DEPENDS esoc_lam_emulator.aocx)
+endif()
+
+add_custom_target(esoc_aoc_report
+  COMMAND ${ESOC_AOC} -rtl -report ${aoc_common} -o esoc_lam_report.aocr
+  DEPENDS ${sources} VERBATIM COMMENT "aoc: RTL and report (see esoc_lam_report/reports/report.html)")
+
+add_custom_command(OUTPUT esoc_lam.aocx
+  COMMAND ${ESOC_AOC} -report ${aoc_common} -o esoc_lam.aocx
+  DEPENDS ${sources} VERBATIM COMMENT "aoc: hardware build for ${ESOC_AOC_BOARD} (takes hours)")
+add_custom_target(esoc_aocx DEPENDS esoc_lam.aocx)
+
+if(ESOC_BUILD_TESTS)
+  # The emulated kernels against the reference, on a simulated sequence.
+  add_test(NAME Board.EmulatorMapEqualsReference
+    COMMAND "${CMAKE_COMMAND}" -DLAM=$<TARGET_FILE:esoc-lam> -DAOCX=${CMAKE_CURRENT_BINARY_DIR}/esoc_lam_emulator.aocx
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/emulator-check -P "${CMAKE_CURRENT_SOURCE_DIR}/emulator_check.cmake")
+  set_tests_properties(Board.EmulatorMapEqualsReference PROPERTIES
+    ENVIRONMENT "CL_CONTEXT_EMULATOR_DEVICE_INTELFPGA=1")
+endif()
