@@ -68,16 +68,22 @@ add_library(esoc::eval ALIAS esoc_eval)
 target_include_directories(esoc_eval PUBLIC eval)
 target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::nanoflann)
 
-add_executable(esoc-lam
+# Command-line plumbing shared by esoc-lam and board/de1soc's model.
+add_library(esoc_cli_support STATIC
   cli/args.cpp
+  cli/params_flags.cpp
+  cli/progress.cpp)
+add_library(esoc::cli_support ALIAS esoc_cli_support)
+target_include_directories(esoc_cli_support PUBLIC cli)
+target_link_libraries(esoc_cli_support PUBLIC esoc::core esoc::io)
+
+add_executable(esoc-lam
   cli/cmd_devices.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_map.cpp
   cli/cmd_render.cpp
   cli/cmd_simulate.cpp
   cli/main.cpp
-  cli/params_flags.cpp
-  cli/progress.cpp
   cli/usage.cpp)
-target_link_libraries(esoc-lam PRIVATE esoc::opencl esoc::io esoc::sim esoc::eval)
+target_link_libraries(esoc-lam PRIVATE esoc::cli_support esoc::opencl esoc::io esoc::sim esoc::eval)
 install(TARGETS esoc-lam)

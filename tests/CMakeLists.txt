@@ -25,5 +25,10 @@ foreach(name
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The DE1-SoC model (board/de1soc/model).
+add_executable(fpga_model_test fpga_model_test.cpp)
+target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main)
+gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
+
 # The command-line tests run the built binary.
 add_dependencies(cli_test esoc-lam)

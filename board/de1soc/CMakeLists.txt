@@ -6,6 +6,20 @@
 #   esoc_aocx           aoc: the hardware bitstream esoc_lam.aocx (hours)
 # The capacities are baked into a program; the host checks them when it loads it.
 
+# The resource budget and cycle model: plain C++, built and tested everywhere.
+add_library(esoc_fpga_model STATIC model/cycles.cpp model/resources.cpp)
+add_library(esoc::fpga_model ALIAS esoc_fpga_model)
+target_include_directories(esoc_fpga_model PUBLIC model)
+target_link_libraries(esoc_fpga_model PUBLIC esoc::core)
+add_executable(esoc-fpga-model model/main.cpp)
+target_link_libraries(esoc-fpga-model PRIVATE esoc::fpga_model esoc::cli_support esoc::io)
+if(ESOC_BUILD_TESTS)
+  # The paper's configuration must fit the Cyclone V; a doubled map must not.
+  add_test(NAME Board.PaperConfigurationFitsTheCycloneV COMMAND esoc-fpga-model budget)
+  add_test(NAME Board.DoubledMapDoesNotFit COMMAND esoc-fpga-model budget --map-capacity 32768)
+  set_tests_properties(Board.DoubledMapDoesNotFit PROPERTIES WILL_FAIL TRUE)
+endif()
+
 set(ESOC_AOC_BOARD "de1soc_sharedonly" CACHE STRING "aoc -board= for the DE1-SoC")
 find_program(ESOC_AOC aoc HINTS "$ENV{INTELFPGAOCLSDKROOT}/bin")
 if(NOT DEFINED ENV{INTELFPGAOCLSDKROOT} OR NOT ESOC_AOC)

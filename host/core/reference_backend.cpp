@@ -30,7 +30,7 @@ void ReferenceBackend::quadrant_scatter() {
 void ReferenceBackend::voxel_filter() {
   for (int q = 0; q < 4; ++q)
     timed(static_cast<Stage>(static_cast<int>(Stage::VoxelQ1) + q),
-          [&] { reference::voxel_filter(params_, q, buffers_); });
+          [&] { reference::voxel_filter(params_, q, buffers_, &trips_.voxel[q]); });
 }
 
 void ReferenceBackend::map_init() {
@@ -46,7 +46,7 @@ void ReferenceBackend::map_transform_rigid(const esoc_rigid& motion) {
 }
 
 void ReferenceBackend::map_update() {
-  timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_); });
+  timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_, &trips_.map_update); });
 }
 
 void ReferenceBackend::load_map(const std::vector<float>& xyz) {
@@ -58,6 +58,8 @@ void ReferenceBackend::load_map(const std::vector<float>& xyz) {
 Counters ReferenceBackend::finish(StageTimes* times) {
   if (times) *times = times_;
   times_.fill(-1.0);
+  finished_trips_ = trips_;
+  trips_ = InnerTrips{};
   return buffers_.counters;
 }
 

@@ -6,6 +6,13 @@
 
 namespace esoc {
 
+// Iterations of the data-dependent inner loops since the last finish(): what
+// the FPGA cycle model (board/de1soc) needs besides the counters.
+struct InnerTrips {
+  std::uint64_t voxel[4] = {0, 0, 0, 0};
+  std::uint64_t map_update = 0;
+};
+
 class ReferenceBackend final : public Backend {
  public:
   explicit ReferenceBackend(const Params& params);
@@ -22,6 +29,7 @@ class ReferenceBackend final : public Backend {
   Counters finish(StageTimes* times) override;
   std::vector<float> read_map() override;
   StageBuffers read_buffers() override { return buffers_; }
+  const InnerTrips& last_trips() const { return finished_trips_; }
 
  private:
   template <class F>
@@ -30,6 +38,7 @@ class ReferenceBackend final : public Backend {
   Params params_;
   StageBuffers buffers_;
   StageTimes times_;
+  InnerTrips trips_, finished_trips_;
 };
 
 }  // namespace esoc

@@ -67,12 +67,13 @@ void quadrant_scatter(const Params& p, StageBuffers& b) {
   }
 }
 
-void voxel_filter(const Params& p, int q, StageBuffers& b) {
+void voxel_filter(const Params& p, int q, StageBuffers& b, std::uint64_t* inner_trips) {
   const std::uint32_t n = b.counters[ESOC_C_QUAD_COUNT + q];
   const std::size_t in = std::size_t{p.quadrant_capacity} * q, out = std::size_t{p.voxel_capacity} * q;
   const esoc_i32 radius = p.neighbour_fixed();
   std::vector<bool> consumed(n, false);
   std::uint32_t emitted = 0, dropped = 0;
+  std::uint64_t trips = 0;
   for (std::uint32_t a = 0; a < n; ++a) {
     if (consumed[a]) continue;
     if (emitted == p.voxel_capacity) {
@@ -80,6 +81,7 @@ void voxel_filter(const Params& p, int q, StageBuffers& b) {
       continue;
     }
     consumed[a] = true;
+    trips += n - a - 1;
     const esoc_p3i anchor = load(b.quadrants, in + a);
     esoc_i64 sx = anchor.x, sy = anchor.y, sz = anchor.z, count = 1;
     for (std::uint32_t k = a + 1; k < n; ++k) {
@@ -96,6 +98,7 @@ void voxel_filter(const Params& p, int q, StageBuffers& b) {
   }
   b.counters[ESOC_C_VOXEL_COUNT + q] = emitted;
   b.counters[ESOC_C_VOXEL_DROP + q] = dropped;
+  if (inner_trips) *inner_trips = trips;
 }
 
 void map_init(const Params& p, StageBuffers& b) {
@@ -126,15 +129,17 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b) {
     store(b.map, i, esoc_transform_rigid(load(b.map, i), m));
 }
 
-void map_update(const Params& p, StageBuffers& b) {
+void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   Counters& c = b.counters;
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;
   const float tolerance = p.match_tolerance();
+  std::uint64_t compared = 0;
   for (int q = 0; q < 4; ++q) {
     for (std::uint32_t v = 0; v < c[ESOC_C_VOXEL_COUNT + q]; ++v) {
       const esoc_p3f m = esoc_to_metres(load(b.voxels, std::size_t{p.voxel_capacity} * q + v), p.inv_scale());
       std::uint32_t i = 0;
       while (i < size && !esoc_matches(load(b.map, i), m, tolerance)) ++i;
+      compared += i < size ? i + 1 : size;
       if (i < size) {
         store(b.map, i, m);
         ++matched;
@@ -150,6 +155,7 @@ void map_update(const Params& p, StageBuffers& b) {
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;
   c[ESOC_C_MAP_DROP] = dropped;
+  if (search_trips) *search_trips = compared;
 }
 
 }  // namespace esoc::reference

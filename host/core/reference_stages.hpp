@@ -11,10 +11,13 @@ namespace esoc::reference {
 
 void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b);
 void quadrant_scatter(const Params& p, StageBuffers& b);
-void voxel_filter(const Params& p, int quadrant, StageBuffers& b);
+// `inner_trips`, when given, receives the iterations of the inner loop (the
+// data-dependent trip count the FPGA cycle model needs).
+void voxel_filter(const Params& p, int quadrant, StageBuffers& b, std::uint64_t* inner_trips = nullptr);
 void map_init(const Params& p, StageBuffers& b);
 void map_transform(const esoc_motion& m, StageBuffers& b);
 void map_transform_rigid(const esoc_rigid& m, StageBuffers& b);
-void map_update(const Params& p, StageBuffers& b);
+// `search_trips`, when given, receives the map points compared in all.
+void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips = nullptr);
 
 }  // namespace esoc::reference
