@@ -1,7 +1,5 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
-
 add_library(esoc_test_support STATIC support.cpp)
+target_include_directories(esoc_test_support PUBLIC .)
 target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest)
 target_compile_definitions(esoc_test_support PUBLIC
   ESOC_SHARED_DATA="${ESOC_SHARED_DATA}"
