@@ -97,7 +97,11 @@ TEST(HlsComponents, WholeDriveMapsEqualTheReference) {
 
 TEST(HlsComponents, EveryCapacityOverflowIsCountedLikeTheReference) {
   const Params p = built();
-  const auto scan = random_cloud(77, 90000, 2.5f);
+  // 90000 points of a slab above the floor cut, all in scope: every stage overflows.
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<float> xy(-1.4f, 1.4f), z(0.0f, 0.5f);
+  std::vector<float> scan;
+  for (int i = 0; i < 90000; ++i) scan.insert(scan.end(), {xy(rng), xy(rng), z(rng)});
   std::vector<float> full_map;  // far from every voxel: no match, no room
   for (std::uint32_t i = 0; i + 5 < p.map_capacity; ++i) full_map.insert(full_map.end(), {50.0f + i, 50.0f, 0.0f});
   auto ref = make_backend("reference", p);
