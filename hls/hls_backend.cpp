@@ -20,6 +20,7 @@ HlsBackend::HlsBackend(const Params& params) : params_(params), taps_(allocate_b
   check_capacity("ESOC_QUAD_CAP", params.quadrant_capacity, ESOC_QUAD_CAP);
   check_capacity("ESOC_VOXEL_CAP", params.voxel_capacity, ESOC_VOXEL_CAP);
   check_capacity("ESOC_MAP_CAP", params.map_capacity, ESOC_MAP_CAP);
+  if (params.engine != Engine::Paper) throw std::invalid_argument("the HLS components implement the paper's engine only");
   if (g_instance) throw std::logic_error("one HlsBackend at a time: the map handler's memory is static");
   g_instance = true;
   load_map({});
@@ -91,6 +92,10 @@ void HlsBackend::map_init() { run_map_handler(kEsocMapInit, {}, {}); }
 void HlsBackend::map_update() { run_map_handler(kEsocMapUpdate, {}, {}); }
 void HlsBackend::map_transform(const esoc_motion& motion) { run_map_handler(kEsocMapTransform, motion, {}); }
 void HlsBackend::map_transform_rigid(const esoc_rigid& rigid) { run_map_handler(kEsocMapTransformRigid, {}, rigid); }
+
+void HlsBackend::hash_scan(const esoc_rigid&) { throw std::logic_error("the HLS components have no hash engine"); }
+void HlsBackend::hash_merge() { throw std::logic_error("the HLS components have no hash engine"); }
+std::vector<float> HlsBackend::read_hash_map() { throw std::logic_error("the HLS components have no hash engine"); }
 
 void HlsBackend::load_map(const std::vector<float>& xyz) {
   require_map_fits(params_, xyz);

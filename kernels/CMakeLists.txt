@@ -2,6 +2,8 @@
 set(ESOC_KERNEL_SOURCES
   esoc_lam.cl
   build_info.cl
+  hash_merge.cl
+  hash_scan.cl
   scope_limit.cl
   quadrant_scatter.cl
   voxel_filter.cl
@@ -11,6 +13,7 @@ set(ESOC_KERNEL_SOURCES
   map_update.cl
   common/esoc_compat.h
   common/esoc_counters.h
+  common/esoc_hash.h
   common/esoc_kernel.h
   common/esoc_point.h)
 list(TRANSFORM ESOC_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")

@@ -14,7 +14,11 @@ std::uint32_t capacity(Args& args, const char* name, std::uint32_t fallback) {
 }  // namespace
 
 Params read_params(Args& args) {
-  Params p;
+  const std::string engine = args.text("engine", "paper");
+  if (engine != "paper" && engine != "hash")
+    throw UsageError("--engine: expected paper or hash, found '" + engine + "'");
+  Params p = engine == "hash" ? hash_engine_defaults(Params{}) : Params{};
+  p.hash_leaf_m = args.number("leaf", p.hash_leaf_m);
   p.max_range_m = args.number("range", p.max_range_m);
   p.scale = args.number("scale", p.scale);
   p.floor_z_m = args.number("floor", p.floor_z_m);

@@ -40,6 +40,10 @@ esoc-lam map --input DIR --out MAP.pcd [options]
   --gate-translation M [0.10]  --gate-rotation DEG [1.0]  --revisit M [0.10]
   --transform planar|6dof [planar]: 6dof moves the map with the full relative
                          pose (tilted or hand-held sensors; beyond the paper)
+  --engine paper|hash [paper]: hash keeps the map as a voxel hash in the world
+                         frame, linear in the points (beyond the paper); its
+                         defaults: --input-capacity = --raw-capacity, --map-capacity 2097152
+  --leaf M [0.10]        hash engine voxel side
 
 esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),

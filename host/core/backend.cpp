@@ -1,5 +1,6 @@
 #include "backend.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace esoc {
@@ -7,7 +8,8 @@ namespace esoc {
 const char* stage_name(Stage s) {
   static const char* const names[kStageCount] = {"scope_limit",    "quadrant_scatter", "voxel_filter_q1",
                                                  "voxel_filter_q2", "voxel_filter_q3", "voxel_filter_q4",
-                                                 "map_init",        "map_transform",   "map_update"};
+                                                 "map_init",        "map_transform",   "map_update",
+                                                 "hash_scan",       "hash_merge"};
   return names[static_cast<int>(s)];
 }
 
@@ -18,6 +20,30 @@ StageBuffers allocate_buffers(const Params& params) {
   b.voxels.assign(std::size_t{params.voxel_capacity} * 12, 0);
   b.map.assign(std::size_t{params.map_capacity} * 3, 0.0f);
   return b;
+}
+
+HashTables allocate_hash_tables(const Params& params) {
+  HashTables t;
+  if (params.engine != Engine::Hash) return t;
+  esoc_scan_slot free_scan{};
+  free_scan.key = ESOC_EMPTY_KEY;
+  esoc_map_slot free_map{};
+  free_map.key = ESOC_EMPTY_KEY;
+  t.scan.assign(params.hash_scan_slots(), free_scan);
+  t.sums.assign(params.input_capacity, esoc_voxel_sum{});
+  t.map.assign(params.hash_map_slots(), free_map);
+  return t;
+}
+
+std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map) {
+  std::vector<const esoc_map_slot*> occupied;
+  for (const auto& s : map)
+    if (s.key != ESOC_EMPTY_KEY) occupied.push_back(&s);
+  std::sort(occupied.begin(), occupied.end(), [](const auto* a, const auto* b) { return a->key < b->key; });
+  std::vector<float> xyz;
+  xyz.reserve(3 * occupied.size());
+  for (const auto* s : occupied) xyz.insert(xyz.end(), {s->x, s->y, s->z});
+  return xyz;
 }
 
 void require_raw_fits(const Params& params, std::uint32_t n) {

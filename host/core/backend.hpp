@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "esoc_counters.h"
+#include "esoc_hash.h"
 #include "esoc_point.h"
 #include "params.hpp"
 
@@ -16,8 +17,11 @@ namespace esoc {
 
 using Counters = std::array<std::uint32_t, ESOC_C_COUNT>;
 
-enum class Stage { ScopeLimit, QuadrantScatter, VoxelQ1, VoxelQ2, VoxelQ3, VoxelQ4, MapInit, MapTransform, MapUpdate };
-constexpr int kStageCount = 9;
+enum class Stage {
+  ScopeLimit, QuadrantScatter, VoxelQ1, VoxelQ2, VoxelQ3, VoxelQ4, MapInit, MapTransform, MapUpdate,
+  HashScan, HashMerge,  // the hash engine
+};
+constexpr int kStageCount = 11;
 const char* stage_name(Stage s);
 
 // Milliseconds per stage since the last finish(); negative where it did not run.
@@ -34,6 +38,19 @@ struct StageBuffers {
 };
 
 StageBuffers allocate_buffers(const Params& params);
+
+// The hash engine's tables (empty for the paper's engine).
+struct HashTables {
+  std::vector<esoc_scan_slot> scan;  // hash_scan_slots, key ESOC_EMPTY_KEY when free
+  std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
+  std::vector<esoc_map_slot> map;    // hash_map_slots
+};
+
+HashTables allocate_hash_tables(const Params& params);
+
+// The occupied map slots' points in key order (packed xyz): a deterministic
+// export, whatever the table layout.
+std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map);
 
 // Throw std::length_error when a raw scan does not fit the raw buffer, or a
 // map (packed xyz) the map buffer.
@@ -54,6 +71,13 @@ class Backend {
   virtual void map_transform(const esoc_motion& motion) = 0;
   virtual void map_transform_rigid(const esoc_rigid& motion) = 0;  // 6-DoF mode
   virtual void map_update() = 0;
+
+  // The hash engine (Engine::Hash): the kept points into the scan table
+  // through the scan's pose, then the scan's voxels into the world-frame map.
+  virtual void hash_scan(const esoc_rigid& world_from_lidar) = 0;
+  virtual void hash_merge() = 0;
+  // The hash engine's map, world frame, in key order (hash_map_points).
+  virtual std::vector<float> read_hash_map() = 0;
 
   // Replaces the map (packed xyz); for tests and for resuming a map.
   virtual void load_map(const std::vector<float>& xyz) = 0;

@@ -41,6 +41,9 @@ void Params::validate() const {
   require(std::isfinite(gate_rotation_deg) && gate_rotation_deg >= 0, "gate-rotation",
           "a non-negative number of degrees");
   require(std::isfinite(revisit_m) && revisit_m >= 0, "revisit", "a non-negative number of metres");
+  // Cells within +-100 km at 1 mm stay below 2^31 before the range check.
+  require(std::isfinite(hash_leaf_m) && hash_leaf_m >= 0.001 && hash_leaf_m <= 1000, "leaf",
+          "a voxel side from 0.001 to 1000 m");
 }
 
 float Params::max_range_sq() const { return static_cast<float>(max_range_m * max_range_m); }
@@ -51,5 +54,26 @@ std::int32_t Params::neighbour_fixed() const {
   return static_cast<std::int32_t>(std::llround(neighbour_m * scale));
 }
 float Params::match_tolerance() const { return static_cast<float>(match_m); }
+float Params::hash_inv_leaf() const { return static_cast<float>(1.0 / hash_leaf_m); }
+
+namespace {
+
+std::uint32_t next_pow2_at_least(std::uint64_t n) {
+  std::uint64_t p = 1;
+  while (p < n) p <<= 1;
+  return static_cast<std::uint32_t>(p);
+}
+
+}  // namespace
+
+std::uint32_t Params::hash_scan_slots() const { return next_pow2_at_least(input_capacity + 1ull); }
+std::uint32_t Params::hash_map_slots() const { return next_pow2_at_least(2ull * map_capacity); }
+
+Params hash_engine_defaults(Params p) {
+  p.engine = Engine::Hash;
+  p.input_capacity = p.raw_capacity;
+  p.map_capacity = 1u << 21;
+  return p;
+}
 
 }  // namespace esoc

@@ -6,7 +6,13 @@
 
 namespace esoc {
 
+enum class Engine {
+  Paper,  // the paper's stages: quadrants, quadratic voxel filter, map in the LiDAR frame
+  Hash,   // beyond the paper: a voxel hash in the world frame, linear in the points
+};
+
 struct Params {
+  Engine engine = Engine::Paper;
   double max_range_m = 2.0;          // scope limiter R (4.2.1)
   double scale = 1000.0;             // fixed-point units per metre (4.3.2: mm)
   double floor_z_m = -0.38;          // floor cut in the LiDAR frame (4.3.2)
@@ -21,6 +27,7 @@ struct Params {
   double gate_rotation_deg = 1.0;    // gate on yaw (4.2.2)
   double revisit_m = 0.10;           // revisit radius per axis (DESIGN.md step 1)
   bool six_dof = false;              // map transform: planar (paper) or full 6-DoF
+  double hash_leaf_m = 0.10;         // hash engine: voxel side (the paper's 100 mm neighbourhood)
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;
@@ -32,6 +39,16 @@ struct Params {
   std::int32_t floor_fixed() const;
   std::int32_t neighbour_fixed() const;
   float match_tolerance() const;
+  float hash_inv_leaf() const;
+  // Hash engine tables, powers of two: the scan table above the input
+  // capacity (n points make at most n voxels), the map table at least twice
+  // the map capacity (load at most 1/2), so that linear probing always ends.
+  std::uint32_t hash_scan_slots() const;
+  std::uint32_t hash_map_slots() const;
 };
+
+// The hash engine's capacities when none are given: no decimation of a raw
+// scan, and a map of 2^21 voxels (80 MB of tables).
+Params hash_engine_defaults(Params p);
 
 }  // namespace esoc

@@ -24,17 +24,8 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   }
   require_raw_fits(params_, r.points_in);
   const auto t0 = std::chrono::steady_clock::now();
-  if (r.outcome != Outcome::Init) {
-    if (params_.six_dof) backend_->map_transform_rigid(relative_rigid(map_pose_, pose));
-    else backend_->map_transform(relative_motion(previous, current));
-  }
-  if (r.outcome != Outcome::Revisit) {
-    backend_->scope_limit(xyz.data(), r.points_in);
-    backend_->quadrant_scatter();
-    backend_->voxel_filter();
-    if (r.outcome == Outcome::Init) backend_->map_init();
-    else backend_->map_update();
-  }
+  if (params_.engine == Engine::Hash) enqueue_hash_engine(r.outcome, xyz, pose);
+  else enqueue_paper_engine(r.outcome, xyz, relative_motion(previous, current), relative_rigid(map_pose_, pose));
   const Counters c = backend_->finish(&r.device_ms);
   // On a revisit only the map moved; the scan stages' slots are last scan's.
   if (r.outcome == Outcome::Revisit) r.counters[ESOC_C_MAP_SIZE] = c[ESOC_C_MAP_SIZE];
@@ -46,8 +37,33 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   return r;
 }
 
+void Pipeline::enqueue_paper_engine(Outcome o, const std::vector<float>& xyz, const esoc_motion& planar_motion,
+                                    const esoc_rigid& rigid_motion) {
+  if (o != Outcome::Init) {
+    if (params_.six_dof) backend_->map_transform_rigid(rigid_motion);
+    else backend_->map_transform(planar_motion);
+  }
+  if (o == Outcome::Revisit) return;
+  backend_->scope_limit(xyz.data(), static_cast<std::uint32_t>(xyz.size() / 3));
+  backend_->quadrant_scatter();
+  backend_->voxel_filter();
+  if (o == Outcome::Init) backend_->map_init();
+  else backend_->map_update();
+}
+
+void Pipeline::enqueue_hash_engine(Outcome o, const std::vector<float>& xyz, const Pose3& pose) {
+  if (o == Outcome::Revisit) return;  // the map is in the world frame: nothing moves
+  backend_->scope_limit(xyz.data(), static_cast<std::uint32_t>(xyz.size() / 3));
+  backend_->hash_scan(rigid_of(pose));
+  backend_->hash_merge();
+}
+
 std::vector<float> Pipeline::map(Frame frame) {
   if (!started_) throw std::logic_error("no scan has been mapped yet");
+  if (params_.engine == Engine::Hash) {
+    const std::vector<float> world = backend_->read_hash_map();
+    return frame == Frame::World ? world : transform_points(world, map_pose_.inverse());
+  }
   std::vector<float> xyz = backend_->read_map();
   return frame == Frame::World ? transform_points(xyz, map_pose_) : xyz;
 }

@@ -37,6 +37,10 @@ class Pipeline {
   bool started() const { return started_; }
 
  private:
+  void enqueue_paper_engine(Outcome o, const std::vector<float>& xyz, const esoc_motion& planar_motion,
+                            const esoc_rigid& rigid_motion);
+  void enqueue_hash_engine(Outcome o, const std::vector<float>& xyz, const Pose3& pose);
+
   Params params_;
   std::unique_ptr<Backend> backend_;
   Gate gate_;

@@ -26,10 +26,12 @@ esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k) {
   return m;
 }
 
-esoc_rigid relative_rigid(const Pose3& j, const Pose3& k) {
-  const Eigen::Matrix<double, 3, 4> m = (k.inverse() * j).matrix().topRows<3>();
+esoc_rigid rigid_of(const Pose3& pose) {
+  const Eigen::Matrix<double, 3, 4> m = pose.matrix().topRows<3>();
   auto f = [&](int r, int c) { return static_cast<float>(m(r, c)); };
   return {f(0, 0), f(0, 1), f(0, 2), f(0, 3), f(1, 0), f(1, 1), f(1, 2), f(1, 3), f(2, 0), f(2, 1), f(2, 2), f(2, 3)};
 }
+
+esoc_rigid relative_rigid(const Pose3& j, const Pose3& k) { return rigid_of(k.inverse() * j); }
 
 }  // namespace esoc

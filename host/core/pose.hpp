@@ -29,4 +29,7 @@ esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k);
 // in double, handed over as floats (6-DoF mode).
 esoc_rigid relative_rigid(const Pose3& j, const Pose3& k);
 
+// A pose as floats (rows of [R | t]), for the hash engine's world transform.
+esoc_rigid rigid_of(const Pose3& pose);
+
 }  // namespace esoc

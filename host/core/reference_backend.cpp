@@ -7,7 +7,8 @@
 
 namespace esoc {
 
-ReferenceBackend::ReferenceBackend(const Params& params) : params_(params), buffers_(allocate_buffers(params)) {
+ReferenceBackend::ReferenceBackend(const Params& params)
+    : params_(params), buffers_(allocate_buffers(params)), tables_(allocate_hash_tables(params)) {
   times_.fill(-1.0);
 }
 
@@ -48,6 +49,16 @@ void ReferenceBackend::map_transform_rigid(const esoc_rigid& motion) {
 void ReferenceBackend::map_update() {
   timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_, &trips_.map_update); });
 }
+
+void ReferenceBackend::hash_scan(const esoc_rigid& world_from_lidar) {
+  timed(Stage::HashScan, [&] { reference::hash_scan(params_, world_from_lidar, buffers_, tables_); });
+}
+
+void ReferenceBackend::hash_merge() {
+  timed(Stage::HashMerge, [&] { reference::hash_merge(params_, buffers_, tables_); });
+}
+
+std::vector<float> ReferenceBackend::read_hash_map() { return hash_map_points(tables_.map); }
 
 void ReferenceBackend::load_map(const std::vector<float>& xyz) {
   require_map_fits(params_, xyz);

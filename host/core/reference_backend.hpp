@@ -25,6 +25,9 @@ class ReferenceBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
+  void hash_scan(const esoc_rigid& world_from_lidar) override;
+  void hash_merge() override;
+  std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;
   std::vector<float> read_map() override;
@@ -37,6 +40,7 @@ class ReferenceBackend final : public Backend {
 
   Params params_;
   StageBuffers buffers_;
+  HashTables tables_;
   StageTimes times_;
   InnerTrips trips_, finished_trips_;
 };

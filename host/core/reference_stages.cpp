@@ -24,32 +24,39 @@ void store(std::vector<std::int32_t>& b, std::size_t i, esoc_p3i p) {
 
 void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b) {
   const float r2 = p.max_range_sq();
-  std::vector<std::uint32_t> in_scope;
-  Counters& c = b.counters;
-  c[ESOC_C_NONFINITE] = c[ESOC_C_OUT_OF_RANGE] = 0;
+  // Decimation needs the count in scope first; a scan that fits needs none.
+  std::uint32_t stride = 1;
+  if (n > p.input_capacity) {
+    std::uint32_t in_scope = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+      in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], r2) == ESOC_SCOPE_KEEP;
+    stride = esoc_decimation_stride(in_scope, p.input_capacity);
+  }
+  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const int cls = esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], r2);
-    if (cls == ESOC_SCOPE_KEEP) in_scope.push_back(i);
-    else ++c[cls == ESOC_SCOPE_NONFINITE ? ESOC_C_NONFINITE : ESOC_C_OUT_OF_RANGE];
+    const float* q = raw + 3 * std::size_t{i};
+    const int cls = esoc_scope_class(q[0], q[1], q[2], r2);
+    nonfinite += cls == ESOC_SCOPE_NONFINITE;
+    out_of_range += cls == ESOC_SCOPE_OUT_OF_RANGE;
+    if (cls != ESOC_SCOPE_KEEP) continue;
+    if (in_scope++ % stride == 0) store(b.kept, kept++, {q[0], q[1], q[2]});
   }
-  const auto total = static_cast<std::uint32_t>(in_scope.size());
-  const std::uint32_t stride = esoc_decimation_stride(total, p.input_capacity);
-  std::uint32_t kept = 0;
-  for (std::uint32_t j = 0; j < total; j += stride, ++kept) {
-    const float* q = raw + 3 * std::size_t{in_scope[j]};
-    store(b.kept, kept, {q[0], q[1], q[2]});
-  }
+  Counters& c = b.counters;
   c[ESOC_C_POINTS_IN] = n;
-  c[ESOC_C_INPUT_CAP] = total - kept;
+  c[ESOC_C_NONFINITE] = nonfinite;
+  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
+  c[ESOC_C_INPUT_CAP] = in_scope - kept;
   c[ESOC_C_KEPT] = kept;
 }
 
 void quadrant_scatter(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
   std::uint32_t count[4] = {0, 0, 0, 0}, dropped[4] = {0, 0, 0, 0}, floor_cut = 0;
+  const float scale = p.scale_f();
+  const esoc_i32 floor_fixed = p.floor_fixed();
   for (std::uint32_t i = 0; i < c[ESOC_C_KEPT]; ++i) {
-    const esoc_p3i v = esoc_to_fixed(load(b.kept, i), p.scale_f());
-    if (v.z < p.floor_fixed()) {
+    const esoc_p3i v = esoc_to_fixed(load(b.kept, i), scale);
+    if (v.z < floor_fixed) {
       ++floor_cut;
       continue;
     }
@@ -104,6 +111,7 @@ void voxel_filter(const Params& p, int q, StageBuffers& b, std::uint64_t* inner_
 void map_init(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
   std::uint32_t size = 0, dropped = 0;
+  const float inv_scale = p.inv_scale();
   for (int q = 0; q < 4; ++q) {
     for (std::uint32_t v = 0; v < c[ESOC_C_VOXEL_COUNT + q]; ++v) {
       if (size == p.map_capacity) {
@@ -111,7 +119,7 @@ void map_init(const Params& p, StageBuffers& b) {
         continue;
       }
       const esoc_p3i voxel = load(b.voxels, std::size_t{p.voxel_capacity} * q + v);
-      store(b.map, size++, esoc_to_metres(voxel, p.inv_scale()));
+      store(b.map, size++, esoc_to_metres(voxel, inv_scale));
     }
   }
   c[ESOC_C_MAP_SIZE] = size;
@@ -132,11 +140,11 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b) {
 void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   Counters& c = b.counters;
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;
-  const float tolerance = p.match_tolerance();
+  const float tolerance = p.match_tolerance(), inv_scale = p.inv_scale();
   std::uint64_t compared = 0;
   for (int q = 0; q < 4; ++q) {
     for (std::uint32_t v = 0; v < c[ESOC_C_VOXEL_COUNT + q]; ++v) {
-      const esoc_p3f m = esoc_to_metres(load(b.voxels, std::size_t{p.voxel_capacity} * q + v), p.inv_scale());
+      const esoc_p3f m = esoc_to_metres(load(b.voxels, std::size_t{p.voxel_capacity} * q + v), inv_scale);
       std::uint32_t i = 0;
       while (i < size && !esoc_matches(load(b.map, i), m, tolerance)) ++i;
       compared += i < size ? i + 1 : size;
@@ -156,6 +164,82 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   c[ESOC_C_MAP_APPENDED] = appended;
   c[ESOC_C_MAP_DROP] = dropped;
   if (search_trips) *search_trips = compared;
+}
+
+void hash_scan(const Params& p, const esoc_rigid& pose, StageBuffers& b, HashTables& t) {
+  Counters& c = b.counters;
+  const std::uint32_t n = c[ESOC_C_KEPT];
+  const std::uint32_t mask = esoc_scan_mask(n, static_cast<std::uint32_t>(t.scan.size() - 1));
+  const float scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
+  const esoc_i32 floor_fixed = p.floor_fixed();
+  std::uint32_t voxels = 0, floor_cut = 0, out_of_range = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const esoc_p3f pt = load(b.kept, i);
+    if (esoc_to_fixed_axis(pt.z, scale) < floor_fixed) {
+      ++floor_cut;
+      continue;
+    }
+    const esoc_p3f w = esoc_transform_rigid(pt, pose);
+    const esoc_u64 key = esoc_in_world(w) ? esoc_voxel_key(w, inv_leaf) : ESOC_EMPTY_KEY;
+    if (key == ESOC_EMPTY_KEY) {  // the world check comes before any conversion
+      ++out_of_range;
+      continue;
+    }
+    const esoc_p3i v = esoc_to_fixed(w, scale);
+    std::uint32_t slot = esoc_first_slot(key, mask);
+    while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != key) slot = esoc_next_slot(slot, mask);
+    if (t.scan[slot].key == ESOC_EMPTY_KEY) {
+      t.scan[slot] = esoc_scan_slot{key, voxels, 0};
+      t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
+    }
+    esoc_voxel_sum& s = t.sums[t.scan[slot].voxel];
+    s.sx += v.x;
+    s.sy += v.y;
+    s.sz += v.z;
+    ++s.count;
+  }
+  c[ESOC_C_FLOOR] = floor_cut;
+  c[ESOC_C_KEY_RANGE] = out_of_range;
+  c[ESOC_C_SCAN_VOXELS] = voxels;
+}
+
+void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
+  Counters& c = b.counters;
+  const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
+  const std::uint32_t voxels = c[ESOC_C_SCAN_VOXELS];
+  const float inv_scale = p.inv_scale();
+  std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;
+  for (std::uint32_t v = 0; v < voxels; ++v) {
+#if defined(__GNUC__)
+    // The map is far larger than the caches: fetch a later voxel's slot early.
+    if (v + 8 < voxels) __builtin_prefetch(&t.map[esoc_first_slot(t.scan[t.sums[v + 8].slot].key, mask)], 1);
+#endif
+    const esoc_voxel_sum& s = t.sums[v];
+    const esoc_u64 key = t.scan[s.slot].key;
+    t.scan[s.slot].key = ESOC_EMPTY_KEY;
+    const esoc_p3f m = esoc_to_metres(esoc_centroid(s.sx, s.sy, s.sz, s.count), inv_scale);
+    std::uint32_t at = esoc_first_slot(key, mask);
+    while (t.map[at].key != ESOC_EMPTY_KEY && t.map[at].key != key) at = esoc_next_slot(at, mask);
+    esoc_map_slot& slot = t.map[at];
+    if (slot.key != key) {
+      if (size == p.map_capacity) {
+        ++dropped;
+        continue;
+      }
+      slot.key = key;
+      ++size;
+      ++appended;
+    } else {
+      ++matched;
+    }
+    slot.x = m.x;
+    slot.y = m.y;
+    slot.z = m.z;
+  }
+  c[ESOC_C_MAP_SIZE] = size;
+  c[ESOC_C_MAP_MATCHED] = matched;
+  c[ESOC_C_MAP_APPENDED] = appended;
+  c[ESOC_C_MAP_DROP] = dropped;
 }
 
 }  // namespace esoc::reference

@@ -79,6 +79,7 @@ void write_report(const std::string& path, const RunInfo& info, const std::vecto
         << ", \"gate_translation_m\": " << number(p.gate_translation_m)
         << ", \"gate_rotation_deg\": " << number(p.gate_rotation_deg) << ", \"revisit_m\": " << number(p.revisit_m)
         << ", \"transform\": " << quoted(p.six_dof ? "6dof" : "planar")
+        << ", \"engine\": " << quoted(p.engine == Engine::Hash ? "hash" : "paper") << ", \"leaf_m\": " << number(p.hash_leaf_m)
         << "},\n  \"scans\": [\n";
     for (std::size_t i = 0; i < records.size(); ++i) {
       write_record(out, records[i]);

@@ -113,6 +113,7 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
     update_.setArg(2, params_.match_tolerance());
     update_.setArg(3, map_);
     update_.setArg(4, counters_);
+    if (params_.engine == Engine::Hash) setup_hash_engine();
   } catch (const cl::Error& e) {
     throw cl_runtime::error("allocating buffers and kernels on " + entry.device_name, e);
   }
@@ -126,7 +127,62 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   map_transform({0.0f, 0.0f, 0.0f, 1.0f});
   map_transform_rigid({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   map_update();
+  if (params_.engine == Engine::Hash) {
+    hash_scan({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+    hash_merge();
+  }
   finish(nullptr);
+}
+
+void OpenClBackend::setup_hash_engine() {
+  // Empty tables, written once: their records are not a power of two in size,
+  // which enqueueFillBuffer needs.
+  const HashTables empty = allocate_hash_tables(params_);
+  const std::size_t scan = sizeof(esoc_scan_slot) * empty.scan.size(), map = sizeof(esoc_map_slot) * empty.map.size();
+  scan_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, scan);
+  voxel_sums_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(esoc_voxel_sum) * params_.input_capacity);
+  map_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, map);
+  queue_.enqueueWriteBuffer(scan_table_, CL_TRUE, 0, scan, empty.scan.data());
+  queue_.enqueueWriteBuffer(map_table_, CL_TRUE, 0, map, empty.map.data());
+  hash_scan_ = cl::Kernel(program_, "hash_scan");
+  hash_scan_.setArg(0, kept_);
+  hash_scan_.setArg(4, params_.scale_f());
+  hash_scan_.setArg(5, static_cast<cl_int>(params_.floor_fixed()));
+  hash_scan_.setArg(6, params_.hash_inv_leaf());
+  hash_scan_.setArg(7, static_cast<cl_uint>(empty.scan.size() - 1));
+  hash_scan_.setArg(8, scan_table_);
+  hash_scan_.setArg(9, voxel_sums_);
+  hash_scan_.setArg(10, counters_);
+  hash_merge_ = cl::Kernel(program_, "hash_merge");
+  hash_merge_.setArg(0, scan_table_);
+  hash_merge_.setArg(1, voxel_sums_);
+  hash_merge_.setArg(2, params_.inv_scale());
+  hash_merge_.setArg(3, static_cast<cl_uint>(empty.map.size() - 1));
+  hash_merge_.setArg(4, static_cast<cl_uint>(params_.map_capacity));
+  hash_merge_.setArg(5, map_table_);
+  hash_merge_.setArg(6, counters_);
+}
+
+void OpenClBackend::hash_scan(const esoc_rigid& m) {
+  hash_scan_.setArg(1, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+  hash_scan_.setArg(2, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+  hash_scan_.setArg(3, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+  scan_done_ = launch(hash_scan_, Stage::HashScan, deps_of({&scan_done_}));
+}
+
+void OpenClBackend::hash_merge() {
+  map_done_ = scan_done_ = launch(hash_merge_, Stage::HashMerge, deps_of({&scan_done_, &map_done_}));
+}
+
+std::vector<float> OpenClBackend::read_hash_map() {
+  finish(nullptr);
+  std::vector<esoc_map_slot> map(params_.hash_map_slots());
+  try {
+    queue_.enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the hash map back", e);
+  }
+  return hash_map_points(map);
 }
 
 void OpenClBackend::check_build_info(const std::string& source) {

@@ -41,6 +41,9 @@ class OpenClBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
+  void hash_scan(const esoc_rigid& world_from_lidar) override;
+  void hash_merge() override;
+  std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;
   std::vector<float> read_map() override;
@@ -55,6 +58,7 @@ class OpenClBackend final : public Backend {
               cl::Event* done);
   void download(const cl::Buffer& buffer, std::size_t bytes, void* data);
   void check_build_info(const std::string& source);
+  void setup_hash_engine();
 
   cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
 
@@ -65,8 +69,10 @@ class OpenClBackend final : public Backend {
   cl::Device device_;
   cl::CommandQueue queue_;
   cl::Program program_;
-  cl::Kernel scope_, scatter_, voxel_, init_, transform_, rigid_, update_;
+  cl::Kernel scope_, scatter_, voxel_, init_, transform_, rigid_, update_, hash_scan_, hash_merge_;
   cl::Buffer raw_, kept_, quadrants_, voxels_, map_, counters_;
+  // The hash engine's tables (allocated for Engine::Hash only).
+  cl::Buffer scan_table_, voxel_sums_, map_table_;
   // Last event of the scan stages and of the map, the two chains that an
   // out-of-order queue may overlap.
   cl::Event scan_done_, map_done_;

@@ -9,6 +9,8 @@
 typedef int esoc_i32;
 typedef uint esoc_u32;
 typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */
+typedef ulong esoc_u64;
+#define ESOC_U64(c) c##UL
 #define ESOC_FN static inline
 #define esoc_fabsf(v) fabs(v)
 #define esoc_isfinite(v) isfinite(v)
@@ -20,12 +22,22 @@ typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */
 typedef std::int32_t esoc_i32;
 typedef std::uint32_t esoc_u32;
 typedef std::int64_t esoc_i64;
+typedef std::uint64_t esoc_u64;
+#define ESOC_U64(c) c##ULL
 #define ESOC_FN static inline
 #define esoc_fabsf(v) std::fabs(v)
 #define esoc_isfinite(v) std::isfinite(v)
-/* std::nearbyint rounds half to even in the default rounding mode, which the
- * host never changes. */
-#define esoc_round_to_int(v) static_cast<esoc_i32>(std::nearbyint(v))
+/* Round half to even, as convert_int_rte. Adding and subtracting 1.5 * 2^52
+ * in double rounds to an integer in the default rounding mode (which the host
+ * never changes): exact for the float argument (|v| < 2^31 here), and without
+ * the libm call std::nearbyint costs on baseline x86-64. */
+#ifdef __FAST_MATH__
+#error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"
+#endif
+static inline esoc_i32 esoc_round_to_int(float v) {
+  const double magic = 6755399441055744.0;
+  return static_cast<esoc_i32>((static_cast<double>(v) + magic) - magic);
+}
 #endif
 
 #endif /* ESOC_COMPAT_H */

@@ -18,6 +18,8 @@
 #define ESOC_C_MAP_MATCHED 23  /* voxels that replaced a map point */
 #define ESOC_C_MAP_APPENDED 24 /* voxels appended to the map */
 #define ESOC_C_MAP_DROP 25     /* dropped: map full */
-#define ESOC_C_COUNT 26
+#define ESOC_C_KEY_RANGE 26    /* hash engine, dropped: outside the voxel key range */
+#define ESOC_C_SCAN_VOXELS 27  /* hash engine: voxels of this scan */
+#define ESOC_C_COUNT 28
 
 #endif /* ESOC_COUNTERS_H */

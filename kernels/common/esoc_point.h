@@ -44,6 +44,9 @@ ESOC_FN esoc_p3i esoc_to_fixed(esoc_p3f p, float scale) {
   return r;
 }
 
+/* One axis of it: the floor cut needs only z. */
+ESOC_FN esoc_i32 esoc_to_fixed_axis(float v, float scale) { return esoc_round_to_int(v * scale); }
+
 /* Quadrant index 0..3 for Q1..Q4, decided on the integer coordinates. */
 ESOC_FN int esoc_quadrant(esoc_p3i p) {
   if (p.x >= 0) return p.y >= 0 ? 0 : 3;

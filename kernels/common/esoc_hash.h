@@ -1,0 +1,87 @@
+/* The hash engine's per-point functions (beyond the paper; --engine hash):
+ * integer voxel keys in the world frame, their hash, and the probe rule of
+ * the open-addressing tables. Shared by the kernels and the CPU reference,
+ * so that both build identical tables. */
+#ifndef ESOC_HASH_H
+#define ESOC_HASH_H
+
+#include "esoc_point.h"
+
+/* Keys: 21 bits per axis, cells in [-2^20, 2^20), packed x | y | z into 63
+ * bits. All ones marks an empty slot and is no key. */
+#define ESOC_KEY_HALF 1048576
+#define ESOC_EMPTY_KEY (~ESOC_U64(0))
+/* World coordinates are accepted within +-100 km of the origin (float, before
+ * the conversion to integer mm), so that the conversion cannot overflow. */
+#define ESOC_WORLD_LIMIT_M 100000.0f
+
+/* The scan's voxels: a small open-addressing table from key to voxel number
+ * (16-byte slots, cache-resident for a scan), and the voxels' accumulators in
+ * first-seen order (64-bit fixed-point sums, count, and the slot to clear).
+ * The map table holds one voxel's point per slot. Same layout in OpenCL C and
+ * C++ (8-byte alignment: 16, 32 and 24 bytes). */
+typedef struct {
+  esoc_u64 key;
+  esoc_u32 voxel, unused;
+} esoc_scan_slot;
+
+typedef struct {
+  esoc_i64 sx, sy, sz;
+  esoc_u32 count, slot;
+} esoc_voxel_sum;
+
+typedef struct {
+  esoc_u64 key;
+  float x, y, z, unused;
+} esoc_map_slot;
+
+ESOC_FN int esoc_in_world(esoc_p3f p) {
+  return esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M && esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M &&
+         esoc_fabsf(p.z) < ESOC_WORLD_LIMIT_M;
+}
+
+/* floor(x) as an integer, for |x| < 2^31: truncation (the C and OpenCL
+ * float-to-int conversion) corrected below zero. No libm call, no division. */
+ESOC_FN esoc_i32 esoc_floor_to_int(float x) {
+  esoc_i32 t = (esoc_i32)x;
+  return (float)t > x ? t - 1 : t;
+}
+
+/* The key of the cell holding the world point `w` (within the world limit):
+ * cell = floor(coordinate * inv_leaf) per axis, in float; ESOC_EMPTY_KEY when
+ * a cell index is outside [-2^20, 2^20). */
+ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf) {
+  esoc_i32 cx = esoc_floor_to_int(w.x * inv_leaf), cy = esoc_floor_to_int(w.y * inv_leaf),
+           cz = esoc_floor_to_int(w.z * inv_leaf);
+  if (cx < -ESOC_KEY_HALF || cx >= ESOC_KEY_HALF || cy < -ESOC_KEY_HALF || cy >= ESOC_KEY_HALF ||
+      cz < -ESOC_KEY_HALF || cz >= ESOC_KEY_HALF)
+    return ESOC_EMPTY_KEY;
+  return ((esoc_u64)(cx + ESOC_KEY_HALF) << 42) | ((esoc_u64)(cy + ESOC_KEY_HALF) << 21) |
+         (esoc_u64)(cz + ESOC_KEY_HALF);
+}
+
+/* splitmix64's finaliser: every key bit reaches every slot bit. */
+ESOC_FN esoc_u64 esoc_key_hash(esoc_u64 k) {
+  k ^= k >> 30;
+  k *= ESOC_U64(0xbf58476d1ce4e5b9);
+  k ^= k >> 27;
+  k *= ESOC_U64(0x94d049bb133111eb);
+  k ^= k >> 31;
+  return k;
+}
+
+/* The scan table's mask for n points: the first power of two above n slots
+ * of the (larger) table: n points make at most n voxels, so a slot stays free
+ * and every probe ends, and a scan probes only a small, cache-resident part
+ * of the table. `max_mask` is the table's own. */
+ESOC_FN esoc_u32 esoc_scan_mask(esoc_u32 n, esoc_u32 max_mask) {
+  esoc_u32 slots = 2u;
+  while (slots <= n && slots - 1u < max_mask) slots <<= 1;
+  return slots - 1u;
+}
+
+/* Linear probing over a power-of-two table. */
+ESOC_FN esoc_u32 esoc_first_slot(esoc_u64 key, esoc_u32 mask) { return (esoc_u32)(esoc_key_hash(key) & mask); }
+ESOC_FN esoc_u32 esoc_next_slot(esoc_u32 slot, esoc_u32 mask) { return (slot + 1u) & mask; }
+
+#endif /* ESOC_HASH_H */
