@@ -1,0 +1,114 @@
+#include "fixtures.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "opencl_backend.hpp"
+#include "reference_backend.hpp"
+#include "rs16.hpp"
+#include "sequence.hpp"
+#include "trajectory.hpp"
+
+namespace esoc::bench {
+
+const ScanSet& simulated_scans(std::size_t count) {
+  static ScanSet set = [count] {
+    ScanSet s;
+    const sim::World world = sim::furnished_room(1);
+    const std::vector<Pose3> loop = sim::loop_around_table(sim::Drive{});
+    std::mt19937_64 rng(1);
+    sim::Rs16 sensor;
+    sensor.range_noise_m = 0.01;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Pose3& pose = loop[(5 * i) % loop.size()];
+      s.poses.push_back(pose);
+      s.scans.push_back(sim::scan(world, pose, sensor, rng));
+    }
+    return s;
+  }();
+  return set;
+}
+
+const ScanSet& balm_scans() {
+  static ScanSet set = [] {
+    ScanSet s;
+    const Sequence seq = Sequence::open(std::string(ESOC_SHARED_DATA) + "/balm_realworld_os0_indoor");
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      s.scans.push_back(seq.load(i));
+      s.poses.push_back(seq.scan(i).pose);
+    }
+    return s;
+  }();
+  return set;
+}
+
+std::vector<float> ball_cloud(std::size_t n, float radius, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-radius, radius);
+  std::vector<float> xyz;
+  xyz.reserve(3 * n);
+  while (xyz.size() < 3 * n) {
+    const float x = u(rng), y = u(rng), z = u(rng) * 0.3f;
+    if (x * x + y * y + z * z <= radius * radius) xyz.insert(xyz.end(), {x, y, z});
+  }
+  return xyz;
+}
+
+Params params_for(const std::string& engine, double range) {
+  Params p = engine == "hash" ? hash_engine_defaults(Params{}) : Params{};
+  p.max_range_m = range;
+  return p;
+}
+
+Stepper::Stepper(const std::string& backend, const Params& params) : params_(params) {
+  if (backend == "reference") backend_ = std::make_unique<ReferenceBackend>(params);
+  else backend_ = std::make_unique<OpenClBackend>(params, OpenClOptions{});
+  times_.fill(-1.0);
+}
+
+void Stepper::step(const std::vector<float>& xyz, const Pose3& pose) {
+  const auto n = static_cast<std::uint32_t>(xyz.size() / 3);
+  if (params_.engine == Engine::Hash) {
+    backend_->scope_limit(xyz.data(), n);
+    backend_->hash_scan(rigid_of(pose));
+    backend_->hash_merge();
+  } else {
+    if (started_) backend_->map_transform(relative_motion(planar(last_pose_), planar(pose)));
+    backend_->scope_limit(xyz.data(), n);
+    backend_->quadrant_scatter();
+    backend_->voxel_filter();
+    if (started_) backend_->map_update();
+    else backend_->map_init();
+  }
+  counters_ = backend_->finish(&times_);
+  last_pose_ = pose;
+  started_ = true;
+}
+
+void Stepper::prefill(std::size_t voxels, const ScanSet& warmup) {
+  if (params_.engine == Engine::Paper) {
+    for (std::size_t i = 0; i < warmup.scans.size(); ++i) step(warmup.scans[i], warmup.poses[i]);
+    return;
+  }
+  // Grids of points one voxel apart, in scope and above the floor cut, seen
+  // from poses 100 m and more from the loop: one new voxel per point.
+  const double leaf = params_.hash_leaf_m, half = 0.95 * params_.max_range_m / std::sqrt(3.0);
+  const int side = static_cast<int>(2 * half / leaf), height = static_cast<int>(half / leaf);
+  for (int chunk = 0; map_size() < voxels; ++chunk) {
+    std::vector<float> grid;
+    for (int i = 0; i < side && grid.size() / 3 < params_.input_capacity; ++i)
+      for (int j = 0; j < side; ++j)
+        for (int k = 0; k < height && grid.size() / 3 + map_size() < voxels; ++k)
+          grid.insert(grid.end(), {static_cast<float>(-half + (i + 0.5) * leaf),
+                                   static_cast<float>(-half + (j + 0.5) * leaf), static_cast<float>((k + 0.5) * leaf)});
+    if (grid.size() / 3 > params_.input_capacity) grid.resize(3 * params_.input_capacity);
+    Pose3 far = Pose3::Identity();
+    far.translation() = Eigen::Vector3d(100.0 + 20.0 * chunk, 0.0, 0.0);
+    backend_->scope_limit(grid.data(), static_cast<std::uint32_t>(grid.size() / 3));
+    backend_->hash_scan(rigid_of(far));
+    backend_->hash_merge();
+    counters_ = backend_->finish(nullptr);
+  }
+}
+
+}  // namespace esoc::bench

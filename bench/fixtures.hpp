@@ -1,0 +1,53 @@
+// What the benchmarks run on: simulated RS-16 scans along the demo loop, the
+// real BALM scans, synthetic clouds, and a step of either engine without the
+// gate (every step does the work of an integrated scan).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "backend.hpp"
+#include "pose.hpp"
+
+namespace esoc::bench {
+
+struct ScanSet {
+  std::vector<std::vector<float>> scans;  // packed xyz, LiDAR frame
+  std::vector<Pose3> poses;
+};
+
+// `count` RS-16 scans (28,800 rays) 0.125 m apart along the simulated loop.
+const ScanSet& simulated_scans(std::size_t count = 40);
+// The 24 BALM scans of ../shared/data with their poses.
+const ScanSet& balm_scans();
+// n points uniform in a ball of `radius` metres around the sensor.
+std::vector<float> ball_cloud(std::size_t n, float radius, std::uint64_t seed);
+
+Params params_for(const std::string& engine, double range);
+
+// One backend stepping through scans like the pipeline does on integrated
+// scans, for the engine in its params.
+class Stepper {
+ public:
+  Stepper(const std::string& backend, const Params& params);
+  // Runs one scan at `pose` and waits; device (or stage) times land in times().
+  void step(const std::vector<float>& xyz, const Pose3& pose);
+  // Fills the map to at least `voxels` points: the paper engine by stepping
+  // through `warmup`, the hash engine with synthetic voxels 50 m away.
+  void prefill(std::size_t voxels, const ScanSet& warmup);
+  std::uint32_t map_size() const { return counters_[ESOC_C_MAP_SIZE]; }
+  const StageTimes& times() const { return times_; }
+  const Counters& counters() const { return counters_; }
+  std::string describe() const { return backend_->describe(); }
+
+ private:
+  Params params_;
+  std::unique_ptr<Backend> backend_;
+  Pose3 last_pose_ = Pose3::Identity();
+  bool started_ = false;
+  Counters counters_{};
+  StageTimes times_{};
+};
+
+}  // namespace esoc::bench

@@ -1,0 +1,177 @@
+// esoc-bench: runs every benchmark (Google Benchmark flags apply) and, with
+// --results FILE, writes the medians, the ratios against each peer from the
+// same run, the targets and the machine as Markdown.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "esoc_bench.hpp"
+#include "text.hpp"
+
+namespace {
+
+struct Result {
+  double ms = 0;
+  std::map<std::string, double> counters;
+  std::string label;
+};
+
+// The console output, plus the medians (or the single runs) kept by name.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      const bool single = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+      if (!median && !single) continue;
+      Result& out = results[r.run_name.str()];
+      out.ms = r.GetAdjustedRealTime();
+      out.label = r.report_label;
+      for (const auto& [name, c] : r.counters) out.counters[name] = c.value;
+    }
+  }
+  std::map<std::string, Result> results;
+};
+
+std::string first_line_with(const std::string& path, const std::string& key) {
+  std::istringstream in(esoc::read_file(path));
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) return line.substr(line.find_first_of(":=") + 1);
+  return "?";
+}
+
+std::string fmt(double v, const char* f = "%.3f") {
+  char b[64];
+  std::snprintf(b, sizeof(b), f, v);
+  return b;
+}
+
+const Result* find(const std::map<std::string, Result>& r, const std::string& name) {
+  const auto it = r.find(name);
+  return it == r.end() ? nullptr : &it->second;
+}
+
+void write_results(const std::string& path, const std::map<std::string, Result>& r, const std::string& command) {
+  std::ostringstream md;
+  char date[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::string os = first_line_with("/etc/os-release", "PRETTY_NAME");
+  md << "# esoc-lam benchmark results\n\nMade by `" << command << "` on " << date
+     << ". Medians of the repetitions of one run; every ratio compares numbers from this same run.\n\n"
+     << "Machine: " << first_line_with("/proc/cpuinfo", "model name") << ", " << std::thread::hardware_concurrency()
+     << " cores," << first_line_with("/proc/meminfo", "MemTotal") << " memory, " << os << ", g++ " << __VERSION__
+     << ". OpenCL: " << (find(r, "pipeline/hash/opencl/sim_5m") ? find(r, "pipeline/hash/opencl/sim_5m")->label : "?")
+     << ".\n\nTimes are host wall time per scan: upload, every stage, and the counter read-back (kernel "
+        "launches and transfers included). Stage columns: device time from the OpenCL profiling events "
+        "(PoCL) or the stage's wall time (reference), in ms.\n\n";
+
+  md << "## Whole pipeline per scan\n\nSimulated RS-16 scans (28,800 rays) 0.125 m apart on the demo loop, "
+        "and the 24 real BALM scans (62-75k points); the hash engine's map prefilled to 16,384 points.\n\n"
+     << "| benchmark | ms per scan | stages (device ms) | map points |\n|---|---|---|---|\n";
+  for (const auto& [name, res] : r) {
+    if (name.rfind("pipeline/", 0) != 0) continue;
+    std::string stages;
+    for (const auto& [c, v] : res.counters)
+      if (c != "map_points") stages += (stages.empty() ? "" : ", ") + c + " " + fmt(v);
+    md << "| " << name << " | " << fmt(res.ms) << " | " << stages << " | "
+       << fmt(res.counters.count("map_points") ? res.counters.at("map_points") : 0, "%.0f") << " |\n";
+  }
+
+  md << "\n## Hash engine: points per scan\n\nPoints uniform in a 5 m disc-shaped ball, 8 scans 0.2 m apart.\n\n"
+     << "| points | reference ms | PoCL ms | reference ns/point |\n|---|---|---|---|\n";
+  for (int n = 1 << 10; n <= 1 << 17; n <<= 1) {
+    const Result* a = find(r, "points/hash/reference/" + std::to_string(n));
+    const Result* b = find(r, "points/hash/opencl/" + std::to_string(n));
+    if (!a || !b) continue;
+    md << "| " << n << " | " << fmt(a->ms) << " | " << fmt(b->ms) << " | " << fmt(a->ms * 1e6 / n, "%.1f") << " |\n";
+  }
+
+  md << "\n## Hash engine: map size\n\nThe simulated scans at 5 m, the map prefilled to the size given.\n\n"
+     << "| map points (prefill) | reference ms | PoCL ms |\n|---|---|---|\n";
+  for (int m : {1 << 10, 1 << 14, 1 << 17, 1 << 20}) {
+    const Result* a = find(r, "map/hash/reference/" + std::to_string(m));
+    const Result* b = find(r, "map/hash/opencl/" + std::to_string(m));
+    if (a && b) md << "| " << m << " | " << fmt(a->ms) << " | " << fmt(b->ms) << " |\n";
+  }
+
+  md << "\n## Peers on the same scans\n\n| benchmark | ms per scan |\n|---|---|\n";
+  for (const auto& [name, res] : r)
+    if (name.rfind("peer/", 0) == 0) md << "| " << name << " | " << fmt(res.ms) << " |\n";
+
+  const Result* hash_ref = find(r, "map/hash/reference/16384");
+  const Result* hash_cl = find(r, "map/hash/opencl/16384");
+  md << "\n## Ratios (peer time / esoc-lam time, same scans, same run)\n\n"
+     << "esoc-lam here is the hash engine's whole pipeline on the reference backend, simulated scans at 5 m, "
+        "map of 16,384+ points (`map/hash/reference/16384`).\n\n| peer | peer ms | ratio |\n|---|---|---|\n";
+  for (const auto& [name, res] : r)
+    if (name.rfind("peer/", 0) == 0 && name.find("/sim") != std::string::npos && hash_ref)
+      md << "| " << name << " | " << fmt(res.ms) << " | " << fmt(res.ms / hash_ref->ms, "%.2fx") << " |\n";
+
+  md << "\n## Targets\n\n";
+  auto target = [&](const std::string& what, bool ok, const std::string& measured) {
+    md << "- " << (ok ? "met" : "**missed**") << ": " << what << " (measured " << measured << ")\n";
+  };
+  const Result* voxelgrid = find(r, "peer/pcl_voxelgrid/sim");
+  const Result* big = find(r, "map/hash/reference/1048576");
+  const Result* big_cl = find(r, "map/hash/opencl/1048576");
+  if (hash_cl) target("hash engine on PoCL <= 1 ms per 28,800-point scan at 5 m, map >= 16k", hash_cl->ms <= 1.0,
+                      fmt(hash_cl->ms) + " ms");
+  if (hash_ref) target("hash engine on the reference <= 0.5 ms", hash_ref->ms <= 0.5, fmt(hash_ref->ms) + " ms");
+  if (hash_ref && voxelgrid)
+    target("reference whole pipeline >= 3x faster than PCL VoxelGrid alone", voxelgrid->ms >= 3 * hash_ref->ms,
+           fmt(voxelgrid->ms / hash_ref->ms, "%.2fx"));
+  if (hash_ref && big) target("reference per-scan cost with a 1M-point map <= 1.5x the 16k one", big->ms <= 1.5 * hash_ref->ms,
+                              fmt(big->ms / hash_ref->ms, "%.2fx"));
+  if (hash_cl && big_cl) target("PoCL per-scan cost with a 1M-point map <= 1.5x the 16k one", big_cl->ms <= 1.5 * hash_cl->ms,
+                                fmt(big_cl->ms / hash_cl->ms, "%.2fx"));
+  for (const char* b : {"reference", "opencl"}) {
+    const Result* paper = find(r, std::string("pipeline/paper/") + b + "/sim_2m");
+    if (paper)
+      md << "- the paper engine (" << b << ", 2 m, the paper's range) takes " << fmt(paper->ms)
+         << " ms per scan here, against the paper's 31 ms on the DE1-SoC at 50 MHz (" << fmt(31.0 / paper->ms, "%.1fx")
+         << " faster on this machine's CPU)\n";
+  }
+  esoc::write_atomically(path, [&](std::ostream& o) { o << md.str(); });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string results, command = "esoc-bench";
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--results") == 0 && i + 1 < argc) {
+      results = argv[++i];
+      continue;
+    }
+    if (i > 0) command += std::string(" ") + argv[i];
+    args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
+  esoc::bench::register_pipeline_benchmarks();
+  esoc::bench::register_peer_benchmarks();
+  Collector collector;
+  try {
+    benchmark::RunSpecifiedBenchmarks(&collector);
+    if (!results.empty()) write_results(results, collector.results, command);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "esoc-bench: error: %s\n", e.what());
+    return 1;
+  }
+  benchmark::Shutdown();
+  return 0;
+}
