@@ -69,8 +69,7 @@ Stepper::Stepper(const std::string& backend, const Params& params) : params_(par
 void Stepper::step(const std::vector<float>& xyz, const Pose3& pose) {
   const auto n = static_cast<std::uint32_t>(xyz.size() / 3);
   if (params_.engine == Engine::Hash) {
-    backend_->scope_limit(xyz.data(), n);
-    backend_->hash_scan(rigid_of(pose));
+    backend_->hash_scan(xyz.data(), n, rigid_of(pose));
     backend_->hash_merge();
   } else {
     if (started_) backend_->map_transform(relative_motion(planar(last_pose_), planar(pose)));
@@ -104,8 +103,7 @@ void Stepper::prefill(std::size_t voxels, const ScanSet& warmup) {
     if (grid.size() / 3 > params_.input_capacity) grid.resize(3 * params_.input_capacity);
     Pose3 far = Pose3::Identity();
     far.translation() = Eigen::Vector3d(100.0 + 20.0 * chunk, 0.0, 0.0);
-    backend_->scope_limit(grid.data(), static_cast<std::uint32_t>(grid.size() / 3));
-    backend_->hash_scan(rigid_of(far));
+    backend_->hash_scan(grid.data(), static_cast<std::uint32_t>(grid.size() / 3), rigid_of(far));
     backend_->hash_merge();
     counters_ = backend_->finish(nullptr);
   }

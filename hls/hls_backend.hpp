@@ -24,7 +24,7 @@ class HlsBackend final : public Backend {
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
   // The HLS components implement the paper's engine; these throw.
-  void hash_scan(const esoc_rigid& world_from_lidar) override;
+  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
   void hash_merge() override;
   std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;

@@ -6,14 +6,8 @@
 
 ESOC_TASK __kernel void scope_limit(__global const float *restrict raw, uint n, float max_range_sq,
                                     __global float *restrict kept, __global uint *restrict counters) {
-  uint nonfinite = 0, out_of_range = 0, in_scope = 0, stride = 1;
-  if (n > ESOC_INPUT_CAP) {
-    for (uint i = 0; i < n; ++i) {
-      esoc_p3f p = esoc_load_p3f(raw, i);
-      in_scope += esoc_scope_class(p.x, p.y, p.z, max_range_sq) == ESOC_SCOPE_KEEP;
-    }
-    stride = esoc_decimation_stride(in_scope, ESOC_INPUT_CAP);
-  }
+  uint nonfinite = 0, out_of_range = 0, in_scope = 0;
+  uint stride = esoc_scope_stride(raw, n, max_range_sq);
   uint seen = 0, out = 0;
   for (uint i = 0; i < n; ++i) {
     esoc_p3f p = esoc_load_p3f(raw, i);

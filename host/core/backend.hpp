@@ -72,9 +72,9 @@ class Backend {
   virtual void map_transform_rigid(const esoc_rigid& motion) = 0;  // 6-DoF mode
   virtual void map_update() = 0;
 
-  // The hash engine (Engine::Hash): the kept points into the scan table
-  // through the scan's pose, then the scan's voxels into the world-frame map.
-  virtual void hash_scan(const esoc_rigid& world_from_lidar) = 0;
+  // The hash engine (Engine::Hash): a raw scan (scope-limited on the way)
+  // into the scan's voxels through its pose, then those into the world-frame map.
+  virtual void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) = 0;
   virtual void hash_merge() = 0;
   // The hash engine's map, world frame, in key order (hash_map_points).
   virtual std::vector<float> read_hash_map() = 0;

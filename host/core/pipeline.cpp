@@ -53,8 +53,7 @@ void Pipeline::enqueue_paper_engine(Outcome o, const std::vector<float>& xyz, co
 
 void Pipeline::enqueue_hash_engine(Outcome o, const std::vector<float>& xyz, const Pose3& pose) {
   if (o == Outcome::Revisit) return;  // the map is in the world frame: nothing moves
-  backend_->scope_limit(xyz.data(), static_cast<std::uint32_t>(xyz.size() / 3));
-  backend_->hash_scan(rigid_of(pose));
+  backend_->hash_scan(xyz.data(), static_cast<std::uint32_t>(xyz.size() / 3), rigid_of(pose));
   backend_->hash_merge();
 }
 

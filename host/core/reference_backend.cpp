@@ -50,8 +50,9 @@ void ReferenceBackend::map_update() {
   timed(Stage::MapUpdate, [&] { reference::map_update(params_, buffers_, &trips_.map_update); });
 }
 
-void ReferenceBackend::hash_scan(const esoc_rigid& world_from_lidar) {
-  timed(Stage::HashScan, [&] { reference::hash_scan(params_, world_from_lidar, buffers_, tables_); });
+void ReferenceBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) {
+  require_raw_fits(params_, n);
+  timed(Stage::HashScan, [&] { reference::hash_scan(params_, xyz, n, world_from_lidar, buffers_, tables_); });
 }
 
 void ReferenceBackend::hash_merge() {

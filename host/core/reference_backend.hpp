@@ -25,7 +25,7 @@ class ReferenceBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
-  void hash_scan(const esoc_rigid& world_from_lidar) override;
+  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
   void hash_merge() override;
   std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;

@@ -1,5 +1,6 @@
 #include "reference_stages.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace esoc::reference {
@@ -20,18 +21,21 @@ void store(std::vector<std::int32_t>& b, std::size_t i, esoc_p3i p) {
   b[3 * i + 2] = p.z;
 }
 
+// Decimation needs the count in scope first; a scan that fits needs none.
+std::uint32_t scope_stride(const Params& p, const float* raw, std::uint32_t n) {
+  if (n <= p.input_capacity) return 1;
+  const float r2 = p.max_range_sq();
+  std::uint32_t in_scope = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], r2) == ESOC_SCOPE_KEEP;
+  return esoc_decimation_stride(in_scope, p.input_capacity);
+}
+
 }  // namespace
 
 void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b) {
   const float r2 = p.max_range_sq();
-  // Decimation needs the count in scope first; a scan that fits needs none.
-  std::uint32_t stride = 1;
-  if (n > p.input_capacity) {
-    std::uint32_t in_scope = 0;
-    for (std::uint32_t i = 0; i < n; ++i)
-      in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], r2) == ESOC_SCOPE_KEEP;
-    stride = esoc_decimation_stride(in_scope, p.input_capacity);
-  }
+  const std::uint32_t stride = scope_stride(p, raw, n);
   std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
     const float* q = raw + 3 * std::size_t{i};
@@ -166,15 +170,21 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   if (search_trips) *search_trips = compared;
 }
 
-void hash_scan(const Params& p, const esoc_rigid& pose, StageBuffers& b, HashTables& t) {
-  Counters& c = b.counters;
-  const std::uint32_t n = c[ESOC_C_KEPT];
-  const std::uint32_t mask = esoc_scan_mask(n, static_cast<std::uint32_t>(t.scan.size() - 1));
-  const float scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
+void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, StageBuffers& b,
+               HashTables& t) {
+  const float r2 = p.max_range_sq(), scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
   const esoc_i32 floor_fixed = p.floor_fixed();
-  std::uint32_t voxels = 0, floor_cut = 0, out_of_range = 0;
+  const std::uint32_t stride = scope_stride(p, raw, n);
+  const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
+  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
+  std::uint32_t voxels = 0, floor_cut = 0, off_grid = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_p3f pt = load(b.kept, i);
+    const esoc_p3f pt{raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]};
+    const int cls = esoc_scope_class(pt.x, pt.y, pt.z, r2);
+    nonfinite += cls == ESOC_SCOPE_NONFINITE;
+    out_of_range += cls == ESOC_SCOPE_OUT_OF_RANGE;
+    if (cls != ESOC_SCOPE_KEEP || in_scope++ % stride != 0) continue;
+    ++kept;
     if (esoc_to_fixed_axis(pt.z, scale) < floor_fixed) {
       ++floor_cut;
       continue;
@@ -182,7 +192,7 @@ void hash_scan(const Params& p, const esoc_rigid& pose, StageBuffers& b, HashTab
     const esoc_p3f w = esoc_transform_rigid(pt, pose);
     const esoc_u64 key = esoc_in_world(w) ? esoc_voxel_key(w, inv_leaf) : ESOC_EMPTY_KEY;
     if (key == ESOC_EMPTY_KEY) {  // the world check comes before any conversion
-      ++out_of_range;
+      ++off_grid;
       continue;
     }
     const esoc_p3i v = esoc_to_fixed(w, scale);
@@ -198,8 +208,14 @@ void hash_scan(const Params& p, const esoc_rigid& pose, StageBuffers& b, HashTab
     s.sz += v.z;
     ++s.count;
   }
+  Counters& c = b.counters;
+  c[ESOC_C_POINTS_IN] = n;
+  c[ESOC_C_NONFINITE] = nonfinite;
+  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
+  c[ESOC_C_INPUT_CAP] = in_scope - kept;
+  c[ESOC_C_KEPT] = kept;
   c[ESOC_C_FLOOR] = floor_cut;
-  c[ESOC_C_KEY_RANGE] = out_of_range;
+  c[ESOC_C_KEY_RANGE] = off_grid;
   c[ESOC_C_SCAN_VOXELS] = voxels;
 }
 

@@ -21,7 +21,8 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b);
 void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips = nullptr);
 
 // The hash engine (kernels/hash_scan.cl, kernels/hash_merge.cl).
-void hash_scan(const Params& p, const esoc_rigid& world_from_lidar, StageBuffers& b, HashTables& t);
+void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, StageBuffers& b,
+               HashTables& t);
 void hash_merge(const Params& p, StageBuffers& b, HashTables& t);
 
 }  // namespace esoc::reference

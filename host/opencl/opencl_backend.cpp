@@ -128,7 +128,7 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   map_transform_rigid({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   map_update();
   if (params_.engine == Engine::Hash) {
-    hash_scan({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+    hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
     hash_merge();
   }
   finish(nullptr);
@@ -145,14 +145,15 @@ void OpenClBackend::setup_hash_engine() {
   queue_.enqueueWriteBuffer(scan_table_, CL_TRUE, 0, scan, empty.scan.data());
   queue_.enqueueWriteBuffer(map_table_, CL_TRUE, 0, map, empty.map.data());
   hash_scan_ = cl::Kernel(program_, "hash_scan");
-  hash_scan_.setArg(0, kept_);
-  hash_scan_.setArg(4, params_.scale_f());
-  hash_scan_.setArg(5, static_cast<cl_int>(params_.floor_fixed()));
-  hash_scan_.setArg(6, params_.hash_inv_leaf());
-  hash_scan_.setArg(7, static_cast<cl_uint>(empty.scan.size() - 1));
-  hash_scan_.setArg(8, scan_table_);
-  hash_scan_.setArg(9, voxel_sums_);
-  hash_scan_.setArg(10, counters_);
+  hash_scan_.setArg(0, raw_);
+  hash_scan_.setArg(2, params_.max_range_sq());
+  hash_scan_.setArg(6, params_.scale_f());
+  hash_scan_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
+  hash_scan_.setArg(8, params_.hash_inv_leaf());
+  hash_scan_.setArg(9, static_cast<cl_uint>(empty.scan.size() - 1));
+  hash_scan_.setArg(10, scan_table_);
+  hash_scan_.setArg(11, voxel_sums_);
+  hash_scan_.setArg(12, counters_);
   hash_merge_ = cl::Kernel(program_, "hash_merge");
   hash_merge_.setArg(0, scan_table_);
   hash_merge_.setArg(1, voxel_sums_);
@@ -163,11 +164,13 @@ void OpenClBackend::setup_hash_engine() {
   hash_merge_.setArg(6, counters_);
 }
 
-void OpenClBackend::hash_scan(const esoc_rigid& m) {
-  hash_scan_.setArg(1, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
-  hash_scan_.setArg(2, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
-  hash_scan_.setArg(3, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
-  scan_done_ = launch(hash_scan_, Stage::HashScan, deps_of({&scan_done_}));
+void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
+  const cl::Event written = upload_scan(xyz, n);
+  hash_scan_.setArg(1, static_cast<cl_uint>(n));
+  hash_scan_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+  hash_scan_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+  hash_scan_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+  scan_done_ = launch(hash_scan_, Stage::HashScan, deps_of({&written, &scan_done_}));
 }
 
 void OpenClBackend::hash_merge() {
@@ -259,17 +262,21 @@ cl::Event OpenClBackend::launch(cl::Kernel& kernel, Stage stage, const std::vect
   return done;
 }
 
-void OpenClBackend::scope_limit(const float* xyz, std::uint32_t n) {
+cl::Event OpenClBackend::upload_scan(const float* xyz, std::uint32_t n) {
   require_raw_fits(params_, n);
   cl::Event written;
   try {
-    const auto deps = deps_of({&scan_done_});
-    if (n > 0) upload(raw_, sizeof(float) * 3 * n, xyz, deps, &written);
-    scope_.setArg(1, static_cast<cl_uint>(n));
+    // Non-blocking: finish() waits for it before `xyz` may go.
+    if (n > 0) upload(raw_, sizeof(float) * 3 * n, xyz, deps_of({&scan_done_}), &written);
   } catch (const cl::Error& e) {
     throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
   }
-  // The upload is non-blocking: finish() waits for it before `xyz` may go.
+  return written;
+}
+
+void OpenClBackend::scope_limit(const float* xyz, std::uint32_t n) {
+  const cl::Event written = upload_scan(xyz, n);
+  scope_.setArg(1, static_cast<cl_uint>(n));
   scan_done_ = launch(scope_, Stage::ScopeLimit, deps_of({&written, &scan_done_}));
 }
 

@@ -41,7 +41,7 @@ class OpenClBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
-  void hash_scan(const esoc_rigid& world_from_lidar) override;
+  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
   void hash_merge() override;
   std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;
@@ -59,6 +59,7 @@ class OpenClBackend final : public Backend {
   void download(const cl::Buffer& buffer, std::size_t bytes, void* data);
   void check_build_info(const std::string& source);
   void setup_hash_engine();
+  cl::Event upload_scan(const float* xyz, std::uint32_t n);  // into raw_
 
   cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
 
