@@ -17,7 +17,8 @@ foreach(name
     cli_test
     opencl_runtime_test
     eval_test
-    accuracy_test)
+    accuracy_test
+    hash_engine_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

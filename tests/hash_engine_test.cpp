@@ -1,0 +1,152 @@
+// The hash engine (--engine hash): kernels equal to the reference bit for bit,
+// its semantics, its drops, and its accuracy against the paper's engine.
+#include <cmath>
+#include <limits>
+
+#include "evaluate.hpp"
+#include "pipeline.hpp"
+#include "rs16.hpp"
+#include "support.hpp"
+#include "trajectory.hpp"
+
+namespace esoc::test {
+namespace {
+
+Params hash_params() {
+  Params p = hash_engine_defaults(Params{});
+  p.max_range_m = 5.0;
+  p.input_capacity = 50000;
+  p.map_capacity = 100000;
+  return p;
+}
+
+Pose3 pose_at(double x, double y, double yaw, double pitch = 0) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                   .toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, 0.4);
+  return p;
+}
+
+struct Step {
+  std::vector<float> scan;
+  Pose3 pose;
+};
+
+// Runs the steps on a backend; returns each step's counters and the final map.
+std::pair<std::vector<Counters>, std::vector<float>> run(const std::string& backend, const Params& p,
+                                                         const std::vector<Step>& steps) {
+  auto b = make_backend(backend, p);
+  std::vector<Counters> counters;
+  for (const auto& s : steps) {
+    b->hash_scan(s.scan.data(), static_cast<std::uint32_t>(s.scan.size() / 3), rigid_of(s.pose));
+    b->hash_merge();
+    counters.push_back(b->finish(nullptr));
+  }
+  return {counters, b->read_hash_map()};
+}
+
+void expect_backends_agree(const Params& p, const std::vector<Step>& steps) {
+  const auto ref = run("reference", p, steps);
+  const auto cl = run("opencl", p, steps);
+  ASSERT_EQ(ref.first.size(), cl.first.size());
+  for (std::size_t i = 0; i < ref.first.size(); ++i) EXPECT_EQ(ref.first[i], cl.first[i]) << "step " << i;
+  EXPECT_TRUE(same_bits(ref.second, cl.second));
+}
+
+TEST(HashEngine, KernelsMatchReferenceOnSeededScansAndPoses) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-3, 3), a(-3.2, 3.2), tilt(-0.3, 0.3);
+  std::vector<Step> steps;
+  for (std::uint64_t k = 0; k < 6; ++k) steps.push_back({random_cloud(k + 1, 20000, 6.0f), pose_at(u(rng), u(rng), a(rng), tilt(rng))});
+  expect_backends_agree(hash_params(), steps);
+}
+
+TEST(HashEngine, KernelsMatchReferenceOnEdgeCases) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  std::vector<float> edges = {nan, 0, 0, 0, inf, 0, 0.1f, 0.2f, 0.3f, -0.1f, -0.2f, 0.3f, 0.0f, 0.0f, 0.0f,
+                              -0.0f, -0.0f, 0.0f, 0.0999999f, 0.1f, 0.05f, 0.5f, 0.5f, -0.38f, 0.5f, 0.5f, -0.381f};
+  for (int i = -20; i <= 20; ++i) edges.insert(edges.end(), {0.1f * i, -0.1f * i, 0.05f * i});  // cell borders
+  expect_backends_agree(hash_params(), {{{}, Pose3::Identity()}, {edges, Pose3::Identity()}, {edges, pose_at(-1.05, 2.35, 1.0)}});
+}
+
+TEST(HashEngine, PointsBeyondTheWorldLimitAreCountedAsKeyRange) {
+  const Params p = hash_params();
+  Pose3 far = Pose3::Identity();
+  far.translation() = Eigen::Vector3d(99999.5, 0, 0);
+  const std::vector<Step> steps = {{{0.2f, 0, 0.1f, 0.8f, 0, 0.1f}, far}};
+  expect_backends_agree(p, steps);
+  const auto [counters, map] = run("reference", p, steps);
+  EXPECT_EQ(counters[0][ESOC_C_KEY_RANGE], 1u);  // 99999.5 + 0.8 m is past 100 km
+  EXPECT_EQ(map.size(), 3u);
+}
+
+TEST(HashEngine, OverflowsAreCountedLikeTheReference) {
+  Params p = hash_params();
+  p.input_capacity = 5000;  // decimation
+  p.map_capacity = 700;     // a full map
+  const std::vector<Step> steps = {{random_cloud(8, 30000, 4.0f), Pose3::Identity()},
+                                   {random_cloud(9, 30000, 4.0f), pose_at(0.5, 0, 0.2)}};
+  expect_backends_agree(p, steps);
+  const auto [counters, map] = run("reference", p, steps);
+  EXPECT_GT(counters[0][ESOC_C_INPUT_CAP], 0u);
+  EXPECT_LE(counters[0][ESOC_C_KEPT], p.input_capacity);
+  EXPECT_GT(counters[1][ESOC_C_MAP_DROP], 0u);
+  EXPECT_EQ(map.size() / 3, p.map_capacity);
+  EXPECT_EQ(counters[1][ESOC_C_MAP_MATCHED] + counters[1][ESOC_C_MAP_APPENDED] + counters[1][ESOC_C_MAP_DROP],
+            counters[1][ESOC_C_SCAN_VOXELS]);
+}
+
+TEST(HashEngine, AVoxelIsTheMeanOfItsPointsInFixedPoint) {
+  const auto [counters, map] = run("reference", hash_params(), {{{0.11f, 0.12f, 0.13f, 0.15f, 0.18f, 0.19f}, Pose3::Identity()}});
+  ASSERT_EQ(map.size(), 3u);
+  EXPECT_EQ(counters[0][ESOC_C_SCAN_VOXELS], 1u);
+  EXPECT_EQ(map[0], 130 * 0.001f);
+  EXPECT_EQ(map[1], 150 * 0.001f);
+  EXPECT_EQ(map[2], 160 * 0.001f);
+}
+
+TEST(HashEngine, TheMapIsInTheWorldFrameAndTheNewerViewWins) {
+  // The same world point from two poses: one voxel, holding the second view.
+  const Pose3 a = pose_at(0, 0, 0), b = pose_at(1.0, 0.5, 0.7);
+  const Eigen::Vector3d world(1.23, 0.77, 0.55);
+  auto in = [&](const Pose3& pose, const Eigen::Vector3d& offset) {
+    const Eigen::Vector3d p = pose.inverse() * (world + offset);
+    return std::vector<float>{float(p.x()), float(p.y()), float(p.z())};
+  };
+  const auto [counters, map] =
+      run("reference", hash_params(), {{in(a, {0, 0, 0}), a}, {in(b, {0.01, 0.01, 0.01}), b}});
+  ASSERT_EQ(map.size(), 3u);
+  EXPECT_EQ(counters[1][ESOC_C_MAP_MATCHED], 1u);
+  EXPECT_NEAR(map[0], 1.24, 0.0015);
+  EXPECT_NEAR(map[2], 0.56, 0.0015);
+}
+
+TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaperEngine) {
+  const sim::World world = sim::furnished_room(1);
+  const std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
+  std::mt19937_64 rng(1);
+  sim::Rs16 sensor;
+  sensor.range_noise_m = 0.01;
+  std::vector<std::vector<float>> scans;
+  for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
+  auto map_with = [&](const std::string& backend, const Params& p) {
+    Pipeline pipeline(p, make_backend(backend, p));
+    for (std::size_t i = 0; i < scans.size(); ++i) pipeline.process(i, scans[i], poses[i]);
+    return pipeline.map(Frame::World);
+  };
+  Params hash = hash_engine_defaults(Params{});
+  hash.map_capacity = 1 << 16;
+  const auto hash_ref = map_with("reference", hash);
+  EXPECT_TRUE(same_bits(hash_ref, map_with("opencl", hash)));
+  const eval::ScanSource source{scans.size(), [&](std::size_t i) { return scans[i]; }};
+  const auto score = [&](const std::vector<float>& map) {
+    return eval::evaluate(map, source, poses, poses, world, Params{}, eval::QualityOptions{}).map;
+  };
+  const eval::CloudQuality h = score(hash_ref), paper = score(map_with("reference", Params{}));
+  EXPECT_LE(h.error_share, paper.error_share + 0.001);
+  EXPECT_GE(h.coverage_share, paper.coverage_share);
+}
+
+}  // namespace
+}  // namespace esoc::test
