@@ -47,7 +47,12 @@ class Collector : public benchmark::ConsoleReporter {
 std::string first_line_with(const std::string& path, const std::string& key) {
   std::istringstream in(esoc::read_file(path));
   for (std::string line; std::getline(in, line);)
-    if (line.rfind(key, 0) == 0) return line.substr(line.find_first_of(":=") + 1);
+    if (line.rfind(key, 0) == 0) {
+      std::string v = line.substr(line.find_first_of(":=") + 1);
+      v.erase(0, v.find_first_not_of(" \t\""));
+      v.erase(v.find_last_not_of(" \t\"") + 1);
+      return v;
+    }
   return "?";
 }
 
@@ -71,7 +76,7 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
   md << "# esoc-lam benchmark results\n\nMade by `" << command << "` on " << date
      << ". Medians of the repetitions of one run; every ratio compares numbers from this same run.\n\n"
      << "Machine: " << first_line_with("/proc/cpuinfo", "model name") << ", " << std::thread::hardware_concurrency()
-     << " cores," << first_line_with("/proc/meminfo", "MemTotal") << " memory, " << os << ", g++ " << __VERSION__
+     << " cores, " << first_line_with("/proc/meminfo", "MemTotal") << " of memory, " << os << ", g++ " << __VERSION__
      << ". OpenCL: " << (find(r, "pipeline/hash/opencl/sim_5m") ? find(r, "pipeline/hash/opencl/sim_5m")->label : "?")
      << ".\n\nTimes are host wall time per scan: upload, every stage, and the counter read-back (kernel "
         "launches and transfers included). Stage columns: device time from the OpenCL profiling events "
@@ -89,7 +94,8 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
        << fmt(res.counters.count("map_points") ? res.counters.at("map_points") : 0, "%.0f") << " |\n";
   }
 
-  md << "\n## Hash engine: points per scan\n\nPoints uniform in a 5 m disc-shaped ball, 8 scans 0.2 m apart.\n\n"
+  md << "\n## Hash engine: points per scan\n\nPoints uniform in a flattened 5 m ball (z scaled by 0.3), 8 scans "
+        "0.2 m apart, the map empty at the start.\n\n"
      << "| points | reference ms | PoCL ms | reference ns/point |\n|---|---|---|---|\n";
   for (int n = 1 << 10; n <= 1 << 17; n <<= 1) {
     const Result* a = find(r, "points/hash/reference/" + std::to_string(n));
