@@ -21,6 +21,16 @@ void store(std::vector<std::int32_t>& b, std::size_t i, esoc_p3i p) {
   b[3 * i + 2] = p.z;
 }
 
+// The scope limiter's counters (both engines' first stage writes them).
+void store_scope_counters(Counters& c, std::uint32_t n, std::uint32_t nonfinite, std::uint32_t out_of_range,
+                          std::uint32_t in_scope, std::uint32_t kept) {
+  c[ESOC_C_POINTS_IN] = n;
+  c[ESOC_C_NONFINITE] = nonfinite;
+  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
+  c[ESOC_C_INPUT_CAP] = in_scope - kept;
+  c[ESOC_C_KEPT] = kept;
+}
+
 // Decimation needs the count in scope first; a scan that fits needs none.
 std::uint32_t scope_stride(const Params& p, const float* raw, std::uint32_t n) {
   if (n <= p.input_capacity) return 1;
@@ -45,12 +55,7 @@ void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffer
     if (cls != ESOC_SCOPE_KEEP) continue;
     if (in_scope++ % stride == 0) store(b.kept, kept++, {q[0], q[1], q[2]});
   }
-  Counters& c = b.counters;
-  c[ESOC_C_POINTS_IN] = n;
-  c[ESOC_C_NONFINITE] = nonfinite;
-  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  c[ESOC_C_INPUT_CAP] = in_scope - kept;
-  c[ESOC_C_KEPT] = kept;
+  store_scope_counters(b.counters, n, nonfinite, out_of_range, in_scope, kept);
 }
 
 void quadrant_scatter(const Params& p, StageBuffers& b) {
@@ -209,11 +214,7 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     ++s.count;
   }
   Counters& c = b.counters;
-  c[ESOC_C_POINTS_IN] = n;
-  c[ESOC_C_NONFINITE] = nonfinite;
-  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  c[ESOC_C_INPUT_CAP] = in_scope - kept;
-  c[ESOC_C_KEPT] = kept;
+  store_scope_counters(c, n, nonfinite, out_of_range, in_scope, kept);
   c[ESOC_C_FLOOR] = floor_cut;
   c[ESOC_C_KEY_RANGE] = off_grid;
   c[ESOC_C_SCAN_VOXELS] = voxels;

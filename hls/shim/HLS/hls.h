@@ -28,37 +28,28 @@ template <int N> struct latency {};
 template <int N> struct maxburst {};
 template <int N> struct align {};
 
+// Both stream ends are one FIFO here; the testbench writes a stream_in and
+// reads a stream_out, the component the other way round.
 template <class T>
-class stream_in {
+class fifo {
  public:
-  void write(const T& v) { fifo_.push_back(v); }  // testbench side
+  void write(const T& v) { items_.push_back(v); }
   T read() {
-    if (fifo_.empty()) throw std::logic_error("HLS shim: read from an empty stream_in");
-    T v = fifo_.front();
-    fifo_.pop_front();
+    if (items_.empty()) throw std::logic_error("HLS shim: read from an empty stream");
+    T v = items_.front();
+    items_.pop_front();
     return v;
   }
-  std::size_t size() const { return fifo_.size(); }
+  std::size_t size() const { return items_.size(); }
 
  private:
-  std::deque<T> fifo_;
+  std::deque<T> items_;
 };
 
 template <class T>
-class stream_out {
- public:
-  void write(const T& v) { fifo_.push_back(v); }  // component side
-  T read() {                                      // testbench side
-    if (fifo_.empty()) throw std::logic_error("HLS shim: read from an empty stream_out");
-    T v = fifo_.front();
-    fifo_.pop_front();
-    return v;
-  }
-  std::size_t size() const { return fifo_.size(); }
-
- private:
-  std::deque<T> fifo_;
-};
+class stream_in : public fifo<T> {};
+template <class T>
+class stream_out : public fifo<T> {};
 
 template <class T, class... Interface>
 class mm_master {
