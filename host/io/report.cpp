@@ -52,7 +52,7 @@ void write_record(std::ostream& out, const ScanRecord& r) {
   for (int q = 0; q < 4; ++q) out << (q ? ", " : "") << c[ESOC_C_VOXEL_COUNT + q];
   out << "], \"voxel_drops\": [";
   for (int q = 0; q < 4; ++q) out << (q ? ", " : "") << c[ESOC_C_VOXEL_DROP + q];
-  out << "], \"map_matched\": " << c[ESOC_C_MAP_MATCHED] << ", \"map_appended\": " << c[ESOC_C_MAP_APPENDED]
+  out << "], \"scan_voxels\": " << c[ESOC_C_SCAN_VOXELS] << ", \"map_matched\": " << c[ESOC_C_MAP_MATCHED] << ", \"map_appended\": " << c[ESOC_C_MAP_APPENDED]
       << ", \"map_size\": " << r.map_size << ", \"latency_ms\": " << number(r.latency_ms) << ", \"device_ms\": {";
   bool first = true;
   for (int s = 0; s < kStageCount; ++s) {
