@@ -17,6 +17,7 @@ target_compile_features(esoc_core PUBLIC cxx_std_17)
 add_library(esoc_opencl STATIC
   opencl/cl_runtime.cpp
   opencl/opencl_backend.cpp
+  opencl/opencl_backend_hash.cpp
   opencl/program_file.cpp)
 add_library(esoc::opencl ALIAS esoc_opencl)
 target_include_directories(esoc_opencl PUBLIC opencl)

@@ -127,6 +127,13 @@ DeviceEntry choose_device(const std::string& match) {
   throw std::runtime_error(msg);
 }
 
+std::vector<cl::Event> present(std::initializer_list<const cl::Event*> events) {
+  std::vector<cl::Event> out;
+  for (const cl::Event* e : events)
+    if ((*e)()) out.push_back(*e);
+  return out;
+}
+
 cl::Program build_program(const cl::Context& context, const cl::Device& device, const std::string& source,
                           const std::string& options) {
   cl::Program program(context, source);

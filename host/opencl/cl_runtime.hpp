@@ -28,6 +28,10 @@ std::vector<DeviceEntry> list_devices();
 // Throws naming what was asked for and what exists.
 DeviceEntry choose_device(const std::string& match);
 
+// The events among these that exist (a dependency list; empty handles are
+// stages that did not run).
+std::vector<cl::Event> present(std::initializer_list<const cl::Event*> events);
+
 // Builds `source` for `device`; on failure the message carries the build log.
 cl::Program build_program(const cl::Context& context, const cl::Device& device, const std::string& source,
                           const std::string& options);

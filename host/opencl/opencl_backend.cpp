@@ -11,13 +11,6 @@ extern const char esoc_lam_cl_source[];
 namespace esoc {
 namespace {
 
-std::vector<cl::Event> deps_of(std::initializer_list<const cl::Event*> events) {
-  std::vector<cl::Event> out;
-  for (const cl::Event* e : events)
-    if ((*e)()) out.push_back(*e);
-  return out;
-}
-
 std::string build_options(const Params& p, bool onchip) {
   return std::string(onchip ? "-DESOC_ONCHIP=1 " : "") + "-cl-std=CL1.2 -DESOC_INPUT_CAP=" + std::to_string(p.input_capacity) +
          "u -DESOC_QUAD_CAP=" + std::to_string(p.quadrant_capacity) +
@@ -134,60 +127,6 @@ OpenClBackend::OpenClBackend(const Params& params, const OpenClOptions& options)
   finish(nullptr);
 }
 
-void OpenClBackend::setup_hash_engine() {
-  // Empty tables, written once: their records are not a power of two in size,
-  // which enqueueFillBuffer needs.
-  const HashTables empty = allocate_hash_tables(params_);
-  const std::size_t scan = sizeof(esoc_scan_slot) * empty.scan.size(), map = sizeof(esoc_map_slot) * empty.map.size();
-  scan_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, scan);
-  voxel_sums_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(esoc_voxel_sum) * params_.input_capacity);
-  map_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, map);
-  queue_.enqueueWriteBuffer(scan_table_, CL_TRUE, 0, scan, empty.scan.data());
-  queue_.enqueueWriteBuffer(map_table_, CL_TRUE, 0, map, empty.map.data());
-  hash_scan_ = cl::Kernel(program_, "hash_scan");
-  hash_scan_.setArg(0, raw_);
-  hash_scan_.setArg(2, params_.max_range_sq());
-  hash_scan_.setArg(6, params_.scale_f());
-  hash_scan_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
-  hash_scan_.setArg(8, params_.hash_inv_leaf());
-  hash_scan_.setArg(9, static_cast<cl_uint>(empty.scan.size() - 1));
-  hash_scan_.setArg(10, scan_table_);
-  hash_scan_.setArg(11, voxel_sums_);
-  hash_scan_.setArg(12, counters_);
-  hash_merge_ = cl::Kernel(program_, "hash_merge");
-  hash_merge_.setArg(0, scan_table_);
-  hash_merge_.setArg(1, voxel_sums_);
-  hash_merge_.setArg(2, params_.inv_scale());
-  hash_merge_.setArg(3, static_cast<cl_uint>(empty.map.size() - 1));
-  hash_merge_.setArg(4, static_cast<cl_uint>(params_.map_capacity));
-  hash_merge_.setArg(5, map_table_);
-  hash_merge_.setArg(6, counters_);
-}
-
-void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
-  const cl::Event written = upload_scan(xyz, n);
-  hash_scan_.setArg(1, static_cast<cl_uint>(n));
-  hash_scan_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
-  hash_scan_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
-  hash_scan_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
-  scan_done_ = launch(hash_scan_, Stage::HashScan, deps_of({&written, &scan_done_}));
-}
-
-void OpenClBackend::hash_merge() {
-  map_done_ = scan_done_ = launch(hash_merge_, Stage::HashMerge, deps_of({&scan_done_, &map_done_}));
-}
-
-std::vector<float> OpenClBackend::read_hash_map() {
-  finish(nullptr);
-  std::vector<esoc_map_slot> map(params_.hash_map_slots());
-  try {
-    queue_.enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("reading the hash map back", e);
-  }
-  return hash_map_points(map);
-}
-
 void OpenClBackend::check_build_info(const std::string& source) {
   cl_uint caps[4] = {0, 0, 0, 0};
   try {
@@ -267,7 +206,7 @@ cl::Event OpenClBackend::upload_scan(const float* xyz, std::uint32_t n) {
   cl::Event written;
   try {
     // Non-blocking: finish() waits for it before `xyz` may go.
-    if (n > 0) upload(raw_, sizeof(float) * 3 * n, xyz, deps_of({&scan_done_}), &written);
+    if (n > 0) upload(raw_, sizeof(float) * 3 * n, xyz, cl_runtime::present({&scan_done_}), &written);
   } catch (const cl::Error& e) {
     throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
   }
@@ -277,15 +216,15 @@ cl::Event OpenClBackend::upload_scan(const float* xyz, std::uint32_t n) {
 void OpenClBackend::scope_limit(const float* xyz, std::uint32_t n) {
   const cl::Event written = upload_scan(xyz, n);
   scope_.setArg(1, static_cast<cl_uint>(n));
-  scan_done_ = launch(scope_, Stage::ScopeLimit, deps_of({&written, &scan_done_}));
+  scan_done_ = launch(scope_, Stage::ScopeLimit, cl_runtime::present({&written, &scan_done_}));
 }
 
 void OpenClBackend::quadrant_scatter() {
-  scan_done_ = launch(scatter_, Stage::QuadrantScatter, deps_of({&scan_done_}));
+  scan_done_ = launch(scatter_, Stage::QuadrantScatter, cl_runtime::present({&scan_done_}));
 }
 
 void OpenClBackend::voxel_filter() {
-  const auto deps = deps_of({&scan_done_});
+  const auto deps = cl_runtime::present({&scan_done_});
   voxels_done_.clear();
   for (cl_uint q = 0; q < 4; ++q) {
     voxel_.setArg(1, q);  // captured at enqueue time
@@ -304,14 +243,14 @@ void OpenClBackend::map_transform(const esoc_motion& m) {
   transform_.setArg(2, m.diff_y);
   transform_.setArg(3, m.sin_theta);
   transform_.setArg(4, m.cos_theta);
-  map_done_ = launch(transform_, Stage::MapTransform, deps_of({&map_done_}));
+  map_done_ = launch(transform_, Stage::MapTransform, cl_runtime::present({&map_done_}));
 }
 
 void OpenClBackend::map_transform_rigid(const esoc_rigid& m) {
   rigid_.setArg(1, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
   rigid_.setArg(2, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
   rigid_.setArg(3, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
-  map_done_ = launch(rigid_, Stage::MapTransform, deps_of({&map_done_}));
+  map_done_ = launch(rigid_, Stage::MapTransform, cl_runtime::present({&map_done_}));
 }
 
 void OpenClBackend::map_update() {

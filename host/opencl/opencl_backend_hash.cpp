@@ -1,0 +1,61 @@
+// The OpenCL backend's hash engine (--engine hash): its tables and kernels.
+#include "cl_runtime.hpp"
+#include "opencl_backend.hpp"
+
+namespace esoc {
+
+void OpenClBackend::setup_hash_engine() {
+  // Empty tables, written once: their records are not a power of two in size,
+  // which enqueueFillBuffer needs.
+  const HashTables empty = allocate_hash_tables(params_);
+  const std::size_t scan = sizeof(esoc_scan_slot) * empty.scan.size(), map = sizeof(esoc_map_slot) * empty.map.size();
+  scan_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, scan);
+  voxel_sums_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(esoc_voxel_sum) * params_.input_capacity);
+  map_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, map);
+  queue_.enqueueWriteBuffer(scan_table_, CL_TRUE, 0, scan, empty.scan.data());
+  queue_.enqueueWriteBuffer(map_table_, CL_TRUE, 0, map, empty.map.data());
+  hash_scan_ = cl::Kernel(program_, "hash_scan");
+  hash_scan_.setArg(0, raw_);
+  hash_scan_.setArg(2, params_.max_range_sq());
+  hash_scan_.setArg(6, params_.scale_f());
+  hash_scan_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
+  hash_scan_.setArg(8, params_.hash_inv_leaf());
+  hash_scan_.setArg(9, static_cast<cl_uint>(empty.scan.size() - 1));
+  hash_scan_.setArg(10, scan_table_);
+  hash_scan_.setArg(11, voxel_sums_);
+  hash_scan_.setArg(12, counters_);
+  hash_merge_ = cl::Kernel(program_, "hash_merge");
+  hash_merge_.setArg(0, scan_table_);
+  hash_merge_.setArg(1, voxel_sums_);
+  hash_merge_.setArg(2, params_.inv_scale());
+  hash_merge_.setArg(3, static_cast<cl_uint>(empty.map.size() - 1));
+  hash_merge_.setArg(4, static_cast<cl_uint>(params_.map_capacity));
+  hash_merge_.setArg(5, map_table_);
+  hash_merge_.setArg(6, counters_);
+}
+
+void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
+  const cl::Event written = upload_scan(xyz, n);
+  hash_scan_.setArg(1, static_cast<cl_uint>(n));
+  hash_scan_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+  hash_scan_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+  hash_scan_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+  scan_done_ = launch(hash_scan_, Stage::HashScan, cl_runtime::present({&written, &scan_done_}));
+}
+
+void OpenClBackend::hash_merge() {
+  map_done_ = scan_done_ = launch(hash_merge_, Stage::HashMerge, cl_runtime::present({&scan_done_, &map_done_}));
+}
+
+std::vector<float> OpenClBackend::read_hash_map() {
+  finish(nullptr);
+  std::vector<esoc_map_slot> map(params_.hash_map_slots());
+  try {
+    queue_.enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the hash map back", e);
+  }
+  return hash_map_points(map);
+}
+
+}  // namespace esoc
