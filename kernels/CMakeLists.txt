@@ -3,6 +3,7 @@ set(ESOC_KERNEL_SOURCES
   esoc_lam.cl
   build_info.cl
   hash_merge.cl
+  hash_points.cl
   hash_scan.cl
   scope_limit.cl
   quadrant_scatter.cl

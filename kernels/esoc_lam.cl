@@ -8,5 +8,6 @@
 #include "map_transform_rigid.cl"
 #include "map_update.cl"
 #include "build_info.cl"
+#include "hash_points.cl"
 #include "hash_scan.cl"
 #include "hash_merge.cl"

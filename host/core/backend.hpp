@@ -19,9 +19,9 @@ using Counters = std::array<std::uint32_t, ESOC_C_COUNT>;
 
 enum class Stage {
   ScopeLimit, QuadrantScatter, VoxelQ1, VoxelQ2, VoxelQ3, VoxelQ4, MapInit, MapTransform, MapUpdate,
-  HashScan, HashMerge,  // the hash engine
+  HashPoints, HashScan, HashMerge,  // the hash engine
 };
-constexpr int kStageCount = 11;
+constexpr int kStageCount = 12;
 const char* stage_name(Stage s);
 
 // Milliseconds per stage since the last finish(); negative where it did not run.

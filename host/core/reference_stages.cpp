@@ -184,33 +184,25 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
   std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
   std::uint32_t voxels = 0, floor_cut = 0, off_grid = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_p3f pt{raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]};
-    const int cls = esoc_scope_class(pt.x, pt.y, pt.z, r2);
-    nonfinite += cls == ESOC_SCOPE_NONFINITE;
-    out_of_range += cls == ESOC_SCOPE_OUT_OF_RANGE;
-    if (cls != ESOC_SCOPE_KEEP || in_scope++ % stride != 0) continue;
+    const esoc_hash_point h =
+        esoc_hash_classify({raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]}, r2, pose, scale, floor_fixed, inv_leaf);
+    nonfinite += h.status == ESOC_POINT_NONFINITE;
+    out_of_range += h.status == ESOC_POINT_OUT_OF_RANGE;
+    if (!esoc_in_scope_status(h.status) || in_scope++ % stride != 0) continue;
     ++kept;
-    if (esoc_to_fixed_axis(pt.z, scale) < floor_fixed) {
-      ++floor_cut;
-      continue;
-    }
-    const esoc_p3f w = esoc_transform_rigid(pt, pose);
-    const esoc_u64 key = esoc_in_world(w) ? esoc_voxel_key(w, inv_leaf) : ESOC_EMPTY_KEY;
-    if (key == ESOC_EMPTY_KEY) {  // the world check comes before any conversion
-      ++off_grid;
-      continue;
-    }
-    const esoc_p3i v = esoc_to_fixed(w, scale);
-    std::uint32_t slot = esoc_first_slot(key, mask);
-    while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != key) slot = esoc_next_slot(slot, mask);
+    floor_cut += h.status == ESOC_POINT_FLOOR;
+    off_grid += h.status == ESOC_POINT_OFF_GRID;
+    if (h.status != ESOC_POINT_VOXEL) continue;
+    std::uint32_t slot = esoc_first_slot(h.key, mask);
+    while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != h.key) slot = esoc_next_slot(slot, mask);
     if (t.scan[slot].key == ESOC_EMPTY_KEY) {
-      t.scan[slot] = esoc_scan_slot{key, voxels, 0};
+      t.scan[slot] = esoc_scan_slot{h.key, voxels, 0};
       t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
     }
     esoc_voxel_sum& s = t.sums[t.scan[slot].voxel];
-    s.sx += v.x;
-    s.sy += v.y;
-    s.sz += v.z;
+    s.sx += h.x;
+    s.sy += h.y;
+    s.sz += h.z;
     ++s.count;
   }
   Counters& c = b.counters;

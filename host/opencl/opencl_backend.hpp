@@ -70,10 +70,10 @@ class OpenClBackend final : public Backend {
   cl::Device device_;
   cl::CommandQueue queue_;
   cl::Program program_;
-  cl::Kernel scope_, scatter_, voxel_, init_, transform_, rigid_, update_, hash_scan_, hash_merge_;
+  cl::Kernel scope_, scatter_, voxel_, init_, transform_, rigid_, update_, hash_points_, hash_scan_, hash_merge_;
   cl::Buffer raw_, kept_, quadrants_, voxels_, map_, counters_;
   // The hash engine's tables (allocated for Engine::Hash only).
-  cl::Buffer scan_table_, voxel_sums_, map_table_;
+  cl::Buffer points_, scan_table_, voxel_sums_, map_table_;
   // Last event of the scan stages and of the map, the two chains that an
   // out-of-order queue may overlap.
   cl::Event scan_done_, map_done_;

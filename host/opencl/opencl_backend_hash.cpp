@@ -14,16 +14,20 @@ void OpenClBackend::setup_hash_engine() {
   map_table_ = cl::Buffer(context_, CL_MEM_READ_WRITE, map);
   queue_.enqueueWriteBuffer(scan_table_, CL_TRUE, 0, scan, empty.scan.data());
   queue_.enqueueWriteBuffer(map_table_, CL_TRUE, 0, map, empty.map.data());
+  points_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(esoc_hash_point) * params_.raw_capacity);
+  hash_points_ = cl::Kernel(program_, "hash_points");
+  hash_points_.setArg(0, raw_);
+  hash_points_.setArg(2, params_.max_range_sq());
+  hash_points_.setArg(6, params_.scale_f());
+  hash_points_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
+  hash_points_.setArg(8, params_.hash_inv_leaf());
+  hash_points_.setArg(9, points_);
   hash_scan_ = cl::Kernel(program_, "hash_scan");
-  hash_scan_.setArg(0, raw_);
-  hash_scan_.setArg(2, params_.max_range_sq());
-  hash_scan_.setArg(6, params_.scale_f());
-  hash_scan_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
-  hash_scan_.setArg(8, params_.hash_inv_leaf());
-  hash_scan_.setArg(9, static_cast<cl_uint>(empty.scan.size() - 1));
-  hash_scan_.setArg(10, scan_table_);
-  hash_scan_.setArg(11, voxel_sums_);
-  hash_scan_.setArg(12, counters_);
+  hash_scan_.setArg(0, points_);
+  hash_scan_.setArg(2, static_cast<cl_uint>(empty.scan.size() - 1));
+  hash_scan_.setArg(3, scan_table_);
+  hash_scan_.setArg(4, voxel_sums_);
+  hash_scan_.setArg(5, counters_);
   hash_merge_ = cl::Kernel(program_, "hash_merge");
   hash_merge_.setArg(0, scan_table_);
   hash_merge_.setArg(1, voxel_sums_);
@@ -36,11 +40,23 @@ void OpenClBackend::setup_hash_engine() {
 
 void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
   const cl::Event written = upload_scan(xyz, n);
+  cl::Event decided;
+  if (n > 0) {
+    // Data-parallel: one work-item per point, spread over the device's cores.
+    hash_points_.setArg(1, static_cast<cl_uint>(n));
+    hash_points_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+    hash_points_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+    hash_points_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+    const auto deps = cl_runtime::present({&written, &scan_done_});
+    try {
+      queue_.enqueueNDRangeKernel(hash_points_, cl::NullRange, cl::NDRange(n), cl::NullRange, &deps, &decided);
+    } catch (const cl::Error& e) {
+      throw cl_runtime::error("launching hash_points", e);
+    }
+    launched_.emplace_back(Stage::HashPoints, decided);
+  }
   hash_scan_.setArg(1, static_cast<cl_uint>(n));
-  hash_scan_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
-  hash_scan_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
-  hash_scan_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
-  scan_done_ = launch(hash_scan_, Stage::HashScan, cl_runtime::present({&written, &scan_done_}));
+  scan_done_ = launch(hash_scan_, Stage::HashScan, cl_runtime::present({&decided, &written, &scan_done_}));
 }
 
 void OpenClBackend::hash_merge() {

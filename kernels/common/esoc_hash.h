@@ -60,6 +60,56 @@ ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf) {
          (esoc_u64)(cz + ESOC_KEY_HALF);
 }
 
+/* What becomes of one raw point in the hash engine, decided on its own (so
+ * that a device may decide all points at once): scope class, floor cut, world
+ * frame, key, and its fixed-point world coordinates. */
+#define ESOC_POINT_VOXEL 0        /* in scope, above the floor, on the grid */
+#define ESOC_POINT_NONFINITE 1
+#define ESOC_POINT_OUT_OF_RANGE 2
+#define ESOC_POINT_FLOOR 3        /* in scope, below the floor cut */
+#define ESOC_POINT_OFF_GRID 4     /* in scope, beyond the world limit or the key range */
+
+typedef struct {
+  esoc_u64 key;
+  esoc_i32 x, y, z;
+  esoc_u32 status;
+} esoc_hash_point;
+
+/* In scope (counted by the limiter's decimation) unless non-finite or far. */
+ESOC_FN int esoc_in_scope_status(esoc_u32 status) {
+  return status != ESOC_POINT_NONFINITE && status != ESOC_POINT_OUT_OF_RANGE;
+}
+
+ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf);
+
+ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_rigid pose, float scale,
+                                           esoc_i32 floor_fixed, float inv_leaf) {
+  esoc_hash_point h;
+  h.key = ESOC_EMPTY_KEY;
+  h.x = h.y = h.z = 0;
+  int c = esoc_scope_class(p.x, p.y, p.z, max_range_sq);
+  if (c != ESOC_SCOPE_KEEP) {
+    h.status = c == ESOC_SCOPE_NONFINITE ? ESOC_POINT_NONFINITE : ESOC_POINT_OUT_OF_RANGE;
+    return h;
+  }
+  if (esoc_to_fixed_axis(p.z, scale) < floor_fixed) {
+    h.status = ESOC_POINT_FLOOR;
+    return h;
+  }
+  esoc_p3f w = esoc_transform_rigid(p, pose);
+  if (esoc_in_world(w)) h.key = esoc_voxel_key(w, inv_leaf);  /* checked before any conversion */
+  if (h.key == ESOC_EMPTY_KEY) {
+    h.status = ESOC_POINT_OFF_GRID;
+    return h;
+  }
+  esoc_p3i v = esoc_to_fixed(w, scale);
+  h.x = v.x;
+  h.y = v.y;
+  h.z = v.z;
+  h.status = ESOC_POINT_VOXEL;
+  return h;
+}
+
 /* splitmix64's finaliser: every key bit reaches every slot bit. */
 ESOC_FN esoc_u64 esoc_key_hash(esoc_u64 k) {
   k ^= k >> 30;
