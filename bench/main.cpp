@@ -125,16 +125,24 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
     if (name.rfind("peer/", 0) == 0 && name.find("/sim") != std::string::npos && hash_ref)
       md << "| " << name << " | " << fmt(res.ms) << " | " << fmt(res.ms / hash_ref->ms, "%.2fx") << " |\n";
 
-  md << "\n## Targets\n\n";
+  md << "\n## Targets\n\nThe hash engine's configuration for the targets (5 m, map of 16,384+ points) is measured "
+        "twice in this run, by `pipeline/hash/<backend>/sim_5m` and by `map/hash/<backend>/16384`; both are shown, "
+        "and their spread is this machine's noise.\n\n";
   auto target = [&](const std::string& what, bool ok, const std::string& measured) {
     md << "- " << (ok ? "met" : "**missed**") << ": " << what << " (measured " << measured << ")\n";
+  };
+  auto twice = [&](const std::string& what, const Result* a, const Result* b, double limit) {
+    if (!a || !b) return;
+    const int met = (a->ms <= limit) + (b->ms <= limit);
+    md << "- " << (met == 2 ? "met" : met == 1 ? "**met in one of the two measurements**" : "**missed**") << ": " << what
+       << " (measured " << fmt(a->ms) << " and " << fmt(b->ms) << " ms)\n";
   };
   const Result* voxelgrid = find(r, "peer/pcl_voxelgrid/sim");
   const Result* big = find(r, "map/hash/reference/1048576");
   const Result* big_cl = find(r, "map/hash/opencl/1048576");
-  if (hash_cl) target("hash engine on PoCL <= 1 ms per 28,800-point scan at 5 m, map >= 16k", hash_cl->ms <= 1.0,
-                      fmt(hash_cl->ms) + " ms");
-  if (hash_ref) target("hash engine on the reference <= 0.5 ms", hash_ref->ms <= 0.5, fmt(hash_ref->ms) + " ms");
+  twice("hash engine on PoCL <= 1 ms per 28,800-point scan at 5 m, map >= 16k", find(r, "pipeline/hash/opencl/sim_5m"),
+        hash_cl, 1.0);
+  twice("hash engine on the reference <= 0.5 ms", find(r, "pipeline/hash/reference/sim_5m"), hash_ref, 0.5);
   if (hash_ref && voxelgrid)
     target("reference whole pipeline >= 3x faster than PCL VoxelGrid alone", voxelgrid->ms >= 3 * hash_ref->ms,
            fmt(voxelgrid->ms / hash_ref->ms, "%.2fx"));
