@@ -60,6 +60,16 @@ ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf) {
          (esoc_u64)(cz + ESOC_KEY_HALF);
 }
 
+/* splitmix64's finaliser: every key bit reaches every slot bit. */
+ESOC_FN esoc_u64 esoc_key_hash(esoc_u64 k) {
+  k ^= k >> 30;
+  k *= ESOC_U64(0xbf58476d1ce4e5b9);
+  k ^= k >> 27;
+  k *= ESOC_U64(0x94d049bb133111eb);
+  k ^= k >> 31;
+  return k;
+}
+
 /* What becomes of one raw point in the hash engine, decided on its own (so
  * that a device may decide all points at once): scope class, floor cut, world
  * frame, key, and its fixed-point world coordinates. */
@@ -79,8 +89,6 @@ typedef struct {
 ESOC_FN int esoc_in_scope_status(esoc_u32 status) {
   return status != ESOC_POINT_NONFINITE && status != ESOC_POINT_OUT_OF_RANGE;
 }
-
-ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf);
 
 ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_rigid pose, float scale,
                                            esoc_i32 floor_fixed, float inv_leaf) {
@@ -108,16 +116,6 @@ ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_
   h.z = v.z;
   h.status = ESOC_POINT_VOXEL;
   return h;
-}
-
-/* splitmix64's finaliser: every key bit reaches every slot bit. */
-ESOC_FN esoc_u64 esoc_key_hash(esoc_u64 k) {
-  k ^= k >> 30;
-  k *= ESOC_U64(0xbf58476d1ce4e5b9);
-  k ^= k >> 27;
-  k *= ESOC_U64(0x94d049bb133111eb);
-  k ^= k >> 31;
-  return k;
 }
 
 /* The scan table's mask for n points: the first power of two above n slots

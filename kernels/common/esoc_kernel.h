@@ -46,8 +46,6 @@
 #error "ESOC_MAP_CAP must be defined when building the kernels"
 #endif
 
-ESOC_FN esoc_p3f esoc_load_p3f(__global const float *b, uint i);
-
 /* The scope limiter's decimation stride for a raw scan: 1 when the whole
  * scan fits the input capacity, else from a counting pass (DESIGN.md step 2). */
 ESOC_FN uint esoc_scope_stride(__global const float *raw, uint n, float max_range_sq) {
