@@ -9,9 +9,6 @@ __kernel void hash_points(__global const float *restrict raw, uint n, float max_
                           __global esoc_hash_point *restrict points) {
   uint i = get_global_id(0);
   if (i >= n) return;
-  esoc_rigid pose;
-  pose.r00 = row0.x, pose.r01 = row0.y, pose.r02 = row0.z, pose.tx = row0.w;
-  pose.r10 = row1.x, pose.r11 = row1.y, pose.r12 = row1.z, pose.ty = row1.w;
-  pose.r20 = row2.x, pose.r21 = row2.y, pose.r22 = row2.z, pose.tz = row2.w;
-  points[i] = esoc_hash_classify(esoc_load_p3f(raw, i), max_range_sq, pose, scale, floor_fixed, inv_leaf);
+  points[i] = esoc_hash_classify(esoc_load_p3f(raw, i), max_range_sq, esoc_rigid_from_rows(row0, row1, row2), scale,
+                                 floor_fixed, inv_leaf);
 }

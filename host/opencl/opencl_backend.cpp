@@ -189,6 +189,12 @@ std::vector<unsigned char> OpenClBackend::program_binary() const {
   }
 }
 
+void OpenClBackend::set_rigid_args(cl::Kernel& kernel, cl_uint first, const esoc_rigid& m) {
+  kernel.setArg(first, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
+  kernel.setArg(first + 1, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
+  kernel.setArg(first + 2, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+}
+
 cl::Event OpenClBackend::launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps) {
   cl::Event done;
   try {
@@ -247,9 +253,7 @@ void OpenClBackend::map_transform(const esoc_motion& m) {
 }
 
 void OpenClBackend::map_transform_rigid(const esoc_rigid& m) {
-  rigid_.setArg(1, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
-  rigid_.setArg(2, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
-  rigid_.setArg(3, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+  set_rigid_args(rigid_, 1, m);
   map_done_ = launch(rigid_, Stage::MapTransform, cl_runtime::present({&map_done_}));
 }
 

@@ -62,6 +62,8 @@ class OpenClBackend final : public Backend {
   cl::Event upload_scan(const float* xyz, std::uint32_t n);  // into raw_
 
   cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
+  // Sets arguments first..first+2 to the rows of [R | t] (esoc_rigid_from_rows).
+  static void set_rigid_args(cl::Kernel& kernel, cl_uint first, const esoc_rigid& m);
 
   Params params_;
   BufferMode buffers_;

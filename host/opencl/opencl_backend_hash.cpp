@@ -44,9 +44,7 @@ void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigi
   if (n > 0) {
     // Data-parallel: one work-item per point, spread over the device's cores.
     hash_points_.setArg(1, static_cast<cl_uint>(n));
-    hash_points_.setArg(3, cl_float4{{m.r00, m.r01, m.r02, m.tx}});
-    hash_points_.setArg(4, cl_float4{{m.r10, m.r11, m.r12, m.ty}});
-    hash_points_.setArg(5, cl_float4{{m.r20, m.r21, m.r22, m.tz}});
+    set_rigid_args(hash_points_, 3, m);
     const auto deps = cl_runtime::present({&written, &scan_done_});
     try {
       queue_.enqueueNDRangeKernel(hash_points_, cl::NullRange, cl::NDRange(n), cl::NullRange, &deps, &decided);

@@ -70,6 +70,15 @@ ESOC_FN void esoc_store_p3f(__global float *b, uint i, esoc_p3f p) {
   b[3 * i + 2] = p.z;
 }
 
+/* A rigid motion passed as kernel arguments: the rows of [R | t] as float4. */
+ESOC_FN esoc_rigid esoc_rigid_from_rows(float4 row0, float4 row1, float4 row2) {
+  esoc_rigid m;
+  m.r00 = row0.x, m.r01 = row0.y, m.r02 = row0.z, m.tx = row0.w;
+  m.r10 = row1.x, m.r11 = row1.y, m.r12 = row1.z, m.ty = row1.w;
+  m.r20 = row2.x, m.r21 = row2.y, m.r22 = row2.z, m.tz = row2.w;
+  return m;
+}
+
 ESOC_FN esoc_p3i esoc_load_p3i(__global const int *b, uint i) {
   esoc_p3i p;
   p.x = b[3 * i];
