@@ -14,12 +14,6 @@ namespace esoc::cli {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<Pose3> poses_of(const Sequence& seq) {
-  std::vector<Pose3> out;
-  for (std::size_t i = 0; i < seq.size(); ++i) out.push_back(seq.scan(i).pose);
-  return out;
-}
-
 std::string json(const eval::CloudQuality& q) {
   char buf[512];
   std::snprintf(buf, sizeof(buf),
@@ -65,8 +59,8 @@ int run_evaluate(const std::vector<std::string>& tokens) {
   const Sequence seq = Sequence::open(input, so);
   SequenceOptions gso = so;
   if (!gt_path.empty()) gso.poses = gt_path;
-  const std::vector<Pose3> odometry = poses_of(seq);
-  const std::vector<Pose3> truth = gt_path.empty() ? odometry : poses_of(Sequence::open(input, gso));
+  const std::vector<Pose3> odometry = seq.poses();
+  const std::vector<Pose3> truth = gt_path.empty() ? odometry : Sequence::open(input, gso).poses();
 
   std::optional<sim::World> world;
   if (!world_path.empty()) world = read_world(world_path);

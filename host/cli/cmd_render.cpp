@@ -30,12 +30,8 @@ int run_render(const std::vector<std::string>& tokens) {
   scene.max_pixels = static_cast<int>(pixels);
   scene.scope_radius_m = params.max_range_m;
   if (!input.empty()) {
-    const Sequence seq = Sequence::open(input, so);
-    std::vector<Pose3> poses;
-    for (std::size_t i = 0; i < seq.size(); ++i) {
-      poses.push_back(seq.scan(i).pose);
-      scene.trajectory.emplace_back(poses.back().translation().head<2>());
-    }
+    const std::vector<Pose3> poses = Sequence::open(input, so).poses();
+    for (const auto& pose : poses) scene.trajectory.emplace_back(pose.translation().head<2>());
     // The scope circle at evenly spaced mapped scans.
     const auto mapped = eval::mapped_scans(poses, params);
     for (std::uint64_t c = 0; c < circles && !mapped.empty(); ++c) {

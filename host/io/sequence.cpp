@@ -127,6 +127,13 @@ Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& opti
   return seq;
 }
 
+std::vector<Pose3> Sequence::poses() const {
+  std::vector<Pose3> out;
+  out.reserve(scans_.size());
+  for (const auto& s : scans_) out.push_back(s.pose);
+  return out;
+}
+
 std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scans_.at(i).path); }
 
 std::vector<float> read_scan(const std::string& path) {

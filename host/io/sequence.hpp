@@ -34,6 +34,7 @@ class Sequence {
 
   std::size_t size() const { return scans_.size(); }
   const ScanEntry& scan(std::size_t i) const { return scans_[i]; }
+  std::vector<Pose3> poses() const;  // every scan's pose, in scan order
   const std::string& pose_path() const { return pose_path_; }
   PoseFormat pose_format() const { return format_; }
 
