@@ -1,6 +1,7 @@
-/* Hash engine, step 2: each voxel of the scan, in first-seen order, becomes
- * its centroid in the world-frame map table: it replaces the point of the same
- * key (the newer view wins, as in the paper's map update) or is added. Cost
+/* Hash engine, step 3: each voxel of the scan, in first-seen order, is added
+ * to the world-frame map table as its centroid, unless the map holds its key
+ * already: then the first view stays (under dead reckoning the earliest view
+ * of a place carries the least drift; README, hash engine semantics). Cost
  * linear in the scan's voxels, whatever the map's size. The scan table is
  * cleared behind, so the next scan starts empty. */
 #include "common/esoc_hash.h"
@@ -16,20 +17,20 @@ ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __gl
     __global const esoc_voxel_sum *s = sums + v;
     ulong key = table[s->slot].key;
     table[s->slot].key = ESOC_EMPTY_KEY;
-    esoc_p3f m = esoc_to_metres(esoc_centroid(s->sx, s->sy, s->sz, s->count), inv_scale);
     uint at = esoc_first_slot(key, map_mask);
     while (map[at].key != ESOC_EMPTY_KEY && map[at].key != key) at = esoc_next_slot(at, map_mask);
-    if (map[at].key != key) {
-      if (size == map_capacity) {
-        ++dropped;
-        continue;
-      }
-      map[at].key = key;
-      ++size;
-      ++appended;
-    } else {
+    if (map[at].key == key) {
       ++matched;
+      continue;
     }
+    if (size == map_capacity) {
+      ++dropped;
+      continue;
+    }
+    esoc_p3f m = esoc_to_metres(esoc_centroid(s->sx, s->sy, s->sz, s->count), inv_scale);
+    map[at].key = key;
+    ++size;
+    ++appended;
     map[at].x = m.x;
     map[at].y = m.y;
     map[at].z = m.z;

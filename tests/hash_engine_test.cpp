@@ -1,10 +1,13 @@
 // The hash engine (--engine hash): kernels equal to the reference bit for bit,
 // its semantics, its drops, and its accuracy against the paper's engine.
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "evaluate.hpp"
 #include "pipeline.hpp"
+#include "reference_stages.hpp"
 #include "rs16.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
@@ -70,6 +73,57 @@ TEST(HashEngine, KernelsMatchReferenceOnEdgeCases) {
   expect_backends_agree(hash_params(), {{{}, Pose3::Identity()}, {edges, Pose3::Identity()}, {edges, pose_at(-1.05, 2.35, 1.0)}});
 }
 
+TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
+  // reference::classify_points is compiled for SIMD (an AVX2 clone on x86);
+  // each lane must decide exactly as the scalar esoc_hash_classify does.
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const float tiny = std::numeric_limits<float>::denorm_min(), big = std::numeric_limits<float>::max();
+  std::vector<float> xyz = random_cloud(11, 5000, 7.0f);
+  const float nasty[] = {nan, -nan, inf, -inf, big, -big, tiny, -tiny, 0.0f, -0.0f, 4.9999f, 5.0f, -0.38f, -0.381f};
+  for (float a : nasty)
+    for (float b : {0.0f, 1.5f, -0.05f, nan}) xyz.insert(xyz.end(), {a, b, 0.2f, b, a, -0.1f, 0.3f, b, a});
+  // Leaf 1 mm, 1048.5 m from the origin: the cells straddle the key range's end (2^20).
+  Params p = hash_params();
+  p.hash_leaf_m = 0.001;
+  const Pose3 poses[] = {pose_at(0.3, -0.2, 1.1, 0.2), pose_at(1048.5, -1048.5, 0.3, 0.1)};
+  for (int k = 0; k < 2; ++k) {
+    const esoc_rigid m = rigid_of(poses[k]);
+    const auto n = static_cast<std::uint32_t>(xyz.size() / 3);
+    std::vector<esoc_hash_point> simd(n);
+    reference::classify_points(xyz.data(), n, p.max_range_sq(), m, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf(),
+                               simd.data());
+    std::array<std::uint32_t, 5> outcomes{};
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const esoc_hash_point one = esoc_hash_classify({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, p.max_range_sq(), m,
+                                                     p.scale_f(), p.floor_fixed(), p.hash_inv_leaf());
+      ASSERT_EQ(simd[i].status, one.status) << "point " << i;
+      ASSERT_EQ(simd[i].key, one.key) << "point " << i;
+      ASSERT_EQ(simd[i].x, one.x) << "point " << i;
+      ASSERT_EQ(simd[i].y, one.y) << "point " << i;
+      ASSERT_EQ(simd[i].z, one.z) << "point " << i;
+      ++outcomes.at(one.status);
+    }
+    for (std::uint32_t status : {ESOC_POINT_VOXEL, ESOC_POINT_NONFINITE, ESOC_POINT_OUT_OF_RANGE, ESOC_POINT_FLOOR})
+      EXPECT_GT(outcomes[status], 0u) << "status " << status;
+    if (k == 1) EXPECT_GT(outcomes[ESOC_POINT_OFF_GRID], 0u);
+  }
+}
+
+TEST(HashEngine, AScaleThatWouldOverflowWorldCoordinatesIsRefused) {
+  Params p = hash_params();
+  p.scale = 10000;
+  EXPECT_NO_THROW(p.validate());
+  p.scale = 20000;  // 100 km would be 2e9 units: past 2^30
+  try {
+    p.validate();
+    ADD_FAILURE() << "scale 20000 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter scale"), std::string::npos) << e.what();
+  }
+  p.engine = Engine::Paper;  // the paper's map is sensor-local: range * scale bounds it
+  EXPECT_NO_THROW(p.validate());
+}
+
 TEST(HashEngine, PointsBeyondTheWorldLimitAreCountedAsKeyRange) {
   const Params p = hash_params();
   Pose3 far = Pose3::Identity();
@@ -106,20 +160,24 @@ TEST(HashEngine, AVoxelIsTheMeanOfItsPointsInFixedPoint) {
   EXPECT_EQ(map[2], 160 * 0.001f);
 }
 
-TEST(HashEngine, TheMapIsInTheWorldFrameAndTheNewerViewWins) {
-  // The same world point from two poses: one voxel, holding the second view.
+TEST(HashEngine, TheMapIsInTheWorldFrameAndTheFirstViewStays) {
+  // The same world cell from two poses: one voxel, holding the first view;
+  // the second view is counted as matched and changes nothing.
   const Pose3 a = pose_at(0, 0, 0), b = pose_at(1.0, 0.5, 0.7);
   const Eigen::Vector3d world(1.23, 0.77, 0.55);
   auto in = [&](const Pose3& pose, const Eigen::Vector3d& offset) {
     const Eigen::Vector3d p = pose.inverse() * (world + offset);
     return std::vector<float>{float(p.x()), float(p.y()), float(p.z())};
   };
-  const auto [counters, map] =
-      run("reference", hash_params(), {{in(a, {0, 0, 0}), a}, {in(b, {0.01, 0.01, 0.01}), b}});
+  const std::vector<Step> steps = {{in(a, {0, 0, 0}), a}, {in(b, {0.01, 0.01, 0.01}), b}};
+  const auto [counters, map] = run("reference", hash_params(), steps);
   ASSERT_EQ(map.size(), 3u);
   EXPECT_EQ(counters[1][ESOC_C_MAP_MATCHED], 1u);
-  EXPECT_NEAR(map[0], 1.24, 0.0015);
-  EXPECT_NEAR(map[2], 0.56, 0.0015);
+  EXPECT_EQ(counters[1][ESOC_C_MAP_APPENDED], 0u);
+  EXPECT_NEAR(map[0], 1.23, 0.0015);
+  EXPECT_NEAR(map[1], 0.77, 0.0015);
+  EXPECT_NEAR(map[2], 0.55, 0.0015);
+  expect_backends_agree(hash_params(), steps);
 }
 
 TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaperEngine) {

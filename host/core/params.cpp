@@ -41,6 +41,9 @@ void Params::validate() const {
   require(std::isfinite(gate_rotation_deg) && gate_rotation_deg >= 0, "gate-rotation",
           "a non-negative number of degrees");
   require(std::isfinite(revisit_m) && revisit_m >= 0, "revisit", "a non-negative number of metres");
+  // The hash engine's fixed-point world coordinates (within +-100 km) must
+  // not overflow: 100 km at 10,000 units per metre is below 2^30.
+  require(engine != Engine::Hash || scale <= 10000, "scale", "at most 10000 units per metre with the hash engine");
   // Cells within +-100 km at 1 mm stay below 2^31 before the range check.
   require(std::isfinite(hash_leaf_m) && hash_leaf_m >= 0.001 && hash_leaf_m <= 1000, "leaf",
           "a voxel side from 0.001 to 1000 m");

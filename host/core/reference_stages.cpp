@@ -177,22 +177,31 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
 
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, StageBuffers& b,
                HashTables& t) {
-  const float r2 = p.max_range_sq(), scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
-  const esoc_i32 floor_fixed = p.floor_fixed();
   const std::uint32_t stride = scope_stride(p, raw, n);
-  const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
-  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
-  std::uint32_t voxels = 0, floor_cut = 0, off_grid = 0;
+  classify_points(raw, n, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf(), t.points.data());
+  // Counting, decimation and packing of the kept voxel points, in place and
+  // without data-dependent branches: a point's outcome is random in a
+  // scan's firing order, so a branch on it would mispredict.
+  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
+  std::uint32_t phase = 0, packed = 0;  // phase: in_scope % stride
   for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_hash_point h =
-        esoc_hash_classify({raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]}, r2, pose, scale, floor_fixed, inv_leaf);
+    const esoc_hash_point h = t.points[i];
+    const std::uint32_t scoped = esoc_in_scope_status(h.status), taken = scoped & (phase == 0);
     nonfinite += h.status == ESOC_POINT_NONFINITE;
     out_of_range += h.status == ESOC_POINT_OUT_OF_RANGE;
-    if (!esoc_in_scope_status(h.status) || in_scope++ % stride != 0) continue;
-    ++kept;
-    floor_cut += h.status == ESOC_POINT_FLOOR;
-    off_grid += h.status == ESOC_POINT_OFF_GRID;
-    if (h.status != ESOC_POINT_VOXEL) continue;
+    in_scope += scoped;
+    phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
+    kept += taken;
+    floor_cut += taken & (h.status == ESOC_POINT_FLOOR);
+    off_grid += taken & (h.status == ESOC_POINT_OFF_GRID);
+    t.points[packed] = h;
+    packed += taken & (h.status == ESOC_POINT_VOXEL);
+  }
+  // The kept voxel points into the scan's voxels, in scan order.
+  const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
+  std::uint32_t voxels = 0;
+  for (std::uint32_t i = 0; i < packed; ++i) {
+    const esoc_hash_point& h = t.points[i];
     std::uint32_t slot = esoc_first_slot(h.key, mask);
     while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != h.key) slot = esoc_next_slot(slot, mask);
     if (t.scan[slot].key == ESOC_EMPTY_KEY) {
@@ -226,21 +235,21 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
     const esoc_voxel_sum& s = t.sums[v];
     const esoc_u64 key = t.scan[s.slot].key;
     t.scan[s.slot].key = ESOC_EMPTY_KEY;
-    const esoc_p3f m = esoc_to_metres(esoc_centroid(s.sx, s.sy, s.sz, s.count), inv_scale);
     std::uint32_t at = esoc_first_slot(key, mask);
     while (t.map[at].key != ESOC_EMPTY_KEY && t.map[at].key != key) at = esoc_next_slot(at, mask);
     esoc_map_slot& slot = t.map[at];
-    if (slot.key != key) {
-      if (size == p.map_capacity) {
-        ++dropped;
-        continue;
-      }
-      slot.key = key;
-      ++size;
-      ++appended;
-    } else {
+    if (slot.key == key) {  // the first view stays
       ++matched;
+      continue;
     }
+    if (size == p.map_capacity) {
+      ++dropped;
+      continue;
+    }
+    const esoc_p3f m = esoc_to_metres(esoc_centroid(s.sx, s.sy, s.sz, s.count), inv_scale);
+    slot.key = key;
+    ++size;
+    ++appended;
     slot.x = m.x;
     slot.y = m.y;
     slot.z = m.z;

@@ -20,7 +20,10 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b);
 // `search_trips`, when given, receives the map points compared in all.
 void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips = nullptr);
 
-// The hash engine (kernels/hash_scan.cl, kernels/hash_merge.cl).
+// The hash engine (kernels/hash_points.cl, hash_scan.cl, hash_merge.cl).
+// classify_points decides each raw point (esoc_hash_classify) into `out`.
+void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
+                     float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out);
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, StageBuffers& b,
                HashTables& t);
 void hash_merge(const Params& p, StageBuffers& b, HashTables& t);

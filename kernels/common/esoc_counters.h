@@ -15,7 +15,7 @@
 #define ESOC_C_VOXEL_COUNT 14  /* +q: voxels emitted for quadrant q */
 #define ESOC_C_VOXEL_DROP 18   /* +q: points left when quadrant q hit the voxel capacity */
 #define ESOC_C_MAP_SIZE 22     /* points in the map (persistent) */
-#define ESOC_C_MAP_MATCHED 23  /* voxels that replaced a map point */
+#define ESOC_C_MAP_MATCHED 23  /* voxels matching a map point (paper: replaced it; hash: already mapped) */
 #define ESOC_C_MAP_APPENDED 24 /* voxels appended to the map */
 #define ESOC_C_MAP_DROP 25     /* dropped: map full */
 #define ESOC_C_KEY_RANGE 26    /* hash engine, dropped: outside the voxel key range */

@@ -36,8 +36,8 @@ typedef struct {
 } esoc_map_slot;
 
 ESOC_FN int esoc_in_world(esoc_p3f p) {
-  return esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M && esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M &&
-         esoc_fabsf(p.z) < ESOC_WORLD_LIMIT_M;
+  return (esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M) & (esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M) &
+         (esoc_fabsf(p.z) < ESOC_WORLD_LIMIT_M);
 }
 
 /* floor(x) as an integer, for |x| < 2^31: truncation (the C and OpenCL
@@ -49,15 +49,14 @@ ESOC_FN esoc_i32 esoc_floor_to_int(float x) {
 
 /* The key of the cell holding the world point `w` (within the world limit):
  * cell = floor(coordinate * inv_leaf) per axis, in float; ESOC_EMPTY_KEY when
- * a cell index is outside [-2^20, 2^20). */
+ * a cell index is outside [-2^20, 2^20), that is when an offset cell is not
+ * below 2^21 (one unsigned test for the three axes). */
 ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf) {
-  esoc_i32 cx = esoc_floor_to_int(w.x * inv_leaf), cy = esoc_floor_to_int(w.y * inv_leaf),
-           cz = esoc_floor_to_int(w.z * inv_leaf);
-  if (cx < -ESOC_KEY_HALF || cx >= ESOC_KEY_HALF || cy < -ESOC_KEY_HALF || cy >= ESOC_KEY_HALF ||
-      cz < -ESOC_KEY_HALF || cz >= ESOC_KEY_HALF)
-    return ESOC_EMPTY_KEY;
-  return ((esoc_u64)(cx + ESOC_KEY_HALF) << 42) | ((esoc_u64)(cy + ESOC_KEY_HALF) << 21) |
-         (esoc_u64)(cz + ESOC_KEY_HALF);
+  esoc_u32 cx = (esoc_u32)(esoc_floor_to_int(w.x * inv_leaf) + ESOC_KEY_HALF),
+           cy = (esoc_u32)(esoc_floor_to_int(w.y * inv_leaf) + ESOC_KEY_HALF),
+           cz = (esoc_u32)(esoc_floor_to_int(w.z * inv_leaf) + ESOC_KEY_HALF);
+  esoc_u64 key = ((esoc_u64)cx << 42) | ((esoc_u64)cy << 21) | (esoc_u64)cz;
+  return (cx | cy | cz) < 2u * ESOC_KEY_HALF ? key : ESOC_EMPTY_KEY;
 }
 
 /* splitmix64's finaliser: every key bit reaches every slot bit. */
@@ -90,31 +89,36 @@ ESOC_FN int esoc_in_scope_status(esoc_u32 status) {
   return status != ESOC_POINT_NONFINITE && status != ESOC_POINT_OUT_OF_RANGE;
 }
 
+/* Written without early exits: every point takes the same path and the
+ * outcome is selected at the end, so that a CPU decides points without
+ * mispredicted branches and PoCL or aoc vectorise or pipeline the work-items.
+ * Coordinates that failed a check are replaced by zero before each
+ * float-to-int conversion, which is then always within range. */
 ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_rigid pose, float scale,
                                            esoc_i32 floor_fixed, float inv_leaf) {
-  esoc_hash_point h;
-  h.key = ESOC_EMPTY_KEY;
-  h.x = h.y = h.z = 0;
   int c = esoc_scope_class(p.x, p.y, p.z, max_range_sq);
-  if (c != ESOC_SCOPE_KEEP) {
-    h.status = c == ESOC_SCOPE_NONFINITE ? ESOC_POINT_NONFINITE : ESOC_POINT_OUT_OF_RANGE;
-    return h;
-  }
-  if (esoc_to_fixed_axis(p.z, scale) < floor_fixed) {
-    h.status = ESOC_POINT_FLOOR;
-    return h;
-  }
+  int keep = c == ESOC_SCOPE_KEEP;
+  int above = esoc_to_fixed_axis(keep ? p.z : 0.0f, scale) >= floor_fixed;
   esoc_p3f w = esoc_transform_rigid(p, pose);
-  if (esoc_in_world(w)) h.key = esoc_voxel_key(w, inv_leaf);  /* checked before any conversion */
-  if (h.key == ESOC_EMPTY_KEY) {
-    h.status = ESOC_POINT_OFF_GRID;
-    return h;
-  }
+  int in_world = esoc_in_world(w);
+  w.x = in_world ? w.x : 0.0f;
+  w.y = in_world ? w.y : 0.0f;
+  w.z = in_world ? w.z : 0.0f;
+  esoc_u64 key = esoc_voxel_key(w, inv_leaf);
+  int voxel = keep & above & in_world & (key != ESOC_EMPTY_KEY);
   esoc_p3i v = esoc_to_fixed(w, scale);
-  h.x = v.x;
-  h.y = v.y;
-  h.z = v.z;
-  h.status = ESOC_POINT_VOXEL;
+  esoc_hash_point h;
+  h.key = voxel ? key : ESOC_EMPTY_KEY;
+  h.x = voxel ? v.x : 0;
+  h.y = voxel ? v.y : 0;
+  h.z = voxel ? v.z : 0;
+  /* The lowest-ranked failed check names the outcome, as successive
+   * selects (conditional moves, not a chain of branches). */
+  esoc_u32 status = voxel ? ESOC_POINT_VOXEL : ESOC_POINT_OFF_GRID;
+  status = above ? status : ESOC_POINT_FLOOR;
+  status = c == ESOC_SCOPE_OUT_OF_RANGE ? ESOC_POINT_OUT_OF_RANGE : status;
+  status = c == ESOC_SCOPE_NONFINITE ? ESOC_POINT_NONFINITE : status;
+  h.status = status;
   return h;
 }
 

@@ -25,9 +25,9 @@ typedef struct { float r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz; 
 /* Scope limiter (4.2.1): keep finite points whose 3D range is at most R.
  * The squared range avoids sqrt, which OpenCL does not round correctly. */
 ESOC_FN int esoc_scope_class(float x, float y, float z, float max_range_sq) {
-  if (!esoc_isfinite(x) || !esoc_isfinite(y) || !esoc_isfinite(z)) return ESOC_SCOPE_NONFINITE;
+  int finite = esoc_isfinite(x) & esoc_isfinite(y) & esoc_isfinite(z);
   float r2 = x * x + y * y + z * z;
-  return r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
+  return !finite ? ESOC_SCOPE_NONFINITE : r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
 }
 
 /* Decimation stride when more points are in scope than fit: keep every k-th. */

@@ -1,0 +1,25 @@
+// The hash engine's first step on the CPU (kernels/hash_points.cl): every raw
+// point decided on its own. Kept in its own file so that it alone is compiled
+// for SIMD (host/CMakeLists.txt): esoc_hash_classify has no branches, so the
+// loop vectorises, four or eight points at a time, with the same IEEE single
+// operations in each lane as the scalar code (bit for bit the same result).
+#include "reference_stages.hpp"
+
+#include "esoc_hash.h"
+
+namespace esoc::reference {
+
+// Baseline x86-64 (SSE2) lacks the 64-bit compares and blends the vector loop
+// needs; an AVX2 clone is chosen at load time where the CPU has it.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
+                     float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out) {
+  const esoc_rigid pose = world_from_lidar;  // a local copy: `out` cannot alias it
+  for (std::uint32_t i = 0; i < n; ++i)
+    out[i] = esoc_hash_classify({raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]}, max_range_sq, pose, scale, floor_fixed,
+                                inv_leaf);
+}
+
+}  // namespace esoc::reference
