@@ -9,6 +9,18 @@ __kernel void hash_points(__global const float *restrict raw, uint n, float max_
                           __global esoc_hash_point *restrict points) {
   uint i = get_global_id(0);
   if (i >= n) return;
-  points[i] = esoc_hash_classify(esoc_load_p3f(raw, i), max_range_sq, esoc_rigid_from_rows(row0, row1, row2), scale,
-                                 floor_fixed, inv_leaf);
+  esoc_p3f p = esoc_load_p3f(raw, i);
+  /* A point the lidar frame drops (scope, floor) needs no world frame: on a
+   * CPU device, whose work-items run scalar, skipping it is the cheaper path.
+   * The record is the one esoc_hash_classify makes for it. */
+  esoc_u32 decided = esoc_hash_local_status(p, max_range_sq, scale, floor_fixed);
+  esoc_hash_point h = esoc_hash_dropped(decided);
+  if (decided == ESOC_POINT_VOXEL)
+    h = esoc_hash_classify(p, max_range_sq, esoc_rigid_from_rows(row0, row1, row2), scale, floor_fixed, inv_leaf);
+  /* field by field: PoCL stores a whole struct through a temporary */
+  points[i].key = h.key;
+  points[i].x = h.x;
+  points[i].y = h.y;
+  points[i].z = h.z;
+  points[i].status = h.status;
 }

@@ -185,17 +185,24 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
   std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
   std::uint32_t phase = 0, packed = 0;  // phase: in_scope % stride
   for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_hash_point h = t.points[i];
-    const std::uint32_t scoped = esoc_in_scope_status(h.status), taken = scoped & (phase == 0);
-    nonfinite += h.status == ESOC_POINT_NONFINITE;
-    out_of_range += h.status == ESOC_POINT_OUT_OF_RANGE;
+    const esoc_u32 status = t.points[i].status;
+    const std::uint32_t scoped = esoc_in_scope_status(status), taken = scoped & (phase == 0);
+    nonfinite += status == ESOC_POINT_NONFINITE;
+    out_of_range += status == ESOC_POINT_OUT_OF_RANGE;
     in_scope += scoped;
     phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
     kept += taken;
-    floor_cut += taken & (h.status == ESOC_POINT_FLOOR);
-    off_grid += taken & (h.status == ESOC_POINT_OFF_GRID);
-    t.points[packed] = h;
-    packed += taken & (h.status == ESOC_POINT_VOXEL);
+    floor_cut += taken & (status == ESOC_POINT_FLOOR);
+    off_grid += taken & (status == ESOC_POINT_OFF_GRID);
+    // Field by field (status stays behind): a whole-record copy goes through
+    // the stack and stalls on store forwarding.
+    esoc_hash_point& to = t.points[packed];
+    const esoc_hash_point& from = t.points[i];
+    to.key = from.key;
+    to.x = from.x;
+    to.y = from.y;
+    to.z = from.z;
+    packed += taken & (status == ESOC_POINT_VOXEL);
   }
   // The kept voxel points into the scan's voxels, in scan order.
   const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));

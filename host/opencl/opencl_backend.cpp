@@ -167,12 +167,13 @@ void OpenClBackend::upload(const cl::Buffer& buffer, std::size_t bytes, const vo
   queue_.enqueueUnmapMemObject(buffer, p, nullptr, done);
 }
 
-void OpenClBackend::download(const cl::Buffer& buffer, std::size_t bytes, void* data) {
+void OpenClBackend::download(const cl::Buffer& buffer, std::size_t bytes, void* data,
+                             const std::vector<cl::Event>& deps) {
   if (buffers_ == BufferMode::Device) {
-    queue_.enqueueReadBuffer(buffer, CL_TRUE, 0, bytes, data);
+    queue_.enqueueReadBuffer(buffer, CL_TRUE, 0, bytes, data, &deps);
     return;
   }
-  void* p = queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_READ, 0, bytes);
+  void* p = queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_READ, 0, bytes, &deps);
   std::memcpy(data, p, bytes);
   cl::Event unmapped;
   queue_.enqueueUnmapMemObject(buffer, p, nullptr, &unmapped);
@@ -279,8 +280,11 @@ void OpenClBackend::load_map(const std::vector<float>& xyz) {
 Counters OpenClBackend::finish(StageTimes* times) {
   Counters c{};
   try {
-    queue_.finish();  // every launched stage, whatever the queue's order
-    download(counters_, sizeof(c), c.data());
+    // One wait, not two (a queue finish, then the read): the read follows a
+    // barrier behind every command so far, whatever the queue's order.
+    cl::Event all;
+    queue_.enqueueBarrierWithWaitList(nullptr, &all);
+    download(counters_, sizeof(c), c.data(), {all});
     if (times) {
       times->fill(-1.0);
       for (auto& [stage, ev] : launched_) {

@@ -56,7 +56,7 @@ class OpenClBackend final : public Backend {
   // Host to buffer; non-blocking only when `done` is given to wait on.
   void upload(const cl::Buffer& buffer, std::size_t bytes, const void* data, const std::vector<cl::Event>& deps,
               cl::Event* done);
-  void download(const cl::Buffer& buffer, std::size_t bytes, void* data);
+  void download(const cl::Buffer& buffer, std::size_t bytes, void* data, const std::vector<cl::Event>& deps = {});
   void check_build_info(const std::string& source);
   void setup_hash_engine();
   cl::Event upload_scan(const float* xyz, std::uint32_t n);  // into raw_

@@ -14,8 +14,18 @@ typedef ulong esoc_u64;
 #define ESOC_FN static inline
 #define esoc_fabsf(v) fabs(v)
 #define esoc_isfinite(v) isfinite(v)
-/* DESIGN.md step 3: round half to even, as convert_int_rte. */
-#define esoc_round_to_int(v) convert_int_rte(v)
+/* DESIGN.md step 3: round half to even, for |v| < 2^31. Built from the
+ * float-to-int truncation, one exact instruction on every device: v minus its
+ * integer part is exact, and the tie rule is a select. PoCL 3.1 expands
+ * convert_int_rte and rint into branches, which keep its work-items scalar. */
+static inline int esoc_round_to_int(float v) {
+  int t = (int)v;
+  float f = v - (float)t; /* in (-1, 1) */
+  int odd = t & 1;
+  int up = (f > 0.5f) | ((f == 0.5f) & odd);
+  int down = (f < -0.5f) | ((f == -0.5f) & odd);
+  return t + up - down;
+}
 #else
 #include <cmath>
 #include <cstdint>
@@ -27,17 +37,18 @@ typedef std::uint64_t esoc_u64;
 #define ESOC_FN static inline
 #define esoc_fabsf(v) std::fabs(v)
 #define esoc_isfinite(v) std::isfinite(v)
-/* Round half to even, as convert_int_rte. Adding and subtracting 1.5 * 2^52
- * in double rounds to an integer in the default rounding mode (which the host
- * never changes): exact for the float argument (|v| < 2^31 here), and without
- * the libm call std::nearbyint costs on baseline x86-64. */
-#ifdef __FAST_MATH__
-#error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"
-#endif
+/* Round half to even, as esoc_round_to_int in OpenCL. Adding and subtracting
+ * 1.5 * 2^52 in double rounds to an integer in the default rounding mode
+ * (which the host never changes): exact for the float argument (|v| < 2^31
+ * here), without the libm call std::nearbyint costs on baseline x86-64, and
+ * GCC vectorises it. */
 static inline esoc_i32 esoc_round_to_int(float v) {
   const double magic = 6755399441055744.0;
   return static_cast<esoc_i32>((static_cast<double>(v) + magic) - magic);
 }
+#ifdef __FAST_MATH__
+#error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"
+#endif
 #endif
 
 #endif /* ESOC_COMPAT_H */

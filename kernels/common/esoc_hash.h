@@ -89,36 +89,62 @@ ESOC_FN int esoc_in_scope_status(esoc_u32 status) {
   return status != ESOC_POINT_NONFINITE && status != ESOC_POINT_OUT_OF_RANGE;
 }
 
+/* The outcome from the checks in order: scope class `c`, floor cut, grid
+ * (`on_grid`: in the world limit and the key range; read only when the
+ * earlier checks passed). The first failed check names it, as successive
+ * selects, not a chain of branches. */
+ESOC_FN esoc_u32 esoc_hash_status(int c, int above, int on_grid) {
+  esoc_u32 status = on_grid ? ESOC_POINT_VOXEL : ESOC_POINT_OFF_GRID;
+  status = above ? status : ESOC_POINT_FLOOR;
+  status = c == ESOC_SCOPE_OUT_OF_RANGE ? ESOC_POINT_OUT_OF_RANGE : status;
+  return c == ESOC_SCOPE_NONFINITE ? ESOC_POINT_NONFINITE : status;
+}
+
+/* The floor cut on the lidar-frame z; z is replaced by zero unless in scope,
+ * so that its conversion is always in range. */
+ESOC_FN int esoc_hash_above_floor(esoc_p3f p, int c, float scale, esoc_i32 floor_fixed) {
+  return esoc_to_fixed_axis(c == ESOC_SCOPE_KEEP ? p.z : 0.0f, scale) >= floor_fixed;
+}
+
+/* The outcomes the lidar frame decides alone: non-finite, out of range,
+ * below the floor; ESOC_POINT_VOXEL when the world frame has to decide. */
+ESOC_FN esoc_u32 esoc_hash_local_status(esoc_p3f p, float max_range_sq, float scale, esoc_i32 floor_fixed) {
+  int c = esoc_scope_class(p.x, p.y, p.z, max_range_sq);
+  return esoc_hash_status(c, esoc_hash_above_floor(p, c, scale, floor_fixed), 1);
+}
+
+/* The record of a point dropped with `status`: no key, no coordinates. */
+ESOC_FN esoc_hash_point esoc_hash_dropped(esoc_u32 status) {
+  esoc_hash_point h;
+  h.key = ESOC_EMPTY_KEY;
+  h.x = h.y = h.z = 0;
+  h.status = status;
+  return h;
+}
+
 /* Written without early exits: every point takes the same path and the
  * outcome is selected at the end, so that a CPU decides points without
- * mispredicted branches and PoCL or aoc vectorise or pipeline the work-items.
+ * mispredicted branches and a compiler vectorises the loop over them.
  * Coordinates that failed a check are replaced by zero before each
  * float-to-int conversion, which is then always within range. */
 ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_rigid pose, float scale,
                                            esoc_i32 floor_fixed, float inv_leaf) {
   int c = esoc_scope_class(p.x, p.y, p.z, max_range_sq);
-  int keep = c == ESOC_SCOPE_KEEP;
-  int above = esoc_to_fixed_axis(keep ? p.z : 0.0f, scale) >= floor_fixed;
+  int above = esoc_hash_above_floor(p, c, scale, floor_fixed);
   esoc_p3f w = esoc_transform_rigid(p, pose);
   int in_world = esoc_in_world(w);
   w.x = in_world ? w.x : 0.0f;
   w.y = in_world ? w.y : 0.0f;
   w.z = in_world ? w.z : 0.0f;
   esoc_u64 key = esoc_voxel_key(w, inv_leaf);
-  int voxel = keep & above & in_world & (key != ESOC_EMPTY_KEY);
+  int voxel = (c == ESOC_SCOPE_KEEP) & above & in_world & (key != ESOC_EMPTY_KEY);
   esoc_p3i v = esoc_to_fixed(w, scale);
   esoc_hash_point h;
   h.key = voxel ? key : ESOC_EMPTY_KEY;
   h.x = voxel ? v.x : 0;
   h.y = voxel ? v.y : 0;
   h.z = voxel ? v.z : 0;
-  /* The lowest-ranked failed check names the outcome, as successive
-   * selects (conditional moves, not a chain of branches). */
-  esoc_u32 status = voxel ? ESOC_POINT_VOXEL : ESOC_POINT_OFF_GRID;
-  status = above ? status : ESOC_POINT_FLOOR;
-  status = c == ESOC_SCOPE_OUT_OF_RANGE ? ESOC_POINT_OUT_OF_RANGE : status;
-  status = c == ESOC_SCOPE_NONFINITE ? ESOC_POINT_NONFINITE : status;
-  h.status = status;
+  h.status = esoc_hash_status(c, above, voxel); /* voxel: on the grid, as far as it matters */
   return h;
 }
 

@@ -27,7 +27,8 @@ typedef struct { float r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz; 
 ESOC_FN int esoc_scope_class(float x, float y, float z, float max_range_sq) {
   int finite = esoc_isfinite(x) & esoc_isfinite(y) & esoc_isfinite(z);
   float r2 = x * x + y * y + z * z;
-  return !finite ? ESOC_SCOPE_NONFINITE : r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
+  int c = r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
+  return finite ? c : ESOC_SCOPE_NONFINITE;
 }
 
 /* Decimation stride when more points are in scope than fit: keep every k-th. */
