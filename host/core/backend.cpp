@@ -33,6 +33,7 @@ HashTables allocate_hash_tables(const Params& params) {
   t.sums.assign(params.input_capacity, esoc_voxel_sum{});
   t.map.assign(params.hash_map_slots(), free_map);
   t.points.resize(params.raw_capacity);
+  t.kept.resize(params.raw_capacity);
   return t;
 }
 

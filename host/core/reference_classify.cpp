@@ -17,9 +17,22 @@ __attribute__((target_clones("avx2", "default")))
 void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
                      float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out) {
   const esoc_rigid pose = world_from_lidar;  // a local copy: `out` cannot alias it
-  for (std::uint32_t i = 0; i < n; ++i)
-    out[i] = esoc_hash_classify({raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]}, max_range_sq, pose, scale, floor_fixed,
-                                inv_leaf);
+  // A chunk at a time, de-interleaved first: the vector loop then reads x, y
+  // and z with whole-vector loads instead of gathering every coordinate.
+  constexpr std::uint32_t chunk = 256;
+  float x[chunk], y[chunk], z[chunk];
+  for (std::uint32_t first = 0; first < n; first += chunk) {
+    const std::uint32_t m = n - first < chunk ? n - first : chunk;
+    const float* in = raw + 3 * std::size_t{first};
+    for (std::uint32_t i = 0; i < m; ++i) {
+      x[i] = in[3 * i];
+      y[i] = in[3 * i + 1];
+      z[i] = in[3 * i + 2];
+    }
+    esoc_hash_point* o = out + first;
+    for (std::uint32_t i = 0; i < m; ++i)
+      o[i] = esoc_hash_classify({x[i], y[i], z[i]}, max_range_sq, pose, scale, floor_fixed, inv_leaf);
+  }
 }
 
 }  // namespace esoc::reference

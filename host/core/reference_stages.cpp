@@ -179,8 +179,8 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
   classify_points(raw, n, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf(), t.points.data());
-  // Counting, decimation and packing of the kept voxel points, in place and
-  // without data-dependent branches: a point's outcome is random in a
+  // Counting, decimation and listing of the kept voxel points, without
+  // data-dependent branches: a point's outcome is random in a
   // scan's firing order, so a branch on it would mispredict.
   std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
   std::uint32_t phase = 0, packed = 0;  // phase: in_scope % stride
@@ -194,21 +194,14 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     kept += taken;
     floor_cut += taken & (status == ESOC_POINT_FLOOR);
     off_grid += taken & (status == ESOC_POINT_OFF_GRID);
-    // Field by field (status stays behind): a whole-record copy goes through
-    // the stack and stalls on store forwarding.
-    esoc_hash_point& to = t.points[packed];
-    const esoc_hash_point& from = t.points[i];
-    to.key = from.key;
-    to.x = from.x;
-    to.y = from.y;
-    to.z = from.z;
+    t.kept[packed] = i;  // an index, not the record: a quarter of the stores
     packed += taken & (status == ESOC_POINT_VOXEL);
   }
   // The kept voxel points into the scan's voxels, in scan order.
   const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
   std::uint32_t voxels = 0;
-  for (std::uint32_t i = 0; i < packed; ++i) {
-    const esoc_hash_point& h = t.points[i];
+  for (std::uint32_t k = 0; k < packed; ++k) {
+    const esoc_hash_point& h = t.points[t.kept[k]];
     std::uint32_t slot = esoc_first_slot(h.key, mask);
     while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != h.key) slot = esoc_next_slot(slot, mask);
     if (t.scan[slot].key == ESOC_EMPTY_KEY) {
