@@ -1,7 +1,12 @@
 #include "backend.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace esoc {
 
@@ -22,6 +27,24 @@ StageBuffers allocate_buffers(const Params& params) {
   return b;
 }
 
+namespace {
+
+// Transparent huge pages for the whole 2 MiB pages inside [p, p + bytes), where
+// the kernel offers them (Linux); elsewhere, or when refused, nothing changes.
+void advise_huge_pages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+}  // namespace
+
 HashTables allocate_hash_tables(const Params& params) {
   HashTables t;
   if (params.engine != Engine::Hash) return t;
@@ -31,6 +54,10 @@ HashTables allocate_hash_tables(const Params& params) {
   free_map.key = ESOC_EMPTY_KEY;
   t.scan.assign(params.hash_scan_slots(), free_scan);
   t.sums.assign(params.input_capacity, esoc_voxel_sum{});
+  // The map table is far larger than the TLB covers (96 MiB at the default
+  // capacity) and probed at random: ask for huge pages before it is touched.
+  t.map.reserve(params.hash_map_slots());
+  advise_huge_pages(t.map.data(), sizeof(esoc_map_slot) * params.hash_map_slots());
   t.map.assign(params.hash_map_slots(), free_map);
   t.points.resize(params.raw_capacity);
   t.kept.resize(params.raw_capacity);
