@@ -59,8 +59,6 @@ HashTables allocate_hash_tables(const Params& params) {
   t.map.reserve(params.hash_map_slots());
   advise_huge_pages(t.map.data(), sizeof(esoc_map_slot) * params.hash_map_slots());
   t.map.assign(params.hash_map_slots(), free_map);
-  t.points.resize(params.raw_capacity);
-  t.kept.resize(params.raw_capacity);
   return t;
 }
 

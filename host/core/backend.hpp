@@ -44,8 +44,6 @@ struct HashTables {
   std::vector<esoc_scan_slot> scan;  // hash_scan_slots, key ESOC_EMPTY_KEY when free
   std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
   std::vector<esoc_map_slot> map;    // hash_map_slots
-  std::vector<esoc_hash_point> points;  // raw_capacity: the scan's decided points (CPU reference)
-  std::vector<std::uint32_t> kept;      // raw_capacity: indices of the kept voxel points (CPU reference)
 };
 
 HashTables allocate_hash_tables(const Params& params);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "backend.hpp"
+#include "reference_stages.hpp"
 
 namespace esoc {
 
@@ -41,6 +42,7 @@ class ReferenceBackend final : public Backend {
   Params params_;
   StageBuffers buffers_;
   HashTables tables_;
+  reference::HashScratch scratch_;
   StageTimes times_;
   InnerTrips trips_, finished_trips_;
 };

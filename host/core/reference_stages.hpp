@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "backend.hpp"
 
@@ -22,10 +23,19 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips = 
 
 // The hash engine (kernels/hash_points.cl, hash_scan.cl, hash_merge.cl).
 // classify_points decides each raw point (esoc_hash_classify) into `out`.
+// hash_scan's work arrays, raw_capacity long with the hash engine, else empty
+// (the kernels keep theirs on the device): the scan's decided points, and the
+// indices of its kept voxel points.
+struct HashScratch {
+  explicit HashScratch(const Params& p)
+      : points(p.engine == Engine::Hash ? p.raw_capacity : 0), voxel_points(points.size()) {}
+  std::vector<esoc_hash_point> points;
+  std::vector<std::uint32_t> voxel_points;
+};
 void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
                      float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out);
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, StageBuffers& b,
-               HashTables& t);
+               HashTables& t, HashScratch& w);
 void hash_merge(const Params& p, StageBuffers& b, HashTables& t);
 
 }  // namespace esoc::reference
