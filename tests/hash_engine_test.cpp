@@ -20,6 +20,7 @@ Params hash_params() {
   p.max_range_m = 5.0;
   p.input_capacity = 50000;
   p.map_capacity = 100000;
+  p.hash_min_points = 1;  // the hand-made scans below put one point in a voxel
   return p;
 }
 
@@ -63,6 +64,9 @@ TEST(HashEngine, KernelsMatchReferenceOnSeededScansAndPoses) {
   std::vector<Step> steps;
   for (std::uint64_t k = 0; k < 6; ++k) steps.push_back({random_cloud(k + 1, 20000, 6.0f), pose_at(u(rng), u(rng), a(rng), tilt(rng))});
   expect_backends_agree(hash_params(), steps);
+  Params sparse = hash_params();
+  sparse.hash_min_points = 2;  // random points in 6 m: many voxels of one point
+  expect_backends_agree(sparse, steps);
 }
 
 TEST(HashEngine, KernelsMatchReferenceOnEdgeCases) {
@@ -158,6 +162,30 @@ TEST(HashEngine, AVoxelIsTheMeanOfItsPointsInFixedPoint) {
   EXPECT_EQ(map[0], 130 * 0.001f);
   EXPECT_EQ(map[1], 150 * 0.001f);
   EXPECT_EQ(map[2], 160 * 0.001f);
+}
+
+TEST(HashEngine, AVoxelWithFewerPointsThanTheMinimumStaysOutAndItsPointsAreCounted) {
+  // Two points in one cell, one alone in another, three in a third: with a
+  // minimum of 3 only the third enters the map; the other three points are
+  // counted as sparse, on both backends.
+  Params p = hash_params();
+  p.hash_min_points = 3;
+  const std::vector<Step> steps = {{{0.11f, 0.12f, 0.13f, 0.15f, 0.18f, 0.19f,    // cell (1, 1, 1)
+                                     0.55f, 0.55f, 0.55f,                         // cell (5, 5, 5) alone
+                                     -0.31f, 0.21f, 0.01f, -0.32f, 0.22f, 0.02f,  // cell (-4, 2, 0)
+                                     -0.33f, 0.23f, 0.03f},
+                                    Pose3::Identity()}};
+  expect_backends_agree(p, steps);
+  const auto [counters, map] = run("reference", p, steps);
+  EXPECT_EQ(counters[0][ESOC_C_SCAN_VOXELS], 3u);
+  EXPECT_EQ(counters[0][ESOC_C_SPARSE], 3u);
+  EXPECT_EQ(counters[0][ESOC_C_MAP_APPENDED], 1u);
+  ASSERT_EQ(map.size(), 3u);
+  EXPECT_EQ(map[0], -320 * 0.001f);
+  EXPECT_EQ(map[1], 220 * 0.001f);
+  EXPECT_EQ(map[2], 20 * 0.001f);
+  p.hash_min_points = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
 TEST(HashEngine, TheMapIsInTheWorldFrameAndTheFirstViewStays) {

@@ -19,6 +19,7 @@ Params read_params(Args& args) {
     throw UsageError("--engine: expected paper or hash, found '" + engine + "'");
   Params p = engine == "hash" ? hash_engine_defaults(Params{}) : Params{};
   p.hash_leaf_m = args.number("leaf", p.hash_leaf_m);
+  p.hash_min_points = capacity(args, "min-points", p.hash_min_points);
   p.max_range_m = args.number("range", p.max_range_m);
   p.scale = args.number("scale", p.scale);
   p.floor_z_m = args.number("floor", p.floor_z_m);

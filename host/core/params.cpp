@@ -47,6 +47,7 @@ void Params::validate() const {
   // Cells within +-100 km at 1 mm stay below 2^31 before the range check.
   require(std::isfinite(hash_leaf_m) && hash_leaf_m >= 0.001 && hash_leaf_m <= 1000, "leaf",
           "a voxel side from 0.001 to 1000 m");
+  require(hash_min_points >= 1, "min-points", "at least 1 point per voxel");
 }
 
 float Params::max_range_sq() const { return static_cast<float>(max_range_m * max_range_m); }

@@ -226,7 +226,7 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
   const std::uint32_t voxels = c[ESOC_C_SCAN_VOXELS];
   const float inv_scale = p.inv_scale();
-  std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;
+  std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0, sparse = 0;
   for (std::uint32_t v = 0; v < voxels; ++v) {
 #if defined(__GNUC__)
     // The map is far larger than the caches: fetch a later voxel's slot early.
@@ -235,6 +235,10 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
     const esoc_voxel_sum& s = t.sums[v];
     const esoc_u64 key = t.scan[s.slot].key;
     t.scan[s.slot].key = ESOC_EMPTY_KEY;
+    if (s.count < p.hash_min_points) {  // a lone outlier's voxel
+      sparse += s.count;
+      continue;
+    }
     std::uint32_t at = esoc_first_slot(key, mask);
     while (t.map[at].key != ESOC_EMPTY_KEY && t.map[at].key != key) at = esoc_next_slot(at, mask);
     esoc_map_slot& slot = t.map[at];
@@ -258,6 +262,7 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;
   c[ESOC_C_MAP_DROP] = dropped;
+  c[ESOC_C_SPARSE] = sparse;
 }
 
 }  // namespace esoc::reference

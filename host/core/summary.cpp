@@ -14,7 +14,8 @@ std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c
   return {{"nonfinite", c[ESOC_C_NONFINITE]},     {"out_of_range", c[ESOC_C_OUT_OF_RANGE]},
           {"input_capacity", c[ESOC_C_INPUT_CAP]}, {"floor", c[ESOC_C_FLOOR]},
           {"quadrant_capacity", quadrant},         {"voxel_capacity", voxel},
-          {"map_capacity", c[ESOC_C_MAP_DROP]},    {"key_range", c[ESOC_C_KEY_RANGE]}};
+          {"map_capacity", c[ESOC_C_MAP_DROP]},    {"key_range", c[ESOC_C_KEY_RANGE]},
+          {"sparse_voxel", c[ESOC_C_SPARSE]}};
 }
 
 LatencyStats latency_stats(const std::vector<double>& ms) {
