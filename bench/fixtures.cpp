@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "opencl_backend.hpp"
 #include "reference_backend.hpp"
@@ -89,23 +90,28 @@ void Stepper::prefill(std::size_t voxels, const ScanSet& warmup) {
     for (std::size_t i = 0; i < warmup.scans.size(); ++i) step(warmup.scans[i], warmup.poses[i]);
     return;
   }
-  // Grids of points one voxel apart, in scope and above the floor cut, seen
-  // from poses 100 m and more from the loop: one new voxel per point.
+  // Grids of cell centres one voxel apart, in scope and above the floor cut,
+  // seen from poses 100 m and more from the loop: one new voxel per centre,
+  // each repeated to the minimum points a voxel needs.
   const double leaf = params_.hash_leaf_m, half = 0.95 * params_.max_range_m / std::sqrt(3.0);
   const int side = static_cast<int>(2 * half / leaf), height = static_cast<int>(half / leaf);
+  const std::size_t repeat = params_.hash_min_points, max_cells = params_.input_capacity / repeat;
   for (int chunk = 0; map_size() < voxels; ++chunk) {
     std::vector<float> grid;
-    for (int i = 0; i < side && grid.size() / 3 < params_.input_capacity; ++i)
-      for (int j = 0; j < side; ++j)
-        for (int k = 0; k < height && grid.size() / 3 + map_size() < voxels; ++k)
-          grid.insert(grid.end(), {static_cast<float>(-half + (i + 0.5) * leaf),
-                                   static_cast<float>(-half + (j + 0.5) * leaf), static_cast<float>((k + 0.5) * leaf)});
-    if (grid.size() / 3 > params_.input_capacity) grid.resize(3 * params_.input_capacity);
+    std::size_t cells = 0;
+    for (int i = 0; i < side && cells < max_cells; ++i)
+      for (int j = 0; j < side && cells < max_cells; ++j)
+        for (int k = 0; k < height && cells < max_cells && cells + map_size() < voxels; ++k, ++cells)
+          for (std::size_t r = 0; r < repeat; ++r)
+            grid.insert(grid.end(), {static_cast<float>(-half + (i + 0.5) * leaf),
+                                     static_cast<float>(-half + (j + 0.5) * leaf), static_cast<float>((k + 0.5) * leaf)});
     Pose3 far = Pose3::Identity();
     far.translation() = Eigen::Vector3d(100.0 + 20.0 * chunk, 0.0, 0.0);
+    const std::size_t before = map_size();
     backend_->hash_scan(grid.data(), static_cast<std::uint32_t>(grid.size() / 3), rigid_of(far));
     backend_->hash_merge();
     counters_ = backend_->finish(nullptr);
+    if (map_size() == before) throw std::runtime_error("map prefill: a chunk of cells added no voxel");
   }
 }
 
