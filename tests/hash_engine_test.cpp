@@ -1,5 +1,6 @@
 // The hash engine (--engine hash): kernels equal to the reference bit for bit,
 // its semantics, its drops, and its accuracy against the paper's engine.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -78,7 +79,7 @@ TEST(HashEngine, KernelsMatchReferenceOnEdgeCases) {
 }
 
 TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
-  // reference::classify_points is compiled for SIMD (an AVX2 clone on x86);
+  // reference::classify_chunk is compiled for SIMD (an AVX2 clone on x86);
   // each lane must decide exactly as the scalar esoc_hash_classify does.
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const float tiny = std::numeric_limits<float>::denorm_min(), big = std::numeric_limits<float>::max();
@@ -93,19 +94,23 @@ TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
   for (int k = 0; k < 2; ++k) {
     const esoc_rigid m = rigid_of(poses[k]);
     const auto n = static_cast<std::uint32_t>(xyz.size() / 3);
-    std::vector<esoc_hash_point> simd(n);
-    reference::classify_points(xyz.data(), n, p.max_range_sq(), m, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf(),
-                               simd.data());
     std::array<std::uint32_t, 5> outcomes{};
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const esoc_hash_point one = esoc_hash_classify({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, p.max_range_sq(), m,
-                                                     p.scale_f(), p.floor_fixed(), p.hash_inv_leaf());
-      ASSERT_EQ(simd[i].status, one.status) << "point " << i;
-      ASSERT_EQ(simd[i].key, one.key) << "point " << i;
-      ASSERT_EQ(simd[i].x, one.x) << "point " << i;
-      ASSERT_EQ(simd[i].y, one.y) << "point " << i;
-      ASSERT_EQ(simd[i].z, one.z) << "point " << i;
-      ++outcomes.at(one.status);
+    for (std::uint32_t first = 0; first < n; first += reference::DecidedChunk::kPoints) {
+      const std::uint32_t size = std::min(n - first, reference::DecidedChunk::kPoints);  // the last chunk is partial
+      reference::DecidedChunk simd;
+      reference::classify_chunk(xyz.data() + 3 * first, size, p.max_range_sq(), m, p.scale_f(), p.floor_fixed(),
+                                p.hash_inv_leaf(), simd);
+      for (std::uint32_t j = 0; j < size; ++j) {
+        const std::uint32_t i = first + j;
+        const esoc_hash_point one = esoc_hash_classify({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, p.max_range_sq(),
+                                                       m, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf());
+        ASSERT_EQ(simd.status[j], one.status) << "point " << i;
+        ASSERT_EQ(simd.key[j], one.key) << "point " << i;
+        ASSERT_EQ(simd.x[j], one.x) << "point " << i;
+        ASSERT_EQ(simd.y[j], one.y) << "point " << i;
+        ASSERT_EQ(simd.z[j], one.z) << "point " << i;
+        ++outcomes.at(one.status);
+      }
     }
     for (std::uint32_t status : {ESOC_POINT_VOXEL, ESOC_POINT_NONFINITE, ESOC_POINT_OUT_OF_RANGE, ESOC_POINT_FLOOR})
       EXPECT_GT(outcomes[status], 0u) << "status " << status;

@@ -8,7 +8,7 @@
 namespace esoc {
 
 ReferenceBackend::ReferenceBackend(const Params& params)
-    : params_(params), buffers_(allocate_buffers(params)), tables_(allocate_hash_tables(params)), scratch_(params) {
+    : params_(params), buffers_(allocate_buffers(params)), tables_(allocate_hash_tables(params)) {
   times_.fill(-1.0);
 }
 
@@ -52,7 +52,7 @@ void ReferenceBackend::map_update() {
 
 void ReferenceBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) {
   require_raw_fits(params_, n);
-  timed(Stage::HashScan, [&] { reference::hash_scan(params_, xyz, n, world_from_lidar, buffers_, tables_, scratch_); });
+  timed(Stage::HashScan, [&] { reference::hash_scan(params_, xyz, n, world_from_lidar, buffers_, tables_); });
 }
 
 void ReferenceBackend::hash_merge() {

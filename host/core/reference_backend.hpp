@@ -42,7 +42,6 @@ class ReferenceBackend final : public Backend {
   Params params_;
   StageBuffers buffers_;
   HashTables tables_;
-  reference::HashScratch scratch_;
   StageTimes times_;
   InnerTrips trips_, finished_trips_;
 };

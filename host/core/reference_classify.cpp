@@ -14,24 +14,24 @@ namespace esoc::reference {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
-                     float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out) {
+void classify_chunk(const float* raw, std::uint32_t m, float max_range_sq, const esoc_rigid& world_from_lidar,
+                    float scale, std::int32_t floor_fixed, float inv_leaf, DecidedChunk& out) {
   const esoc_rigid pose = world_from_lidar;  // a local copy: `out` cannot alias it
-  // A chunk at a time, de-interleaved first: the vector loop then reads x, y
-  // and z with whole-vector loads instead of gathering every coordinate.
-  constexpr std::uint32_t chunk = 256;
-  float x[chunk], y[chunk], z[chunk];
-  for (std::uint32_t first = 0; first < n; first += chunk) {
-    const std::uint32_t m = n - first < chunk ? n - first : chunk;
-    const float* in = raw + 3 * std::size_t{first};
-    for (std::uint32_t i = 0; i < m; ++i) {
-      x[i] = in[3 * i];
-      y[i] = in[3 * i + 1];
-      z[i] = in[3 * i + 2];
-    }
-    esoc_hash_point* o = out + first;
-    for (std::uint32_t i = 0; i < m; ++i)
-      o[i] = esoc_hash_classify({x[i], y[i], z[i]}, max_range_sq, pose, scale, floor_fixed, inv_leaf);
+  // De-interleaved first: the vector loop then reads x, y and z with
+  // whole-vector loads instead of gathering every coordinate.
+  float x[DecidedChunk::kPoints], y[DecidedChunk::kPoints], z[DecidedChunk::kPoints];
+  for (std::uint32_t i = 0; i < m; ++i) {
+    x[i] = raw[3 * i];
+    y[i] = raw[3 * i + 1];
+    z[i] = raw[3 * i + 2];
+  }
+  for (std::uint32_t i = 0; i < m; ++i) {
+    const esoc_hash_point h = esoc_hash_classify({x[i], y[i], z[i]}, max_range_sq, pose, scale, floor_fixed, inv_leaf);
+    out.key[i] = h.key;
+    out.x[i] = h.x;
+    out.y[i] = h.y;
+    out.z[i] = h.z;
+    out.status[i] = h.status;
   }
 }
 

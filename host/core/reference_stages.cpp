@@ -176,43 +176,50 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
 }
 
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, StageBuffers& b,
-               HashTables& t, HashScratch& w) {
+               HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
-  classify_points(raw, n, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf(), w.points.data());
-  // Counting, decimation and listing of the kept voxel points, without
-  // data-dependent branches: a point's outcome is random in a
-  // scan's firing order, so a branch on it would mispredict.
-  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
-  std::uint32_t phase = 0, packed = 0;  // phase: in_scope % stride
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_u32 status = w.points[i].status;
-    const std::uint32_t scoped = esoc_in_scope_status(status), taken = scoped & (phase == 0);
-    nonfinite += status == ESOC_POINT_NONFINITE;
-    out_of_range += status == ESOC_POINT_OUT_OF_RANGE;
-    in_scope += scoped;
-    phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
-    kept += taken;
-    floor_cut += taken & (status == ESOC_POINT_FLOOR);
-    off_grid += taken & (status == ESOC_POINT_OFF_GRID);
-    w.voxel_points[packed] = i;  // an index, not the record: a quarter of the stores
-    packed += taken & (status == ESOC_POINT_VOXEL);
-  }
-  // The kept voxel points into the scan's voxels, in scan order.
   const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
-  std::uint32_t voxels = 0;
-  for (std::uint32_t k = 0; k < packed; ++k) {
-    const esoc_hash_point& h = w.points[w.voxel_points[k]];
-    std::uint32_t slot = esoc_first_slot(h.key, mask);
-    while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != h.key) slot = esoc_next_slot(slot, mask);
-    if (t.scan[slot].key == ESOC_EMPTY_KEY) {
-      t.scan[slot] = esoc_scan_slot{h.key, voxels, 0};
-      t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
+  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
+  std::uint32_t phase = 0, voxels = 0;  // phase: in_scope % stride
+  DecidedChunk d;
+  std::uint32_t taken_voxel_points[DecidedChunk::kPoints];
+  for (std::uint32_t first = 0; first < n; first += DecidedChunk::kPoints) {
+    const std::uint32_t m = std::min(n - first, DecidedChunk::kPoints);
+    classify_chunk(raw + 3 * std::size_t{first}, m, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(),
+                   p.hash_inv_leaf(), d);
+    // Counting, decimation and listing of the kept voxel points, without
+    // data-dependent branches: a point's outcome is random in a scan's
+    // firing order, so a branch on it would mispredict.
+    std::uint32_t packed = 0;
+    for (std::uint32_t i = 0; i < m; ++i) {
+      const esoc_u32 status = d.status[i];
+      const std::uint32_t scoped = esoc_in_scope_status(status), taken = scoped & (phase == 0);
+      nonfinite += status == ESOC_POINT_NONFINITE;
+      out_of_range += status == ESOC_POINT_OUT_OF_RANGE;
+      in_scope += scoped;
+      phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
+      kept += taken;
+      floor_cut += taken & (status == ESOC_POINT_FLOOR);
+      off_grid += taken & (status == ESOC_POINT_OFF_GRID);
+      taken_voxel_points[packed] = i;
+      packed += taken & (status == ESOC_POINT_VOXEL);
     }
-    esoc_voxel_sum& s = t.sums[t.scan[slot].voxel];
-    s.sx += h.x;
-    s.sy += h.y;
-    s.sz += h.z;
-    ++s.count;
+    // The kept voxel points into the scan's voxels, in scan order.
+    for (std::uint32_t k = 0; k < packed; ++k) {
+      const std::uint32_t i = taken_voxel_points[k];
+      const esoc_u64 key = d.key[i];
+      std::uint32_t slot = esoc_first_slot(key, mask);
+      while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != key) slot = esoc_next_slot(slot, mask);
+      if (t.scan[slot].key == ESOC_EMPTY_KEY) {
+        t.scan[slot] = esoc_scan_slot{key, voxels, 0};
+        t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
+      }
+      esoc_voxel_sum& s = t.sums[t.scan[slot].voxel];
+      s.sx += d.x[i];
+      s.sy += d.y[i];
+      s.sz += d.z[i];
+      ++s.count;
+    }
   }
   Counters& c = b.counters;
   store_scope_counters(c, n, nonfinite, out_of_range, in_scope, kept);

@@ -22,20 +22,21 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b);
 void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips = nullptr);
 
 // The hash engine (kernels/hash_points.cl, hash_scan.cl, hash_merge.cl).
-// classify_points decides each raw point (esoc_hash_classify) into `out`.
-// hash_scan's work arrays, raw_capacity long with the hash engine, else empty
-// (the kernels keep theirs on the device): the scan's decided points, and the
-// indices of its kept voxel points.
-struct HashScratch {
-  explicit HashScratch(const Params& p)
-      : points(p.engine == Engine::Hash ? p.raw_capacity : 0), voxel_points(points.size()) {}
-  std::vector<esoc_hash_point> points;
-  std::vector<std::uint32_t> voxel_points;
+// The reference decides a scan's points a chunk at a time, each point by
+// esoc_hash_classify, into the fields' own arrays (small enough for the L1
+// cache, and contiguous for vector stores), then takes the chunk's voxel
+// points into the scan's voxels before deciding the next chunk.
+struct DecidedChunk {
+  static constexpr std::uint32_t kPoints = 256;
+  esoc_u64 key[kPoints];
+  esoc_i32 x[kPoints], y[kPoints], z[kPoints];
+  esoc_u32 status[kPoints];
 };
-void classify_points(const float* raw, std::uint32_t n, float max_range_sq, const esoc_rigid& world_from_lidar,
-                     float scale, std::int32_t floor_fixed, float inv_leaf, esoc_hash_point* out);
+// Decides raw points [0, m), m <= DecidedChunk::kPoints.
+void classify_chunk(const float* raw, std::uint32_t m, float max_range_sq, const esoc_rigid& world_from_lidar,
+                    float scale, std::int32_t floor_fixed, float inv_leaf, DecidedChunk& out);
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, StageBuffers& b,
-               HashTables& t, HashScratch& w);
+               HashTables& t);
 void hash_merge(const Params& p, StageBuffers& b, HashTables& t);
 
 }  // namespace esoc::reference
