@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The README's drift comparison over seeds: the paper engine against the hash
+# engine on simulated loops with realistic odometry drift, seeds 1-5, at 2 m
+# and 5 m, and at 5 m also with the hash map capped at the paper's 16,384
+# points. Prints the table rows (map error / coverage); work files go to
+# build/accuracy-seeds.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh --target esoc-lam
+lam=build/host/esoc-lam
+work=build/accuracy-seeds
+mkdir -p "$work"
+
+score() {  # sequence range [map flags]: prints "error / coverage"
+  local map="$work/map.pcd"
+  $lam map --backend reference --input "$1" --range "$2" --out "$map" "${@:3}" > /dev/null
+  $lam evaluate "$map" --input "$1" --range "$2" --row x | tail -n 1 | awk -F'|' '{gsub(/ /, "", $3); gsub(/ /, "", $4); print $3 " / " $4}'
+}
+echo "| seed | paper, 2 m | hash, 2 m | paper, 5 m | hash, 5 m | hash, 5 m, map of 16,384 |"
+echo "|---|---|---|---|---|---|"
+for seed in 1 2 3 4 5; do
+  seq="$work/drift_$seed"
+  $lam simulate --out "$seq" --seed "$seed" --realistic > /dev/null
+  echo "| $seed | $(score "$seq" 2) | $(score "$seq" 2 --engine hash) | $(score "$seq" 5) | $(score "$seq" 5 --engine hash)" \
+       "| $(score "$seq" 5 --engine hash --map-capacity 16384) |"
+done
