@@ -1,7 +1,9 @@
 /* Hash engine, step 3: each voxel of the scan with at least `min_points`
- * points, in first-seen order, is added to the world-frame map table as its
- * centroid, unless the map holds its key already: then the first view stays (under dead reckoning the earliest view
- * of a place carries the least drift; README, hash engine semantics). Cost
+ * points (fewer: a lone outlier's, counted as sparse), in first-seen order,
+ * is added to the world-frame map table as its centroid, unless the map holds
+ * its key already: then the first view stays (under dead reckoning the
+ * earliest view of a place carries the least drift; README, hash engine
+ * semantics). Cost
  * linear in the scan's voxels, whatever the map's size. The scan table is
  * cleared behind, so the next scan starts empty. */
 #include "common/esoc_hash.h"
