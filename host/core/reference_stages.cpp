@@ -41,6 +41,60 @@ std::uint32_t scope_stride(const Params& p, const float* raw, std::uint32_t n) {
   return esoc_decimation_stride(in_scope, p.input_capacity);
 }
 
+// The hash engine's counts over a scan's decided points, and the listing of
+// the kept voxel points of a chunk, both without data-dependent branches: a
+// point's outcome is random in a scan's firing order, so a branch on it would
+// mispredict.
+struct Tally {
+  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
+};
+
+// Every point in scope kept (no decimation: the hash engine's default, whose
+// input capacity is the raw capacity): the counts are sums the compiler
+// vectorises, and the listing one add per point. Returns the listed points.
+std::uint32_t tally_chunk(const DecidedChunk& d, std::uint32_t m, Tally& t, std::uint32_t* listed) {
+  std::uint32_t nonfinite = 0, out_of_range = 0, floor_cut = 0, off_grid = 0;
+  for (std::uint32_t i = 0; i < m; ++i) {
+    nonfinite += d.status[i] == ESOC_POINT_NONFINITE;
+    out_of_range += d.status[i] == ESOC_POINT_OUT_OF_RANGE;
+    floor_cut += d.status[i] == ESOC_POINT_FLOOR;
+    off_grid += d.status[i] == ESOC_POINT_OFF_GRID;
+  }
+  std::uint32_t packed = 0;
+  for (std::uint32_t i = 0; i < m; ++i) {
+    listed[packed] = i;
+    packed += d.status[i] == ESOC_POINT_VOXEL;
+  }
+  t.nonfinite += nonfinite;
+  t.out_of_range += out_of_range;
+  t.in_scope += m - nonfinite - out_of_range;
+  t.kept += m - nonfinite - out_of_range;
+  t.floor_cut += floor_cut;
+  t.off_grid += off_grid;
+  return packed;
+}
+
+// The same with decimation: every stride-th point in scope is kept, `phase`
+// (points in scope so far, modulo the stride) carried from chunk to chunk.
+std::uint32_t tally_decimated_chunk(const DecidedChunk& d, std::uint32_t m, std::uint32_t stride, std::uint32_t& phase,
+                                    Tally& t, std::uint32_t* listed) {
+  std::uint32_t packed = 0;
+  for (std::uint32_t i = 0; i < m; ++i) {
+    const esoc_u32 status = d.status[i];
+    const std::uint32_t scoped = esoc_in_scope_status(status), taken = scoped & (phase == 0);
+    t.nonfinite += status == ESOC_POINT_NONFINITE;
+    t.out_of_range += status == ESOC_POINT_OUT_OF_RANGE;
+    t.in_scope += scoped;
+    phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
+    t.kept += taken;
+    t.floor_cut += taken & (status == ESOC_POINT_FLOOR);
+    t.off_grid += taken & (status == ESOC_POINT_OFF_GRID);
+    listed[packed] = i;
+    packed += taken & (status == ESOC_POINT_VOXEL);
+  }
+  return packed;
+}
+
 }  // namespace
 
 void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b) {
@@ -179,7 +233,7 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
   const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
-  std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0, floor_cut = 0, off_grid = 0;
+  Tally tally;
   std::uint32_t phase = 0, voxels = 0;  // phase: in_scope % stride
   DecidedChunk d;
   std::uint32_t taken_voxel_points[DecidedChunk::kPoints];
@@ -187,23 +241,8 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     const std::uint32_t m = std::min(n - first, DecidedChunk::kPoints);
     classify_chunk(raw + 3 * std::size_t{first}, m, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(),
                    p.hash_inv_leaf(), d);
-    // Counting, decimation and listing of the kept voxel points, without
-    // data-dependent branches: a point's outcome is random in a scan's
-    // firing order, so a branch on it would mispredict.
-    std::uint32_t packed = 0;
-    for (std::uint32_t i = 0; i < m; ++i) {
-      const esoc_u32 status = d.status[i];
-      const std::uint32_t scoped = esoc_in_scope_status(status), taken = scoped & (phase == 0);
-      nonfinite += status == ESOC_POINT_NONFINITE;
-      out_of_range += status == ESOC_POINT_OUT_OF_RANGE;
-      in_scope += scoped;
-      phase = scoped ? (phase + 1 == stride ? 0 : phase + 1) : phase;
-      kept += taken;
-      floor_cut += taken & (status == ESOC_POINT_FLOOR);
-      off_grid += taken & (status == ESOC_POINT_OFF_GRID);
-      taken_voxel_points[packed] = i;
-      packed += taken & (status == ESOC_POINT_VOXEL);
-    }
+    const std::uint32_t packed = stride == 1 ? tally_chunk(d, m, tally, taken_voxel_points)
+                                             : tally_decimated_chunk(d, m, stride, phase, tally, taken_voxel_points);
     // The kept voxel points into the scan's voxels, in scan order.
     for (std::uint32_t k = 0; k < packed; ++k) {
       const std::uint32_t i = taken_voxel_points[k];
@@ -222,9 +261,9 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     }
   }
   Counters& c = b.counters;
-  store_scope_counters(c, n, nonfinite, out_of_range, in_scope, kept);
-  c[ESOC_C_FLOOR] = floor_cut;
-  c[ESOC_C_KEY_RANGE] = off_grid;
+  store_scope_counters(c, n, tally.nonfinite, tally.out_of_range, tally.in_scope, tally.kept);
+  c[ESOC_C_FLOOR] = tally.floor_cut;
+  c[ESOC_C_KEY_RANGE] = tally.off_grid;
   c[ESOC_C_SCAN_VOXELS] = voxels;
 }
 
