@@ -40,6 +40,8 @@ add_library(esoc_point_headers INTERFACE)
 add_library(esoc::point_headers ALIAS esoc_point_headers)
 target_include_directories(esoc_point_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/common")
 # DESIGN.md: float work without contraction, so that every backend agrees bit
-# for bit (an FMA rounds once where the kernels round twice).
+# for bit (an FMA rounds once where the kernels round twice). Without errno
+# from math functions, the rounding to integer (esoc_compat.h) is one
+# instruction instead of a libm call.
 target_compile_options(esoc_point_headers INTERFACE
-  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off;-fno-math-errno>")

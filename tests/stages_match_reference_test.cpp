@@ -2,6 +2,7 @@
 // buffers and map, on seeded random clouds and on the nasty cases.
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "pose.hpp"
 #include "support.hpp"
@@ -118,6 +119,24 @@ TEST(ScanStages, FixedPointRoundsHalfToEven) {
   EXPECT_EQ(std::vector<int>(b.quadrants.begin(), b.quadrants.begin() + 3), (std::vector<int>{62, 188, 312}));
   EXPECT_EQ(std::vector<int>(b.quadrants.begin() + q3, b.quadrants.begin() + q3 + 3),
             (std::vector<int>{-62, -188, -312}));
+}
+
+TEST(ScanStages, TheHostRoundingIsRoundHalfToEvenAtEveryMagnitude) {
+  // esoc_round_to_int in C++ (the reference, HLS) against std::nearbyint in
+  // the default rounding mode: ties just above every power of two up to
+  // 2^22 (beyond 2^23 floats have no halves), their neighbours, the ends of
+  // the int range, and seeded floats of every exponent below 2^31.
+  std::vector<float> values = {0.0f, -0.0f, 0.5f, -0.5f, 1.5f, -1.5f, 2.5f, 8388607.5f, -8388607.5f,
+                               8388608.0f, 2147483520.0f, -2147483648.0f};
+  for (int e = 0; e < 23; ++e) {
+    const float tie = std::ldexp(1.0f, e) + 0.5f;
+    for (const float v : {tie, std::nextafter(tie, 0.0f), std::nextafter(tie, 1e30f)}) values.insert(values.end(), {v, -v});
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> mantissa(1.0f, 2.0f);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  for (int i = 0; i < 100000; ++i) values.push_back((i % 2 ? -1.0f : 1.0f) * std::ldexp(mantissa(rng), exponent(rng)));
+  for (const float v : values) ASSERT_EQ(esoc_round_to_int(v), static_cast<esoc_i32>(std::nearbyint(v))) << v;
 }
 
 TEST(ScanStages, FloorCutKeepsPointsAtTheCutAndDropsBelow) {

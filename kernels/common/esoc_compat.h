@@ -37,14 +37,19 @@ typedef std::uint64_t esoc_u64;
 #define ESOC_FN static inline
 #define esoc_fabsf(v) std::fabs(v)
 #define esoc_isfinite(v) std::isfinite(v)
-/* Round half to even, as esoc_round_to_int in OpenCL. Adding and subtracting
- * 1.5 * 2^52 in double rounds to an integer in the default rounding mode
- * (which the host never changes): exact for the float argument (|v| < 2^31
- * here), without the libm call std::nearbyint costs on baseline x86-64, and
- * GCC vectorises it. */
+/* Round half to even, as esoc_round_to_int in OpenCL: rint in the default
+ * rounding mode (which the host never changes), exact for any float below
+ * 2^31 in magnitude. GCC builds __builtin_irintf as one conversion
+ * instruction (cvtps2dq on x86-64, eight floats wide in the vectorised
+ * reference) when math functions need not set errno (-fno-math-errno, set
+ * with -ffp-contract=off in kernels/CMakeLists.txt); other compilers call
+ * lrint. */
 static inline esoc_i32 esoc_round_to_int(float v) {
-  const double magic = 6755399441055744.0;
-  return static_cast<esoc_i32>((static_cast<double>(v) + magic) - magic);
+#if defined(__GNUC__) && !defined(__clang__)
+  return __builtin_irintf(v);
+#else
+  return static_cast<esoc_i32>(std::lrint(v));
+#endif
 }
 #ifdef __FAST_MATH__
 #error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"
