@@ -121,9 +121,10 @@ TEST(ScanStages, FixedPointRoundsHalfToEven) {
             (std::vector<int>{-62, -188, -312}));
 }
 
-TEST(ScanStages, TheHostRoundingIsRoundHalfToEvenAtEveryMagnitude) {
-  // esoc_round_to_int in C++ (the reference, HLS) against std::nearbyint in
-  // the default rounding mode: ties just above every power of two up to
+TEST(ScanStages, BothRoundingFormsRoundHalfToEvenAtEveryMagnitude) {
+  // esoc_round_to_int as this compiler builds it (the reference, HLS) and the
+  // truncation form (the kernels, i++) against std::nearbyint in the
+  // default rounding mode: ties just above every power of two up to
   // 2^22 (beyond 2^23 floats have no halves), their neighbours, the ends of
   // the int range, and seeded floats of every exponent below 2^31.
   std::vector<float> values = {0.0f, -0.0f, 0.5f, -0.5f, 1.5f, -1.5f, 2.5f, 8388607.5f, -8388607.5f,
@@ -136,7 +137,10 @@ TEST(ScanStages, TheHostRoundingIsRoundHalfToEvenAtEveryMagnitude) {
   std::uniform_real_distribution<float> mantissa(1.0f, 2.0f);
   std::uniform_int_distribution<int> exponent(-30, 30);
   for (int i = 0; i < 100000; ++i) values.push_back((i % 2 ? -1.0f : 1.0f) * std::ldexp(mantissa(rng), exponent(rng)));
-  for (const float v : values) ASSERT_EQ(esoc_round_to_int(v), static_cast<esoc_i32>(std::nearbyint(v))) << v;
+  for (const float v : values) {
+    ASSERT_EQ(esoc_round_to_int(v), static_cast<esoc_i32>(std::nearbyint(v))) << v;
+    ASSERT_EQ(esoc_round_by_truncation(v), static_cast<esoc_i32>(std::nearbyint(v))) << v;
+  }
 }
 
 TEST(ScanStages, FloorCutKeepsPointsAtTheCutAndDropsBelow) {

@@ -14,18 +14,6 @@ typedef ulong esoc_u64;
 #define ESOC_FN static inline
 #define esoc_fabsf(v) fabs(v)
 #define esoc_isfinite(v) isfinite(v)
-/* DESIGN.md step 3: round half to even, for |v| < 2^31. Built from the
- * truncating float-to-int conversion: v minus its integer part is exact, and
- * the tie rule is a select. PoCL 3.1 expands convert_int_rte and rint into
- * branches; this form made hash_points 0.45 -> 0.34 ms per 5 m scan there. */
-static inline int esoc_round_to_int(float v) {
-  int t = (int)v;
-  float f = v - (float)t; /* in (-1, 1) */
-  int odd = t & 1;
-  int up = (f > 0.5f) | ((f == 0.5f) & odd);
-  int down = (f < -0.5f) | ((f == -0.5f) & odd);
-  return t + up - down;
-}
 #else
 #include <cmath>
 #include <cstdint>
@@ -37,23 +25,38 @@ typedef std::uint64_t esoc_u64;
 #define ESOC_FN static inline
 #define esoc_fabsf(v) std::fabs(v)
 #define esoc_isfinite(v) std::isfinite(v)
-/* Round half to even, as esoc_round_to_int in OpenCL: rint in the default
- * rounding mode (which the host never changes), exact for any float below
- * 2^31 in magnitude. GCC builds __builtin_irintf as one conversion
- * instruction (cvtps2dq on x86-64, eight floats wide in the vectorised
- * reference) when math functions need not set errno (-fno-math-errno, set
- * with -ffp-contract=off in kernels/CMakeLists.txt); other compilers call
- * lrint. */
-static inline esoc_i32 esoc_round_to_int(float v) {
-#if defined(__GNUC__) && !defined(__clang__)
-  return __builtin_irintf(v);
-#else
-  return static_cast<esoc_i32>(std::lrint(v));
-#endif
-}
 #ifdef __FAST_MATH__
 #error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"
 #endif
 #endif
+
+/* DESIGN.md step 3: round half to even, for |v| < 2^31, from the truncating
+ * float-to-int conversion: v minus its integer part is exact, and the tie rule
+ * is a select. No libm call, no double logic on the FPGA, and no branches on
+ * PoCL 3.1, which expands convert_int_rte and rint into branches (this form
+ * made hash_points 0.45 -> 0.34 ms per 5 m scan there). The form for OpenCL
+ * C, i++ and compilers other than GCC. */
+ESOC_FN esoc_i32 esoc_round_by_truncation(float v) {
+  esoc_i32 t = (esoc_i32)v;
+  float f = v - (float)t; /* in (-1, 1) */
+  esoc_i32 odd = t & 1;
+  esoc_i32 up = (f > 0.5f) | ((f == 0.5f) & odd);
+  esoc_i32 down = (f < -0.5f) | ((f == -0.5f) & odd);
+  return t + up - down;
+}
+
+/* The same rounding. With GCC (the reference, the HLS shim) as rint in the
+ * default rounding mode, which the host never changes: __builtin_irintf is
+ * one conversion instruction (cvtps2dq on x86-64, eight floats wide in the
+ * vectorised reference) as math functions need not set errno
+ * (-fno-math-errno, kernels/CMakeLists.txt); GCC does not vectorise the
+ * truncation form. */
+ESOC_FN esoc_i32 esoc_round_to_int(float v) {
+#if !defined(ESOC_OPENCL) && defined(__GNUC__) && !defined(__clang__)
+  return __builtin_irintf(v);
+#else
+  return esoc_round_by_truncation(v);
+#endif
+}
 
 #endif /* ESOC_COMPAT_H */
