@@ -3,7 +3,6 @@
 #pragma once
 
 #include "backend.hpp"
-#include "reference_stages.hpp"
 
 namespace esoc {
 

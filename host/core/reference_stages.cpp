@@ -65,10 +65,11 @@ std::uint32_t tally_chunk(const DecidedChunk& d, std::uint32_t m, Tally& t, std:
     listed[packed] = i;
     packed += d.status[i] == ESOC_POINT_VOXEL;
   }
+  const std::uint32_t scoped = m - nonfinite - out_of_range;
   t.nonfinite += nonfinite;
   t.out_of_range += out_of_range;
-  t.in_scope += m - nonfinite - out_of_range;
-  t.kept += m - nonfinite - out_of_range;
+  t.in_scope += scoped;
+  t.kept += scoped;
   t.floor_cut += floor_cut;
   t.off_grid += off_grid;
   return packed;
@@ -233,14 +234,16 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
   const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
+  // The parameters in the per-point form, once per scan, not per chunk.
+  const float max_range_sq = p.max_range_sq(), scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
+  const esoc_i32 floor_fixed = p.floor_fixed();
   Tally tally;
   std::uint32_t phase = 0, voxels = 0;  // phase: in_scope % stride
   DecidedChunk d;
   std::uint32_t taken_voxel_points[DecidedChunk::kPoints];
   for (std::uint32_t first = 0; first < n; first += DecidedChunk::kPoints) {
     const std::uint32_t m = std::min(n - first, DecidedChunk::kPoints);
-    classify_chunk(raw + 3 * std::size_t{first}, m, p.max_range_sq(), pose, p.scale_f(), p.floor_fixed(),
-                   p.hash_inv_leaf(), d);
+    classify_chunk(raw + 3 * std::size_t{first}, m, max_range_sq, pose, scale, floor_fixed, inv_leaf, d);
     const std::uint32_t packed = stride == 1 ? tally_chunk(d, m, tally, taken_voxel_points)
                                              : tally_decimated_chunk(d, m, stride, phase, tally, taken_voxel_points);
     // The kept voxel points into the scan's voxels, in scan order.
