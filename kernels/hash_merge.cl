@@ -1,32 +1,33 @@
-/* Hash engine, step 3: each voxel of the scan with at least `min_points`
- * points (fewer: a lone outlier's, counted as sparse), in first-seen order,
- * is added to the world-frame map table as its centroid, unless the map holds
- * its key already: then the first view stays (under dead reckoning the
- * earliest view of a place carries the least drift; README, hash engine
- * semantics). Cost
- * linear in the scan's voxels, whatever the map's size. The scan table is
- * cleared behind, so the next scan starts empty. */
+/* Hash engine, step 3: each voxel of the scan, in first-seen order, is added
+ * to the world-frame map table as its centroid, unless the map holds its key
+ * already: then the first view stays (under dead reckoning the earliest view
+ * of a place carries the least drift). A new voxel of fewer than `min_points`
+ * points next to a voxel of at least that many is taken for range outliers of
+ * that surface and dropped (counted as sparse); an isolated sparse one, a far
+ * surface seen thinly, is kept (README, hash engine semantics). Cost linear in
+ * the scan's voxels, whatever the map's size. */
 #include "common/esoc_hash.h"
 #include "common/esoc_kernel.h"
 
 ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __global const esoc_voxel_sum *restrict sums,
-                                   float inv_scale, uint min_points, uint map_mask, uint map_capacity,
-                                   __global esoc_map_slot *restrict map, __global uint *restrict counters) {
+                                   uint max_mask, float inv_scale, uint min_points, uint map_mask,
+                                   uint map_capacity, __global esoc_map_slot *restrict map,
+                                   __global uint *restrict counters) {
   uint voxels = counters[ESOC_C_SCAN_VOXELS];
+  uint scan_mask = esoc_scan_mask(counters[ESOC_C_POINTS_IN], ESOC_INPUT_CAP, max_mask);
   uint size = counters[ESOC_C_MAP_SIZE];
   uint matched = 0, appended = 0, dropped = 0, sparse = 0;
   for (uint v = 0; v < voxels; ++v) {
     __global const esoc_voxel_sum *s = sums + v;
     ulong key = table[s->slot].key;
-    table[s->slot].key = ESOC_EMPTY_KEY;
-    if (s->count < min_points) {
-      sparse += s->count;
-      continue;
-    }
     uint at = esoc_first_slot(key, map_mask);
     while (map[at].key != ESOC_EMPTY_KEY && map[at].key != key) at = esoc_next_slot(at, map_mask);
     if (map[at].key == key) {
       ++matched;
+      continue;
+    }
+    if (s->count < min_points && esoc_dense_neighbour(table, sums, key, scan_mask, min_points)) {
+      sparse += s->count;
       continue;
     }
     if (size == map_capacity) {
@@ -41,6 +42,9 @@ ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __gl
     map[at].y = m.y;
     map[at].z = m.z;
   }
+  /* Cleared after the merge, not behind it: a voxel's neighbour test reads
+   * the keys of voxels merged before it. The next scan starts empty. */
+  for (uint v = 0; v < voxels; ++v) table[sums[v].slot].key = ESOC_EMPTY_KEY;
   counters[ESOC_C_MAP_SIZE] = size;
   counters[ESOC_C_MAP_MATCHED] = matched;
   counters[ESOC_C_MAP_APPENDED] = appended;

@@ -15,7 +15,7 @@ ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict point
     for (uint i = 0; i < n; ++i) in_scope += esoc_in_scope_status(points[i].status);
     stride = esoc_decimation_stride(in_scope, ESOC_INPUT_CAP);
   }
-  uint mask = esoc_scan_mask(n < ESOC_INPUT_CAP ? n : ESOC_INPUT_CAP, max_mask);
+  uint mask = esoc_scan_mask(n, ESOC_INPUT_CAP, max_mask);
   uint nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
   uint voxels = 0, floor_cut = 0, off_grid = 0;
   for (uint i = 0; i < n; ++i) {
@@ -27,8 +27,7 @@ ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict point
     floor_cut += h.status == ESOC_POINT_FLOOR;
     off_grid += h.status == ESOC_POINT_OFF_GRID;
     if (h.status != ESOC_POINT_VOXEL) continue;
-    uint slot = esoc_first_slot(h.key, mask);
-    while (table[slot].key != ESOC_EMPTY_KEY && table[slot].key != h.key) slot = esoc_next_slot(slot, mask);
+    uint slot = esoc_scan_find(table, h.key, mask);
     uint voxel = table[slot].voxel;
     if (table[slot].key == ESOC_EMPTY_KEY) {
       voxel = voxels++;

@@ -169,28 +169,71 @@ TEST(HashEngine, AVoxelIsTheMeanOfItsPointsInFixedPoint) {
   EXPECT_EQ(map[2], 160 * 0.001f);
 }
 
-TEST(HashEngine, AVoxelWithFewerPointsThanTheMinimumStaysOutAndItsPointsAreCounted) {
-  // Two points in one cell, one alone in another, three in a third: with a
-  // minimum of 3 only the third enters the map; the other three points are
-  // counted as sparse, on both backends.
+TEST(HashEngine, ASparseVoxelNextToADenseOneIsDroppedAndAnIsolatedOneIsKept) {
+  // Minimum 3. Cell (1, 1, 1) holds three points; one point in the face
+  // neighbour (2, 1, 1) and two in the corner neighbour (0, 0, 0) are taken
+  // for its outliers, dropped and counted as sparse; one point alone in
+  // (5, 5, 5) and one in (3, 1, 1), next only to the sparse (2, 1, 1), are
+  // kept. A second scan's sparse voxel in the mapped cell (5, 5, 5) is
+  // matched, and its lone point in (2, 1, 1), dense-free this time, mapped.
   Params p = hash_params();
   p.hash_min_points = 3;
-  const std::vector<Step> steps = {{{0.11f, 0.12f, 0.13f, 0.15f, 0.18f, 0.19f,    // cell (1, 1, 1)
-                                     0.55f, 0.55f, 0.55f,                         // cell (5, 5, 5) alone
-                                     -0.31f, 0.21f, 0.01f, -0.32f, 0.22f, 0.02f,  // cell (-4, 2, 0)
-                                     -0.33f, 0.23f, 0.03f},
+  const std::vector<Step> steps = {{{0.11f, 0.12f, 0.13f, 0.15f, 0.18f, 0.19f, 0.12f, 0.14f, 0.16f,  // (1, 1, 1)
+                                     0.21f, 0.15f, 0.15f,                                          // (2, 1, 1)
+                                     0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f,                     // (0, 0, 0)
+                                     0.55f, 0.55f, 0.55f,                                          // (5, 5, 5)
+                                     0.35f, 0.15f, 0.15f},                                         // (3, 1, 1)
+                                    Pose3::Identity()},
+                                   {{0.52f, 0.52f, 0.52f, 0.25f, 0.15f, 0.15f}, Pose3::Identity()}};
+  expect_backends_agree(p, steps);
+  const auto [counters, map] = run("reference", p, steps);
+  EXPECT_EQ(counters[0][ESOC_C_SCAN_VOXELS], 5u);
+  EXPECT_EQ(counters[0][ESOC_C_SPARSE], 3u);
+  EXPECT_EQ(counters[0][ESOC_C_MAP_APPENDED], 3u);
+  EXPECT_EQ(counters[1][ESOC_C_MAP_MATCHED], 1u);
+  EXPECT_EQ(counters[1][ESOC_C_MAP_APPENDED], 1u);
+  EXPECT_EQ(counters[1][ESOC_C_SPARSE], 0u);
+  // In key order (x, then y, then z), centroids in mm, truncated: (380, 440, 480) / 3 first.
+  const std::vector<int> expected_mm = {126, 146, 160, 250, 150, 150, 350, 150, 150, 550, 550, 550};
+  ASSERT_EQ(map.size(), expected_mm.size());
+  for (std::size_t i = 0; i < map.size(); ++i) EXPECT_EQ(map[i], expected_mm[i] * 0.001f) << i;
+  p.hash_min_points = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(HashEngine, NeighbourKeysStayOnTheirAxisAtTheKeyRangesEnds) {
+  const auto key = [](esoc_u64 x, esoc_u64 y, esoc_u64 z) { return x << 42 | y << 21 | z; };
+  const esoc_u64 last = 2 * ESOC_KEY_HALF - 1;
+  EXPECT_EQ(esoc_offset_key(key(0, 5, 7), 1, -1, 1), key(1, 4, 8));
+  EXPECT_EQ(esoc_offset_key(key(0, 5, 7), -1, 0, 0), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(3, 0, 7), 0, -1, 0), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(3, 5, 0), 0, 0, -1), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(last, 5, 7), 1, 0, 0), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(3, last, 7), 0, 1, 0), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(3, 5, last), 0, 0, 1), ESOC_EMPTY_KEY);
+  EXPECT_EQ(esoc_offset_key(key(last, last, last), -1, -1, -1), key(last - 1, last - 1, last - 1));
+  EXPECT_EQ(esoc_offset_key(key(last, last, last), 0, 0, 0), key(last, last, last));
+}
+
+TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {
+  // At a 1 mm leaf the key range ends at +-1048.576 m. The cell below z's
+  // lowest, by packed key arithmetic, would be the highest z of the y row
+  // below, 2 km away: three points there must not make the lone point at the
+  // lowest z an outlier, on either backend.
+  Params p = hash_params();
+  p.hash_leaf_m = 0.001;
+  p.max_range_m = 1100;
+  p.floor_z_m = -1100;
+  p.hash_min_points = 3;
+  const std::vector<Step> steps = {{{0.0005f, 0.0005f, -1048.5755f, 0.0005f, -0.0005f, 1048.5755f,
+                                     0.0005f, -0.0005f, 1048.5755f, 0.0005f, -0.0005f, 1048.5755f},
                                     Pose3::Identity()}};
   expect_backends_agree(p, steps);
   const auto [counters, map] = run("reference", p, steps);
-  EXPECT_EQ(counters[0][ESOC_C_SCAN_VOXELS], 3u);
-  EXPECT_EQ(counters[0][ESOC_C_SPARSE], 3u);
-  EXPECT_EQ(counters[0][ESOC_C_MAP_APPENDED], 1u);
-  ASSERT_EQ(map.size(), 3u);
-  EXPECT_EQ(map[0], -320 * 0.001f);
-  EXPECT_EQ(map[1], 220 * 0.001f);
-  EXPECT_EQ(map[2], 20 * 0.001f);
-  p.hash_min_points = 0;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_EQ(counters[0][ESOC_C_SCAN_VOXELS], 2u);
+  EXPECT_EQ(counters[0][ESOC_C_KEY_RANGE], 0u);
+  EXPECT_EQ(counters[0][ESOC_C_SPARSE], 0u);
+  EXPECT_EQ(counters[0][ESOC_C_MAP_APPENDED], 2u);
 }
 
 TEST(HashEngine, TheMapIsInTheWorldFrameAndTheFirstViewStays) {

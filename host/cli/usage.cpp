@@ -44,8 +44,9 @@ esoc-lam map --input DIR --out MAP.pcd [options]
                          frame, linear in the points (beyond the paper); its
                          defaults: --input-capacity = --raw-capacity, --map-capacity 2097152
   --leaf M [0.10]        hash engine voxel side
-  --min-points N [3]     hash engine: points a scan's voxel needs to enter the
-                         map (fewer: dropped, counted as sparse_voxel)
+  --min-points N [3]     hash engine: a new voxel of fewer points next to one of
+                         at least N is taken for range outliers (dropped,
+                         counted as sparse_voxel); 1 keeps every voxel
 
 esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),

@@ -28,9 +28,11 @@ struct Params {
   double revisit_m = 0.10;           // revisit radius per axis (DESIGN.md step 1)
   bool six_dof = false;              // map transform: planar (paper) or full 6-DoF
   double hash_leaf_m = 0.10;         // hash engine: voxel side (the paper's 100 mm neighbourhood)
-  // Hash engine: points a scan's voxel needs to enter the map. A lone range
-  // outlier makes a voxel of its own, off the surface, and the first view
-  // stays; three points keep such voxels out (README, hash engine semantics).
+  // Hash engine: a new voxel of fewer points, next to a voxel of the scan with
+  // at least this many, is taken for range outliers of that surface and stays
+  // out of the map (a lone outlier makes a voxel of its own, off the surface,
+  // and the first view stays); sparse voxels with no denser neighbour, far
+  // surfaces seen thinly, enter it (README, hash engine semantics).
   std::uint32_t hash_min_points = 3;
 
   // Throws std::invalid_argument naming the offending field.

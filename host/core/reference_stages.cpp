@@ -233,7 +233,7 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, StageBuffers& b,
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
-  const std::uint32_t mask = esoc_scan_mask(std::min(n, p.input_capacity), static_cast<std::uint32_t>(t.scan.size() - 1));
+  const std::uint32_t mask = esoc_scan_mask(n, p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
   // The parameters in the per-point form, once per scan, not per chunk.
   const float max_range_sq = p.max_range_sq(), scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
   const esoc_i32 floor_fixed = p.floor_fixed();
@@ -250,8 +250,7 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     for (std::uint32_t k = 0; k < packed; ++k) {
       const std::uint32_t i = taken_voxel_points[k];
       const esoc_u64 key = d.key[i];
-      std::uint32_t slot = esoc_first_slot(key, mask);
-      while (t.scan[slot].key != ESOC_EMPTY_KEY && t.scan[slot].key != key) slot = esoc_next_slot(slot, mask);
+      const std::uint32_t slot = esoc_scan_find(t.scan.data(), key, mask);
       if (t.scan[slot].key == ESOC_EMPTY_KEY) {
         t.scan[slot] = esoc_scan_slot{key, voxels, 0};
         t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
@@ -273,6 +272,8 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
 void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
   Counters& c = b.counters;
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
+  const std::uint32_t scan_mask =
+      esoc_scan_mask(c[ESOC_C_POINTS_IN], p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
   const std::uint32_t voxels = c[ESOC_C_SCAN_VOXELS];
   const float inv_scale = p.inv_scale();
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0, sparse = 0;
@@ -283,16 +284,16 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
 #endif
     const esoc_voxel_sum& s = t.sums[v];
     const esoc_u64 key = t.scan[s.slot].key;
-    t.scan[s.slot].key = ESOC_EMPTY_KEY;
-    if (s.count < p.hash_min_points) {  // a lone outlier's voxel
-      sparse += s.count;
-      continue;
-    }
     std::uint32_t at = esoc_first_slot(key, mask);
     while (t.map[at].key != ESOC_EMPTY_KEY && t.map[at].key != key) at = esoc_next_slot(at, mask);
     esoc_map_slot& slot = t.map[at];
     if (slot.key == key) {  // the first view stays
       ++matched;
+      continue;
+    }
+    if (s.count < p.hash_min_points &&
+        esoc_dense_neighbour(t.scan.data(), t.sums.data(), key, scan_mask, p.hash_min_points)) {
+      sparse += s.count;
       continue;
     }
     if (size == p.map_capacity) {
@@ -307,6 +308,9 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
     slot.y = m.y;
     slot.z = m.z;
   }
+  // Cleared after the merge, not behind it: a voxel's neighbour test reads
+  // the keys of voxels merged before it. The next scan starts empty.
+  for (std::uint32_t v = 0; v < voxels; ++v) t.scan[t.sums[v].slot].key = ESOC_EMPTY_KEY;
   c[ESOC_C_MAP_SIZE] = size;
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;

@@ -31,12 +31,13 @@ void OpenClBackend::setup_hash_engine() {
   hash_merge_ = cl::Kernel(program_, "hash_merge");
   hash_merge_.setArg(0, scan_table_);
   hash_merge_.setArg(1, voxel_sums_);
-  hash_merge_.setArg(2, params_.inv_scale());
-  hash_merge_.setArg(3, static_cast<cl_uint>(params_.hash_min_points));
-  hash_merge_.setArg(4, static_cast<cl_uint>(empty.map.size() - 1));
-  hash_merge_.setArg(5, static_cast<cl_uint>(params_.map_capacity));
-  hash_merge_.setArg(6, map_table_);
-  hash_merge_.setArg(7, counters_);
+  hash_merge_.setArg(2, static_cast<cl_uint>(empty.scan.size() - 1));
+  hash_merge_.setArg(3, params_.inv_scale());
+  hash_merge_.setArg(4, static_cast<cl_uint>(params_.hash_min_points));
+  hash_merge_.setArg(5, static_cast<cl_uint>(empty.map.size() - 1));
+  hash_merge_.setArg(6, static_cast<cl_uint>(params_.map_capacity));
+  hash_merge_.setArg(7, map_table_);
+  hash_merge_.setArg(8, counters_);
 }
 
 void OpenClBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {

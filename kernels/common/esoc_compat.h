@@ -12,6 +12,7 @@ typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */
 typedef ulong esoc_u64;
 #define ESOC_U64(c) c##UL
 #define ESOC_FN static inline
+#define ESOC_GLOBAL __global /* the address space of a table the host allocates */
 #define esoc_fabsf(v) fabs(v)
 #define esoc_isfinite(v) isfinite(v)
 #else
@@ -23,6 +24,7 @@ typedef std::int64_t esoc_i64;
 typedef std::uint64_t esoc_u64;
 #define ESOC_U64(c) c##ULL
 #define ESOC_FN static inline
+#define ESOC_GLOBAL
 #define esoc_fabsf(v) std::fabs(v)
 #define esoc_isfinite(v) std::isfinite(v)
 #ifdef __FAST_MATH__

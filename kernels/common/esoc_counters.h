@@ -20,7 +20,7 @@
 #define ESOC_C_MAP_DROP 25     /* dropped: map full */
 #define ESOC_C_KEY_RANGE 26    /* hash engine, dropped: outside the voxel key range */
 #define ESOC_C_SCAN_VOXELS 27  /* hash engine: voxels of this scan */
-#define ESOC_C_SPARSE 28       /* hash engine, dropped: points of voxels below the minimum point count */
+#define ESOC_C_SPARSE 28       /* hash engine, dropped: points of new voxels below the minimum next to a denser one */
 #define ESOC_C_COUNT 29
 
 #endif /* ESOC_COUNTERS_H */

@@ -148,18 +148,53 @@ ESOC_FN esoc_hash_point esoc_hash_classify(esoc_p3f p, float max_range_sq, esoc_
   return h;
 }
 
-/* The scan table's mask for n points: the first power of two above n slots
- * of the (larger) table: n points make at most n voxels, so a slot stays free
- * and every probe ends, and a scan probes only a small, cache-resident part
- * of the table. `max_mask` is the table's own. */
-ESOC_FN esoc_u32 esoc_scan_mask(esoc_u32 n, esoc_u32 max_mask) {
+/* The scan table's mask for a scan of n raw points, of which at most
+ * `input_capacity` are kept: the first power of two above the kept points in
+ * slots of the (larger) table: k points make at most k voxels, so a slot
+ * stays free and every probe ends, and a scan probes only a small,
+ * cache-resident part of the table. `max_mask` is the table's own. */
+ESOC_FN esoc_u32 esoc_scan_mask(esoc_u32 n, esoc_u32 input_capacity, esoc_u32 max_mask) {
+  esoc_u32 kept = n < input_capacity ? n : input_capacity;
   esoc_u32 slots = 2u;
-  while (slots <= n && slots - 1u < max_mask) slots <<= 1;
+  while (slots <= kept && slots - 1u < max_mask) slots <<= 1;
   return slots - 1u;
 }
 
 /* Linear probing over a power-of-two table. */
 ESOC_FN esoc_u32 esoc_first_slot(esoc_u64 key, esoc_u32 mask) { return (esoc_u32)(esoc_key_hash(key) & mask); }
 ESOC_FN esoc_u32 esoc_next_slot(esoc_u32 slot, esoc_u32 mask) { return (slot + 1u) & mask; }
+
+/* The key of the cell at offset (dx, dy, dz), each in {-1, 0, 1}, from the
+ * cell `key`; ESOC_EMPTY_KEY when it would leave the key range (a packed
+ * addition would carry into the next axis instead). */
+ESOC_FN esoc_u64 esoc_offset_key(esoc_u64 key, esoc_i32 dx, esoc_i32 dy, esoc_i32 dz) {
+  esoc_u32 field = 2u * ESOC_KEY_HALF - 1u;
+  esoc_u32 cx = (esoc_u32)(key >> 42) + (esoc_u32)dx, cy = ((esoc_u32)(key >> 21) & field) + (esoc_u32)dy,
+           cz = ((esoc_u32)key & field) + (esoc_u32)dz;
+  esoc_u64 moved = ((esoc_u64)cx << 42) | ((esoc_u64)cy << 21) | (esoc_u64)cz;
+  return (cx | cy | cz) < 2u * ESOC_KEY_HALF ? moved : ESOC_EMPTY_KEY;
+}
+
+/* The slot of `key` in the scan table, or the free slot where it goes. */
+ESOC_FN esoc_u32 esoc_scan_find(ESOC_GLOBAL const esoc_scan_slot *table, esoc_u64 key, esoc_u32 mask) {
+  esoc_u32 slot = esoc_first_slot(key, mask);
+  while (table[slot].key != ESOC_EMPTY_KEY && table[slot].key != key) slot = esoc_next_slot(slot, mask);
+  return slot;
+}
+
+/* Whether one of the 26 cells around `key` holds a voxel of this scan with
+ * at least `min_points` points: then a sparser voxel at `key` is taken for
+ * range outliers of that surface (README, hash engine semantics). `table`
+ * and `sums` are the scan's, `mask` its scan table mask. */
+ESOC_FN int esoc_dense_neighbour(ESOC_GLOBAL const esoc_scan_slot *table, ESOC_GLOBAL const esoc_voxel_sum *sums,
+                                 esoc_u64 key, esoc_u32 mask, esoc_u32 min_points) {
+  for (esoc_i32 d = 0; d < 27; ++d) {
+    esoc_u64 other = esoc_offset_key(key, d / 9 - 1, d / 3 % 3 - 1, d % 3 - 1);
+    if (d == 13 || other == ESOC_EMPTY_KEY) continue; /* the cell itself; outside the key range */
+    esoc_u32 slot = esoc_scan_find(table, other, mask);
+    if (table[slot].key == other && sums[table[slot].voxel].count >= min_points) return 1;
+  }
+  return 0;
+}
 
 #endif /* ESOC_HASH_H */
