@@ -9,8 +9,8 @@
 #include "common/esoc_hash.h"
 #include "common/esoc_kernel.h"
 
-ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __global const esoc_voxel_sum *restrict sums,
-                                   uint max_mask, float inv_scale, uint min_points, uint map_mask,
+ESOC_TASK __kernel void hash_merge(__global const esoc_scan_slot *restrict table, __global const esoc_voxel_sum *restrict sums,
+                                   uint max_mask, uint scan, float inv_scale, uint min_points, uint map_mask,
                                    uint map_capacity, __global esoc_map_slot *restrict map,
                                    __global uint *restrict counters) {
   uint voxels = counters[ESOC_C_SCAN_VOXELS];
@@ -26,7 +26,7 @@ ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __gl
       ++matched;
       continue;
     }
-    if (s->count < min_points && esoc_dense_neighbour(table, sums, key, scan_mask, min_points)) {
+    if (s->count < min_points && esoc_dense_neighbour(table, sums, key, scan_mask, scan, min_points)) {
       sparse += s->count;
       continue;
     }
@@ -42,9 +42,6 @@ ESOC_TASK __kernel void hash_merge(__global esoc_scan_slot *restrict table, __gl
     map[at].y = m.y;
     map[at].z = m.z;
   }
-  /* Cleared after the merge, not behind it: a voxel's neighbour test reads
-   * the keys of voxels merged before it. The next scan starts empty. */
-  for (uint v = 0; v < voxels; ++v) table[sums[v].slot].key = ESOC_EMPTY_KEY;
   counters[ESOC_C_MAP_SIZE] = size;
   counters[ESOC_C_MAP_MATCHED] = matched;
   counters[ESOC_C_MAP_APPENDED] = appended;

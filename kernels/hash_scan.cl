@@ -2,11 +2,12 @@
  * through the scope limiter's decimation (every k-th in scope when more than
  * the input capacity are) and into the scan's voxels: per voxel key the
  * 64-bit sums of the fixed-point world coordinates and the count, voxels
- * numbered in first-seen order. Sequential, linear in the points. */
+ * numbered in first-seen order, in the scan table's slots marked with this
+ * scan's number `scan`. Sequential, linear in the points. */
 #include "common/esoc_hash.h"
 #include "common/esoc_kernel.h"
 
-ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict points, uint n, uint max_mask,
+ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict points, uint n, uint max_mask, uint scan,
                                   __global esoc_scan_slot *restrict table, __global esoc_voxel_sum *restrict sums,
                                   __global uint *restrict counters) {
   uint stride = 1;
@@ -27,12 +28,13 @@ ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict point
     floor_cut += h.status == ESOC_POINT_FLOOR;
     off_grid += h.status == ESOC_POINT_OFF_GRID;
     if (h.status != ESOC_POINT_VOXEL) continue;
-    uint slot = esoc_scan_find(table, h.key, mask);
+    uint slot = esoc_scan_find(table, h.key, mask, scan);
     uint voxel = table[slot].voxel;
-    if (table[slot].key == ESOC_EMPTY_KEY) {
+    if (table[slot].scan != scan) {
       voxel = voxels++;
       table[slot].key = h.key;
       table[slot].voxel = voxel;
+      table[slot].scan = scan;
       sums[voxel].sx = 0;
       sums[voxel].sy = 0;
       sums[voxel].sz = 0;

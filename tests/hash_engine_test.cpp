@@ -215,6 +215,24 @@ TEST(HashEngine, NeighbourKeysStayOnTheirAxisAtTheKeyRangesEnds) {
   EXPECT_EQ(esoc_offset_key(key(last, last, last), 0, 0, 0), key(last, last, last));
 }
 
+TEST(HashEngine, ScanNumbersStartOverAtOneAndThenAskForAFreedTable) {
+  // A scan-table slot is free unless it holds the current scan's number, so
+  // the number must never come back to one a slot may still hold: the first
+  // scan and the one after 2^32 - 1 scans free the whole table.
+  std::uint32_t number = 0;
+  EXPECT_TRUE(advance_scan_number(number));
+  EXPECT_EQ(number, 1u);
+  EXPECT_FALSE(advance_scan_number(number));
+  EXPECT_EQ(number, 2u);
+  number = UINT32_MAX - 1;
+  EXPECT_FALSE(advance_scan_number(number));
+  EXPECT_EQ(number, UINT32_MAX);
+  EXPECT_TRUE(advance_scan_number(number));
+  EXPECT_EQ(number, 1u);
+  EXPECT_EQ(free_scan_slot().key, ESOC_EMPTY_KEY);
+  EXPECT_EQ(free_scan_slot().scan, 0u);
+}
+
 TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {
   // At a 1 mm leaf the key range ends at +-1048.576 m. The cell below z's
   // lowest, by packed key arithmetic, would be the highest z of the y row

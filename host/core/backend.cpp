@@ -48,11 +48,9 @@ void advise_huge_pages(void* p, std::size_t bytes) {
 HashTables allocate_hash_tables(const Params& params) {
   HashTables t;
   if (params.engine != Engine::Hash) return t;
-  esoc_scan_slot free_scan{};
-  free_scan.key = ESOC_EMPTY_KEY;
   esoc_map_slot free_map{};
   free_map.key = ESOC_EMPTY_KEY;
-  t.scan.assign(params.hash_scan_slots(), free_scan);
+  t.scan.assign(params.hash_scan_slots(), free_scan_slot());
   t.sums.assign(params.input_capacity, esoc_voxel_sum{});
   // The map table is far larger than the TLB covers (96 MiB at the default
   // capacity) and probed at random: ask for huge pages before it is touched.
@@ -60,6 +58,13 @@ HashTables allocate_hash_tables(const Params& params) {
   advise_huge_pages(t.map.data(), sizeof(esoc_map_slot) * params.hash_map_slots());
   t.map.assign(params.hash_map_slots(), free_map);
   return t;
+}
+
+esoc_scan_slot free_scan_slot() { return esoc_scan_slot{ESOC_EMPTY_KEY, 0, 0}; }
+
+bool advance_scan_number(std::uint32_t& number) {
+  number = number == UINT32_MAX ? 1 : number + 1;
+  return number == 1;
 }
 
 std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map) {

@@ -41,12 +41,21 @@ StageBuffers allocate_buffers(const Params& params);
 
 // The hash engine's tables (empty for the paper's engine).
 struct HashTables {
-  std::vector<esoc_scan_slot> scan;  // hash_scan_slots, key ESOC_EMPTY_KEY when free
+  std::vector<esoc_scan_slot> scan;  // hash_scan_slots, free unless marked with scan_number
   std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
   std::vector<esoc_map_slot> map;    // hash_map_slots
+  std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
 };
 
 HashTables allocate_hash_tables(const Params& params);
+
+// The number the next scan marks its scan-table slots with (a slot marked
+// otherwise is free, so the table need not be cleared between scans). True
+// when the number starts over at 1, at the first scan and after 2^32 - 1
+// scans: the caller then frees every slot (free_scan_slot) first.
+bool advance_scan_number(std::uint32_t& number);
+// A free scan-table slot (key ESOC_EMPTY_KEY, scan 0).
+esoc_scan_slot free_scan_slot();
 
 // The occupied map slots' points in key order (packed xyz): a deterministic
 // export, whatever the table layout.

@@ -1,5 +1,6 @@
 #include "reference_backend.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -52,6 +53,7 @@ void ReferenceBackend::map_update() {
 
 void ReferenceBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) {
   require_raw_fits(params_, n);
+  if (advance_scan_number(tables_.scan_number)) std::fill(tables_.scan.begin(), tables_.scan.end(), free_scan_slot());
   timed(Stage::HashScan, [&] { reference::hash_scan(params_, xyz, n, world_from_lidar, buffers_, tables_); });
 }
 

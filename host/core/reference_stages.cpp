@@ -250,9 +250,9 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
     for (std::uint32_t k = 0; k < packed; ++k) {
       const std::uint32_t i = taken_voxel_points[k];
       const esoc_u64 key = d.key[i];
-      const std::uint32_t slot = esoc_scan_find(t.scan.data(), key, mask);
-      if (t.scan[slot].key == ESOC_EMPTY_KEY) {
-        t.scan[slot] = esoc_scan_slot{key, voxels, 0};
+      const std::uint32_t slot = esoc_scan_find(t.scan.data(), key, mask, t.scan_number);
+      if (t.scan[slot].scan != t.scan_number) {
+        t.scan[slot] = esoc_scan_slot{key, voxels, t.scan_number};
         t.sums[voxels++] = esoc_voxel_sum{0, 0, 0, 0, slot};
       }
       esoc_voxel_sum& s = t.sums[t.scan[slot].voxel];
@@ -292,7 +292,7 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
       continue;
     }
     if (s.count < p.hash_min_points &&
-        esoc_dense_neighbour(t.scan.data(), t.sums.data(), key, scan_mask, p.hash_min_points)) {
+        esoc_dense_neighbour(t.scan.data(), t.sums.data(), key, scan_mask, t.scan_number, p.hash_min_points)) {
       sparse += s.count;
       continue;
     }
@@ -308,9 +308,6 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
     slot.y = m.y;
     slot.z = m.z;
   }
-  // Cleared after the merge, not behind it: a voxel's neighbour test reads
-  // the keys of voxels merged before it. The next scan starts empty.
-  for (std::uint32_t v = 0; v < voxels; ++v) t.scan[t.sums[v].slot].key = ESOC_EMPTY_KEY;
   c[ESOC_C_MAP_SIZE] = size;
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;

@@ -59,6 +59,7 @@ class OpenClBackend final : public Backend {
   void download(const cl::Buffer& buffer, std::size_t bytes, void* data, const std::vector<cl::Event>& deps = {});
   void check_build_info(const std::string& source);
   void setup_hash_engine();
+  void free_scan_table();  // every slot of the hash scan table, after the last merge
   cl::Event upload_scan(const float* xyz, std::uint32_t n);  // into raw_
 
   cl::Event launch(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);
@@ -76,6 +77,7 @@ class OpenClBackend final : public Backend {
   cl::Buffer raw_, kept_, quadrants_, voxels_, map_, counters_;
   // The hash engine's tables (allocated for Engine::Hash only).
   cl::Buffer points_, scan_table_, voxel_sums_, map_table_;
+  std::uint32_t scan_number_ = 0;  // the current scan's, marking its scan-table slots
   // Last event of the scan stages and of the map, the two chains that an
   // out-of-order queue may overlap.
   cl::Event scan_done_, map_done_;

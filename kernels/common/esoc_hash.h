@@ -17,12 +17,15 @@
 
 /* The scan's voxels: a small open-addressing table from key to voxel number
  * (16-byte slots, cache-resident for a scan), and the voxels' accumulators in
- * first-seen order (64-bit fixed-point sums, count, and the slot to clear).
+ * first-seen order (64-bit fixed-point sums, count, and their slot). A scan
+ * slot belongs to the scan whose number it holds; a slot of any other scan
+ * is free, so the table is never cleared (the host numbers the scans from 1,
+ * and frees every slot when the 32-bit number starts over).
  * The map table holds one voxel's point per slot. Same layout in OpenCL C and
  * C++ (8-byte alignment: 16, 32 and 24 bytes). */
 typedef struct {
   esoc_u64 key;
-  esoc_u32 voxel, unused;
+  esoc_u32 voxel, scan;
 } esoc_scan_slot;
 
 typedef struct {
@@ -175,24 +178,24 @@ ESOC_FN esoc_u64 esoc_offset_key(esoc_u64 key, esoc_i32 dx, esoc_i32 dy, esoc_i3
   return (cx | cy | cz) < 2u * ESOC_KEY_HALF ? moved : ESOC_EMPTY_KEY;
 }
 
-/* The slot of `key` in the scan table, or the free slot where it goes. */
-ESOC_FN esoc_u32 esoc_scan_find(ESOC_GLOBAL const esoc_scan_slot *table, esoc_u64 key, esoc_u32 mask) {
+/* The slot of `key` in scan `scan`'s table, or the free slot where it goes. */
+ESOC_FN esoc_u32 esoc_scan_find(ESOC_GLOBAL const esoc_scan_slot *table, esoc_u64 key, esoc_u32 mask, esoc_u32 scan) {
   esoc_u32 slot = esoc_first_slot(key, mask);
-  while (table[slot].key != ESOC_EMPTY_KEY && table[slot].key != key) slot = esoc_next_slot(slot, mask);
+  while (table[slot].scan == scan && table[slot].key != key) slot = esoc_next_slot(slot, mask);
   return slot;
 }
 
-/* Whether one of the 26 cells around `key` holds a voxel of this scan with
+/* Whether one of the 26 cells around `key` holds a voxel of scan `scan` with
  * at least `min_points` points: then a sparser voxel at `key` is taken for
  * range outliers of that surface (README, hash engine semantics). `table`
  * and `sums` are the scan's, `mask` its scan table mask. */
 ESOC_FN int esoc_dense_neighbour(ESOC_GLOBAL const esoc_scan_slot *table, ESOC_GLOBAL const esoc_voxel_sum *sums,
-                                 esoc_u64 key, esoc_u32 mask, esoc_u32 min_points) {
+                                 esoc_u64 key, esoc_u32 mask, esoc_u32 scan, esoc_u32 min_points) {
   for (esoc_i32 d = 0; d < 27; ++d) {
     esoc_u64 other = esoc_offset_key(key, d / 9 - 1, d / 3 % 3 - 1, d % 3 - 1);
     if (d == 13 || other == ESOC_EMPTY_KEY) continue; /* the cell itself; outside the key range */
-    esoc_u32 slot = esoc_scan_find(table, other, mask);
-    if (table[slot].key == other && sums[table[slot].voxel].count >= min_points) return 1;
+    esoc_u32 slot = esoc_scan_find(table, other, mask, scan);
+    if (table[slot].scan == scan && sums[table[slot].voxel].count >= min_points) return 1;
   }
   return 0;
 }
