@@ -20,8 +20,7 @@ ESOC_TASK __kernel void hash_merge(__global const esoc_scan_slot *restrict table
   for (uint v = 0; v < voxels; ++v) {
     __global const esoc_voxel_sum *s = sums + v;
     ulong key = table[s->slot].key;
-    uint at = esoc_first_slot(key, map_mask);
-    while (map[at].key != ESOC_EMPTY_KEY && map[at].key != key) at = esoc_next_slot(at, map_mask);
+    uint at = esoc_map_find(map, key, map_mask);
     if (map[at].key == key) {
       ++matched;
       continue;

@@ -284,9 +284,7 @@ void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
 #endif
     const esoc_voxel_sum& s = t.sums[v];
     const esoc_u64 key = t.scan[s.slot].key;
-    std::uint32_t at = esoc_first_slot(key, mask);
-    while (t.map[at].key != ESOC_EMPTY_KEY && t.map[at].key != key) at = esoc_next_slot(at, mask);
-    esoc_map_slot& slot = t.map[at];
+    esoc_map_slot& slot = t.map[esoc_map_find(t.map.data(), key, mask)];
     if (slot.key == key) {  // the first view stays
       ++matched;
       continue;

@@ -185,6 +185,13 @@ ESOC_FN esoc_u32 esoc_scan_find(ESOC_GLOBAL const esoc_scan_slot *table, esoc_u6
   return slot;
 }
 
+/* The slot of `key` in the map table, or the free slot where it goes. */
+ESOC_FN esoc_u32 esoc_map_find(ESOC_GLOBAL const esoc_map_slot *map, esoc_u64 key, esoc_u32 mask) {
+  esoc_u32 slot = esoc_first_slot(key, mask);
+  while (map[slot].key != ESOC_EMPTY_KEY && map[slot].key != key) slot = esoc_next_slot(slot, mask);
+  return slot;
+}
+
 /* Whether one of the 26 cells around `key` holds a voxel of scan `scan` with
  * at least `min_points` points: then a sparser voxel at `key` is taken for
  * range outliers of that surface (README, hash engine semantics). `table`
