@@ -8,8 +8,8 @@ else()
   set(ESOC_MAIN_PROJECT OFF)
 endif()
 option(ESOC_BUILD_TESTS "Build the esoc-lam tests" ${ESOC_MAIN_PROJECT})
-set(ESOC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Recorded data the tests read (balm_realworld_os0_indoor, nebula_16beam)")
+# The recorded data the tests, the benchmarks and the accuracy script read.
+set(ESOC_TEST_DATA "${PROJECT_SOURCE_DIR}/tests/data")
 
 find_package(OpenCL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

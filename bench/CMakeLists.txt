@@ -10,7 +10,7 @@ endif()
 add_executable(esoc-bench main.cpp esoc_bench.cpp fixtures.cpp peers_bench.cpp)
 target_link_libraries(esoc-bench PRIVATE esoc::opencl esoc::io esoc::sim esoc::eval benchmark::benchmark)
 target_include_directories(esoc-bench PRIVATE "${PROJECT_SOURCE_DIR}/host/eval")
-target_compile_definitions(esoc-bench PRIVATE ESOC_SHARED_DATA="${ESOC_SHARED_DATA}")
+target_compile_definitions(esoc-bench PRIVATE ESOC_TEST_DATA="${ESOC_TEST_DATA}")
 
 find_package(PCL 1.10 QUIET COMPONENTS common filters)
 if(PCL_FOUND)

@@ -72,12 +72,10 @@ void register_pipeline_benchmarks() {
         benchmark::RegisterBenchmark(name.c_str(), pipeline, engine, backend, "sim", range)
             ->Unit(benchmark::kMillisecond);
       }
-      for (const double range : {5.0, 10.0}) {
-        const std::string name = std::string("pipeline/") + engine + "/" + backend + "/balm_" +
-                                 std::to_string(static_cast<int>(range)) + "m";
-        benchmark::RegisterBenchmark(name.c_str(), pipeline, engine, backend, "balm", range)
-            ->Unit(benchmark::kMillisecond);
-      }
+      // The BALM scans of tests/data are cropped to 5.1 m: 5 m is their largest range.
+      const std::string balm = std::string("pipeline/") + engine + "/" + backend + "/balm_5m";
+      benchmark::RegisterBenchmark(balm.c_str(), pipeline, engine, backend, "balm", 5.0)
+          ->Unit(benchmark::kMillisecond);
     }
     benchmark::RegisterBenchmark((std::string("points/hash/") + backend).c_str(), points_sweep, backend)
         ->RangeMultiplier(2)

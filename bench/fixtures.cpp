@@ -33,7 +33,7 @@ const ScanSet& simulated_scans(std::size_t count) {
 const ScanSet& balm_scans() {
   static ScanSet set = [] {
     ScanSet s;
-    const Sequence seq = Sequence::open(std::string(ESOC_SHARED_DATA) + "/balm_realworld_os0_indoor");
+    const Sequence seq = Sequence::open(std::string(ESOC_TEST_DATA) + "/balm_indoor_5m");
     for (std::size_t i = 0; i < seq.size(); ++i) {
       s.scans.push_back(seq.load(i));
       s.poses.push_back(seq.scan(i).pose);

@@ -19,7 +19,7 @@ struct ScanSet {
 
 // `count` RS-16 scans (28,800 rays) 0.125 m apart along the simulated loop.
 const ScanSet& simulated_scans(std::size_t count = 40);
-// The 24 BALM scans of ../shared/data with their poses.
+// The 24 BALM scans of tests/data (cropped to 5.1 m) with their poses.
 const ScanSet& balm_scans();
 // n points uniform in a ball of `radius` metres around the sensor.
 std::vector<float> ball_cloud(std::size_t n, float radius, std::uint64_t seed);

@@ -83,7 +83,7 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
         "(PoCL) or the stage's wall time (reference), in ms.\n\n";
 
   md << "## Whole pipeline per scan\n\nSimulated RS-16 scans (28,800 rays) 0.125 m apart on the demo loop, "
-        "and the 24 real BALM scans (62-75k points); the hash engine's map prefilled to 16,384 points.\n\n"
+        "and the 24 real BALM scans (tests/data, cropped to 5.1 m: 26.5-29.7k points); the hash engine's map prefilled to 16,384 points.\n\n"
      << "| benchmark | ms per scan | stages (device ms) | map points |\n|---|---|---|---|\n";
   for (const auto& [name, res] : r) {
     if (name.rfind("pipeline/", 0) != 0) continue;

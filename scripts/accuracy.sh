@@ -8,7 +8,7 @@ scripts/install-deps.sh
 scripts/build.sh --target esoc-lam
 lam=build/host/esoc-lam
 work=build/accuracy
-data=${ESOC_SHARED_DATA:-../shared/data}
+balm=tests/data/balm_indoor_5m
 mkdir -p "$work"
 
 $lam simulate --out "$work/clean" --seed 1 > /dev/null
@@ -29,7 +29,7 @@ for r in 2 5; do
   row "simulated realistic drift, hash engine, ${r} m" "$work/drift" planar "$r" --engine hash
   row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" planar "$r"
   row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" 6dof "$r"
-  row "BALM (real), planar, ${r} m" "$data/balm_realworld_os0_indoor" planar "$r"
-  row "BALM (real), 6-DoF, ${r} m" "$data/balm_realworld_os0_indoor" 6dof "$r"
-  row "BALM (real), hash engine, ${r} m" "$data/balm_realworld_os0_indoor" planar "$r" --engine hash
+  row "BALM (real), planar, ${r} m" "$balm" planar "$r"
+  row "BALM (real), 6-DoF, ${r} m" "$balm" 6dof "$r"
+  row "BALM (real), hash engine, ${r} m" "$balm" planar "$r" --engine hash
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds with the tests, and
-# runs them with ctest (the kernels on PoCL, the real data from ../shared/data).
+# runs them with ctest (the kernels on PoCL, the real data from tests/data).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh

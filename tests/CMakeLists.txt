@@ -2,7 +2,7 @@ add_library(esoc_test_support STATIC support.cpp)
 target_include_directories(esoc_test_support PUBLIC .)
 target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest)
 target_compile_definitions(esoc_test_support PUBLIC
-  ESOC_SHARED_DATA="${ESOC_SHARED_DATA}"
+  ESOC_TEST_DATA="${ESOC_TEST_DATA}"
   ESOC_CLI="$<TARGET_FILE:esoc-lam>")
 
 # One executable per concern; each test is registered with ctest by name.

@@ -1,4 +1,4 @@
-// Real recordings from ../shared/data: every scan parses and both backends
+// Real recordings from tests/data: every scan parses and both backends
 // agree on it; the BALM sequence maps to the end with equal maps.
 #include <filesystem>
 
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 std::vector<std::string> nebula_scans() {
   std::vector<std::string> out;
   for (const char* sensor : {"nebula_16beam/vlp16", "nebula_16beam/helios16p"})
-    for (const auto& e : fs::directory_iterator(shared_data(sensor))) out.push_back(e.path().string());
+    for (const auto& e : fs::directory_iterator(test_data(sensor))) out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -52,13 +52,25 @@ TEST(RealData, EveryNebulaScanVoxelisesEquallyOnBothBackends) {
   }
 }
 
+TEST(RealData, TrimmedBalmScanIsTheFullScanCropped) {
+  const auto full = read_pcd(test_data("balm_indoor_5m/original/full127.pcd"));
+  const auto trimmed = read_pcd(test_data("balm_indoor_5m/scans/full127.pcd"));
+  ASSERT_EQ(full.size(), 3u * 65856);
+  std::vector<float> cropped;
+  for (std::size_t i = 0; i < full.size(); i += 3) {
+    const double x = full[i], y = full[i + 1], z = full[i + 2];
+    if (x * x + y * y + z * z <= 5.1 * 5.1) cropped.insert(cropped.end(), {full[i], full[i + 1], full[i + 2]});
+  }
+  EXPECT_TRUE(same_bits(cropped, trimmed));
+}
+
 struct BalmRun {
   std::vector<ScanRecord> records;
   std::vector<float> map;
 };
 
 BalmRun map_balm(const std::string& backend, const Params& p) {
-  const Sequence seq = Sequence::open(shared_data("balm_realworld_os0_indoor"));
+  const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
   Pipeline pipeline(p, make_backend(backend, p));
   BalmRun run;
   for (std::size_t i = 0; i < seq.size(); ++i) run.records.push_back(pipeline.process(i, seq.load(i), seq.scan(i).pose));

@@ -46,7 +46,7 @@ TEST(Poses, ReadsTumWithComments) {
 }
 
 TEST(Poses, ReadsTheBalmCsvWithTimestampsInTheLastRow) {
-  const PoseFile f = read_poses(shared_data("balm_realworld_os0_indoor/alidarPose.csv"));
+  const PoseFile f = read_poses(test_data("balm_indoor_5m/alidarPose.csv"));
   EXPECT_EQ(f.format, PoseFormat::Csv4x4);
   ASSERT_EQ(f.poses.size(), 177u);
   EXPECT_DOUBLE_EQ(f.poses[0].time, 1630577758.569490);
@@ -144,7 +144,7 @@ TEST(Sequence, PairsPcdScansWithTumPosesByTimeFromTheirNames) {
 }
 
 TEST(Sequence, OpensTheBalmLayoutWithItsCsvPoses) {
-  const Sequence seq = Sequence::open(shared_data("balm_realworld_os0_indoor"));
+  const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
   ASSERT_EQ(seq.size(), 24u);
   EXPECT_NE(seq.scan(0).path.find("full127.pcd"), std::string::npos);
   const PoseFile poses = read_poses(seq.pose_path());

@@ -79,8 +79,8 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
-std::string shared_data(const std::string& relative) {
-  const std::string path = std::string(ESOC_SHARED_DATA) + "/" + relative;
+std::string test_data(const std::string& relative) {
+  const std::string path = std::string(ESOC_TEST_DATA) + "/" + relative;
   if (!std::filesystem::exists(path)) ADD_FAILURE() << "test data missing: " << path;
   return path;
 }

@@ -38,8 +38,8 @@ StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud);
 // A fresh empty directory under the test's temporary root.
 std::string temp_dir(const std::string& name);
 
-// ESOC_SHARED_DATA/relative; fails the test (does not skip) when missing.
-std::string shared_data(const std::string& relative);
+// ESOC_TEST_DATA/relative (tests/data); fails the test (does not skip) when missing.
+std::string test_data(const std::string& relative);
 
 // Paper-default parameters with the capacities small enough to overflow in tests.
 Params small_capacities();
