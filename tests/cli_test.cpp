@@ -141,6 +141,30 @@ TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {
   expect_clean_failure(seq, "000000.bin: scan of", "--raw-capacity 1000");
 }
 
+TEST(Cli, ScanOverTheRawCapacityIsAnErrorEvenWhereTheGateSkipsIt) {
+  const std::string seq = simulated("sim", 3);  // scans 1 and 2 are skipped: 2.5 cm apart
+  const std::string bin = seq + "/velodyne/000001.bin";
+  const std::string twice = read_file(bin) + read_file(bin);
+  std::ofstream(bin, std::ios::binary) << twice;
+  const std::size_t points = read_file(seq + "/velodyne/000000.bin").size() / 16;
+  expect_clean_failure(seq, "000001.bin: scan of", "--raw-capacity " + std::to_string(points + 1));
+}
+
+TEST(Cli, APoseBeyondAnyPlaceIsAnErrorNamingTheLineAndField) {
+  const std::string seq = simulated("sim", 12);
+  std::string poses = read_file(seq + "/poses.txt");
+  std::size_t line6 = 0;
+  for (int i = 0; i < 5; ++i) line6 = poses.find('\n', line6) + 1;
+  const std::size_t f4 = [&] {
+    std::size_t at = line6;
+    for (int i = 0; i < 3; ++i) at = poses.find(' ', at) + 1;
+    return at;
+  }();
+  poses.replace(f4, poses.find(' ', f4) - f4, "1e300");
+  std::ofstream(seq + "/poses.txt") << poses;
+  expect_clean_failure(seq, seq + "/poses.txt:6: field 4: translation");
+}
+
 TEST(Cli, MissingOutputDirectoryFailsBeforeMapping) {
   const std::string seq = simulated("sim", 3);
   const Result r = run("map --backend reference --input " + seq + " --out " + seq + "/no/such/dir/map.pcd");
@@ -194,7 +218,19 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("map --input x --out y --range -1").exit_code, 2);
   EXPECT_EQ(run("map --input x --out y --voxel-capacity lots").exit_code, 2);
   EXPECT_EQ(run("teleport").exit_code, 2);
+  EXPECT_EQ(run("map --input x --out y --time-tolerance -1").exit_code, 2);
   EXPECT_EQ(run("--help").exit_code, 0);
+}
+
+TEST(Cli, StrayArgumentsAndShortOptionsAreUsageErrors) {
+  const Result stray = run("map --input x --out y extra");
+  EXPECT_EQ(stray.exit_code, 2);
+  EXPECT_NE(stray.output.find("unexpected argument 'extra'"), std::string::npos) << stray.output;
+  const Result shortopt = run("map --input x --out y -r 3");
+  EXPECT_EQ(shortopt.exit_code, 2);
+  EXPECT_NE(shortopt.output.find("unknown option -r"), std::string::npos) << shortopt.output;
+  EXPECT_EQ(run("evaluate a.pcd b.pcd --input x").exit_code, 2);
+  EXPECT_EQ(run("simulate --out x 7").exit_code, 2);
 }
 
 TEST(Cli, UnknownDeviceListsTheDevicesPresent) {

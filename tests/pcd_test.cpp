@@ -1,5 +1,7 @@
 // PCD reading (ascii, binary, binary_compressed, any extra fields) and
 // writing, with clear errors for malformed files.
+#include <sys/resource.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -186,12 +188,83 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"bad_points", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS many\nDATA ascii\n",
                   "POINTS: expected a non-negative integer"},
         Malformed{"truncated_binary", kHeader + "DATA binary\n" + std::string(20, '\0'),
-                  "expected 24 bytes (2 points of 12 bytes), found 20"},
+                  "binary data: POINTS 2 of 12 bytes need 24 bytes, found 20"},
         Malformed{"ascii_short_line", kHeader + "DATA ascii\n1 2 3\n4 5\n", ":9: expected 3 values, found 2"},
         Malformed{"ascii_not_a_number", kHeader + "DATA ascii\n1 2 3\n4 five 6\n", ":9: field 'y': 'five' is not a number"},
         Malformed{"ascii_too_few", kHeader + "DATA ascii\n1 2 3\n", "expected 2 points (POINTS), found 1"},
         Malformed{"compressed_sizes", kHeader + "DATA binary_compressed\n" + std::string(8, '\0'),
-                  "uncompressed size 0 does not match 2 points"}),
+                  "(uncompressed size): POINTS 2 of 12 bytes need 24 bytes, found 0"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// Headers crafted to make size arithmetic wrap or to make the reader
+// allocate from the header before it checks the body: each fails naming the
+// field, and the process's peak memory stays small (ru_maxrss).
+class PcdCrafted : public ::testing::TestWithParam<Malformed> {};
+
+long peak_rss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+TEST_P(PcdCrafted, FailsNamingTheFieldInBoundedMemory) {
+  const std::string path = temp_dir("pcd") + "/" + GetParam().name + ".pcd";
+  write_bytes(path, GetParam().bytes);
+  const long before = peak_rss_kb();
+  try {
+    read_pcd(path);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+  EXPECT_LT(peak_rss_kb() - before, 64 * 1024) << "kB of peak memory grew reading a " << GetParam().bytes.size()
+                                               << "-byte file";
+}
+
+std::string header(const std::string& fields, const std::string& sizes, const std::string& counts,
+                   const std::string& points, const std::string& data) {
+  std::string types;
+  for (std::size_t i = 0; i < fields.size(); i += 2) types += i ? " F" : "F";
+  return "FIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts + "\nPOINTS " + points +
+         "\nDATA " + data + "\n";
+}
+
+std::string size_words(std::uint32_t compressed, std::uint32_t uncompressed) {
+  std::string s;
+  append(s, compressed);
+  append(s, uncompressed);
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, PcdCrafted,
+    ::testing::Values(
+        Malformed{"binary_points_wrap", header("x y z", "4 4 4", "1 1 1", "6148914691236517206", "binary") + "12345678",
+                  "binary data: POINTS 6148914691236517206 of 12 bytes need more than SIZE_MAX bytes, found 8"},
+        Malformed{"ascii_points_wrap", header("x y z", "4 4 4", "1 1 1", "6148914691236517206", "ascii") + "1 2 3\n",
+                  ":7: ascii data: expected 6148914691236517206 points (POINTS), found 1"},
+        Malformed{"count_wraps_record", header("x y z w", "4 4 4 4", "1 1 1 18446744073709551604", "1", "binary") +
+                                            std::string(12, 'a'),
+                  "COUNT of field 'w': 18446744073709551604 elements make a point record too large"},
+        Malformed{"ascii_count_wraps", header("x y z w", "4 4 4 4", "1 1 1 18446744073709551615", "1", "ascii") +
+                                           "1 2 3 4\n",
+                  "COUNT of field 'w': 18446744073709551615 elements"},
+        Malformed{"compressed_count_before_x",
+                  header("w x y z", "4 4 4 4", "4611686018427387895 1 1 1", "1", "binary_compressed") +
+                      size_words(4, 12) + "abcd",
+                  "(uncompressed size): POINTS 1 of 18446744073709551592 bytes need 18446744073709551592 bytes, found 12"},
+        Malformed{"width_height_wrap", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4294967296\nHEIGHT 4294967296\nDATA binary\n",
+                  ":6: WIDTH 4294967296 x HEIGHT 4294967296 points overflow"},
+        Malformed{"header_only_128m_points", header("x y z", "4 4 4", "1 1 1", "134217728", "binary"),
+                  "binary data: POINTS 134217728 of 12 bytes need 1610612736 bytes, found 0"},
+        Malformed{"points_2_31", header("x y z", "4 4 4", "1 1 1", "2147483648", "binary") + "1234",
+                  "binary data: POINTS 2147483648 of 12 bytes need 25769803776 bytes, found 4"},
+        Malformed{"compressed_declares_1gib", header("x y z", "4 4 4", "1 1 1", "89478485", "binary_compressed") +
+                                                  size_words(16, 1073741820) + std::string(16, 'a'),
+                  "binary_compressed data: 16 compressed bytes cannot hold the declared 1073741820"},
+        Malformed{"points_past_64_bits", header("x y z", "4 4 4", "1 1 1", "18446744073709551616", "binary"),
+                  "POINTS: expected a non-negative integer that fits in 64 bits"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Lzf, RejectsAReferenceBeforeTheStart) {

@@ -80,7 +80,16 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPose{"csv_rows", "1,0,0,0,\n0,1,0,0,\n0,0,1,0,\n", "expected 4 lines per pose"},
                       BadPose{"csv_last_row", "1,0,0,0,\n0,1,0,0,\n0,0,1,0,\n0,1,0,5,\n", ":4: the last row"},
                       BadPose{"tum_zero_quaternion", "1 0 0 0 0 0 0 0\n", ":1: quaternion"},
-                      BadPose{"empty", "# nothing\n", "no poses"}),
+                      BadPose{"empty", "# nothing\n", "no poses"},
+                      BadPose{"absurd_translation", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1e300 0 1 0 0 0 0 1 0\n",
+                              ":2: field 4: translation"},
+                      BadPose{"far_translation", "1 0 0 0 0 1 0 2e5 0 0 1 0\n", ":1: field 8: translation 200000"},
+                      BadPose{"not_a_rotation", "1 0 0 0 0 2 0 0 0 0 1 0\n",
+                              ":1: fields 1-3, 5-7, 9-11: not a rotation matrix"},
+                      BadPose{"reflection", "1 0 0 0 0 1 0 0 0 0 -1 0\n", ":1: fields 1-3, 5-7, 9-11: not a rotation"},
+                      BadPose{"csv_not_a_rotation", "1,0,0,0,\n0,1,0,0,\n0,0.5,1,0,\n0,0,0,5,\n",
+                              ":1: rows 1-3, values 1-3: not a rotation"},
+                      BadPose{"tum_absurd_translation", "1 0 0 -1e300 0 0 0 1\n", ":1: field 4: translation"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // A KITTI sequence of `scans` scans with `poses` poses.
@@ -109,6 +118,26 @@ TEST(Sequence, FewerPosesThanScansIsAnErrorNamingTheScan) {
   const std::string dir = kitti_sequence(3, 2);
   const std::string e = error_of([&] { Sequence::open(dir); });
   EXPECT_NE(e.find("000002.bin: needs pose 2 but " + dir + "/poses.txt has only 2 poses"), std::string::npos) << e;
+}
+
+TEST(Sequence, ANumberTooLongForAScanNameIsAnErrorNamingTheFile) {
+  const std::string dir = kitti_sequence(1, 1);
+  const std::string name = dir + "/velodyne/123456789012345678901234.bin";
+  write_kitti_bin(name, random_cloud(1, 10, 1.0f), 0.0f);
+  const std::string e = error_of([&] { Sequence::open(dir); });
+  EXPECT_NE(e.find(name + ": the number 123456789012345678901234 in the file name does not fit"), std::string::npos)
+      << e;
+}
+
+TEST(Sequence, ADirectoryOrDanglingLinkNamedLikeAScanIsAnError) {
+  const std::string dir = kitti_sequence(1, 2);
+  fs::create_directory(dir + "/velodyne/000020.bin");
+  std::string e = error_of([&] { Sequence::open(dir); });
+  EXPECT_NE(e.find("000020.bin: named like a scan but a directory"), std::string::npos) << e;
+  fs::remove(dir + "/velodyne/000020.bin");
+  fs::create_symlink(dir + "/missing.bin", dir + "/velodyne/000001.bin");
+  e = error_of([&] { Sequence::open(dir); });
+  EXPECT_NE(e.find("000001.bin: named like a scan but a dangling link"), std::string::npos) << e;
 }
 
 TEST(Sequence, TruncatedBinIsAnErrorNamingTheFile) {

@@ -10,6 +10,7 @@ Args::Args(const std::vector<std::string>& tokens, const std::set<std::string>& 
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];
     if (t.rfind("--", 0) != 0) {
+      if (t.size() > 1 && t[0] == '-') throw UsageError("unknown option " + t + " (options are spelt --name)");
       positional_.push_back(t);
       continue;
     }
@@ -61,9 +62,10 @@ std::uint64_t Args::count(const std::string& name, std::uint64_t fallback) {
 
 bool Args::enabled(const std::string& name) { return has(name) && text(name, "") != "0"; }
 
-void Args::finish() const {
+void Args::finish(std::size_t positional) const {
   for (const auto& [name, value] : values_)
     if (!used_.count(name)) throw UsageError("unknown option --" + name);
+  if (positional_.size() > positional) throw UsageError("unexpected argument '" + positional_[positional] + "'");
 }
 
 }  // namespace esoc::cli

@@ -27,8 +27,9 @@ class Args {
   bool enabled(const std::string& name);
   const std::vector<std::string>& positional() const { return positional_; }
 
-  // Throws UsageError for options given but never asked for.
-  void finish() const;
+  // Throws UsageError for options given but never asked for, and for more
+  // than `positional` arguments that are not options.
+  void finish(std::size_t positional = 0) const;
 
  private:
   std::map<std::string, std::string> values_;

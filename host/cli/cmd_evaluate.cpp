@@ -48,7 +48,7 @@ int run_evaluate(const std::vector<std::string>& tokens) {
   SequenceOptions so;
   so.poses = args.text("poses", "");
   const Params params = read_params(args);
-  args.finish();
+  args.finish(1);
   if (!(qo.error_threshold_m > 0) || !(qo.coverage_radius_m > 0))
     throw UsageError("--error-threshold and --coverage-radius must be positive");
 

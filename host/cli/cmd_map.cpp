@@ -83,6 +83,7 @@ int run_map(const std::vector<std::string>& tokens) {
     throw UsageError(e.what());
   }
   so.time_tolerance_s = args.number("time-tolerance", so.time_tolerance_s);
+  if (so.time_tolerance_s < 0) throw UsageError("--time-tolerance: expected a non-negative number of seconds");
   const std::uint64_t max_scans = args.count("max-scans", 0);
   const std::uint64_t snapshot_every = args.count("snapshot-every", 0);
   const std::string snapshot_dir = args.text("snapshot-dir", "");

@@ -22,7 +22,7 @@ int run_render(const std::vector<std::string>& tokens) {
   SequenceOptions so;
   so.poses = args.text("poses", "");
   const Params params = read_params(args);  // range and gate, to place the scope circles
-  args.finish();
+  args.finish(1);
   if (pixels < 64 || pixels > 8192) throw UsageError("--pixels: expected 64 to 8192");
 
   render::TopDown scene;

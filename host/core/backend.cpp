@@ -78,7 +78,7 @@ std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map) {
   return xyz;
 }
 
-void require_raw_fits(const Params& params, std::uint32_t n) {
+void require_raw_fits(const Params& params, std::size_t n) {
   if (n > params.raw_capacity)
     throw std::length_error("scan of " + std::to_string(n) + " points exceeds the raw capacity of " +
                             std::to_string(params.raw_capacity) + " (raise --raw-capacity)");

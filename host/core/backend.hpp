@@ -63,7 +63,7 @@ std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map);
 
 // Throw std::length_error when a raw scan does not fit the raw buffer, or a
 // map (packed xyz) the map buffer.
-void require_raw_fits(const Params& params, std::uint32_t n);
+void require_raw_fits(const Params& params, std::size_t n);
 void require_map_fits(const Params& params, const std::vector<float>& xyz);
 
 class Backend {

@@ -11,6 +11,9 @@ Pipeline::Pipeline(const Params& params, std::unique_ptr<Backend> backend)
 }
 
 ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose) {
+  // Checked before the gate: a scan too large for the device is an error
+  // wherever it is in the sequence, not only where the gate maps it.
+  require_raw_fits(params_, xyz.size() / 3);
   ScanRecord r;
   r.index = index;
   r.points_in = static_cast<std::uint32_t>(xyz.size() / 3);
@@ -22,7 +25,6 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
     r.map_size = map_size_;
     return r;
   }
-  require_raw_fits(params_, r.points_in);
   const auto t0 = std::chrono::steady_clock::now();
   if (params_.engine == Engine::Hash) enqueue_hash_engine(r.outcome, xyz, pose);
   else enqueue_paper_engine(r.outcome, xyz, relative_motion(previous, current), relative_rigid(map_pose_, pose));

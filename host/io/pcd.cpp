@@ -1,14 +1,16 @@
 #include "pcd.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "atomic_file.hpp"
+#include "checked_size.hpp"
 #include "lzf.hpp"
 #include "text.hpp"
 
@@ -23,21 +25,36 @@ std::size_t parse_count(const std::string& token, const std::string& path, std::
   char* end = nullptr;
   errno = 0;
   const unsigned long long v = std::strtoull(token.c_str(), &end, 10);
-  if (token.empty() || *end != '\0' || token[0] == '-' || errno == ERANGE)
-    throw bad(path, line, std::string(key) + ": expected a non-negative integer, found '" + token + "'");
+  if (token.empty() || *end != '\0' || token[0] == '-' || errno == ERANGE || v > SIZE_MAX)
+    throw bad(path, line, std::string(key) + ": expected a non-negative integer that fits in " +
+                              std::to_string(sizeof(std::size_t) * 8) + " bits, found '" + token + "'");
   return static_cast<std::size_t>(v);
 }
 
 // Byte offset of each field inside one point record, and the record size.
-std::vector<std::size_t> field_offsets(const PcdHeader& h, std::size_t* record) {
+std::vector<std::size_t> field_offsets(const PcdHeader& h, std::size_t* record, const std::string& path) {
   std::vector<std::size_t> offsets;
-  std::size_t at = 0;
+  std::size_t at = 0, bytes = 0;
   for (const auto& f : h.fields) {
     offsets.push_back(at);
-    at += f.size * f.count;
+    if (!checked_mul(f.size, f.count, &bytes) || !checked_add(at, bytes, &at))
+      throw bad(path, h.data_line, "COUNT of field '" + f.name + "': " + std::to_string(f.count) +
+                                       " elements make a point record too large to address");
   }
   *record = at;
   return offsets;
+}
+
+// Fails unless `points` records of `record` bytes need exactly `available` bytes.
+void expect_bytes(const PcdHeader& h, std::size_t record, std::size_t available, const char* what,
+                  const std::string& path) {
+  std::size_t needed = 0;
+  const bool fits = checked_mul(record, h.points, &needed);
+  if (!fits || needed != available)
+    throw bad(path, h.data_line, std::string(what) + ": POINTS " + std::to_string(h.points) + " of " +
+                                     std::to_string(record) + " bytes need " +
+                                     (fits ? std::to_string(needed) : std::string("more than SIZE_MAX")) +
+                                     " bytes, found " + std::to_string(available));
 }
 
 int field_index(const PcdHeader& h, const char* name) {
@@ -128,81 +145,117 @@ PcdHeader parse_pcd_header(const std::string& text, const std::string& path) {
       throw bad(path, at, std::string("field '") + axis + "': expected TYPE F with COUNT 1, found TYPE " + f.type +
                               " COUNT " + std::to_string(f.count));
   }
-  if (!have_points) h.points = width * height;
+  if (!have_points && !checked_mul(width, height, &h.points))
+    throw bad(path, at, "WIDTH " + std::to_string(width) + " x HEIGHT " + std::to_string(height) +
+                            " points overflow; give POINTS");
   return h;
 }
+
+namespace {
+
+// The three axes' field indices (parse_pcd_header checked they exist).
+std::array<int, 3> axis_fields(const PcdHeader& h) {
+  return {field_index(h, "x"), field_index(h, "y"), field_index(h, "z")};
+}
+
+void read_binary(const PcdHeader& h, const std::uint8_t* data, std::size_t available, const std::string& path,
+                 std::vector<float>* xyz) {
+  std::size_t record = 0;
+  const auto offsets = field_offsets(h, &record, path);
+  expect_bytes(h, record, available, "binary data", path);
+  const auto ix = axis_fields(h);
+  xyz->resize(3 * h.points);  // 12 bytes per record of 12 or more: bounded by the file's size
+  for (std::size_t i = 0; i < h.points; ++i)
+    for (int a = 0; a < 3; ++a)
+      (*xyz)[3 * i + a] = read_float(data + i * record + offsets[ix[a]], h.fields[ix[a]].size);
+}
+
+// liblzf's densest code, a 3-byte back reference, yields 264 bytes: a larger
+// declared size cannot come from `compressed` bytes, so it is refused before
+// anything is allocated.
+constexpr std::size_t kLzfMaxExpansion = 88;
+
+void read_compressed(const PcdHeader& h, const std::uint8_t* data, std::size_t available, const std::string& path,
+                     std::vector<float>* xyz) {
+  std::size_t record = 0;
+  const auto offsets = field_offsets(h, &record, path);
+  if (available < 8) throw bad(path, h.data_line, "binary_compressed data: missing the two size words");
+  std::uint32_t sizes[2];
+  std::memcpy(sizes, data, 8);
+  expect_bytes(h, record, sizes[1], "binary_compressed data (uncompressed size)", path);
+  if (available - 8 < sizes[0])
+    throw bad(path, h.data_line, "binary_compressed data: expected " + std::to_string(sizes[0]) +
+                                     " compressed bytes, found " + std::to_string(available - 8));
+  if (sizes[1] / kLzfMaxExpansion > sizes[0])
+    throw bad(path, h.data_line, "binary_compressed data: " + std::to_string(sizes[0]) +
+                                     " compressed bytes cannot hold the declared " + std::to_string(sizes[1]));
+  std::vector<std::uint8_t> raw;
+  try {
+    raw = lzf_decompress(data + 8, sizes[0], sizes[1]);
+  } catch (const std::exception& e) {
+    throw bad(path, h.data_line, std::string("binary_compressed data: ") + e.what());
+  }
+  // Decompressed data is field-major: all points' first field, then the next
+  // (offset * points <= record * points, checked above).
+  const auto ix = axis_fields(h);
+  xyz->resize(3 * h.points);
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t base = offsets[ix[a]] * h.points, size = h.fields[ix[a]].size;
+    for (std::size_t i = 0; i < h.points; ++i) (*xyz)[3 * i + a] = read_float(raw.data() + base + i * size, size);
+  }
+}
+
+void read_ascii(const PcdHeader& h, const std::string& text, const std::string& path, std::vector<float>* xyz) {
+  std::size_t record = 0;
+  field_offsets(h, &record, path);  // rejects element counts that overflow
+  std::size_t tokens_per_point = 0;
+  for (const auto& f : h.fields) tokens_per_point += f.count;  // <= record: cannot overflow
+  const auto ix = axis_fields(h);
+  std::size_t token_of[3];
+  for (int a = 0; a < 3; ++a) {
+    token_of[a] = 0;
+    for (int f = 0; f < ix[a]; ++f) token_of[a] += h.fields[f].count;
+  }
+  // Reserved no further than the data could hold (a value takes at least one
+  // character and a separator), so a header's count cannot size an allocation.
+  const std::size_t available = text.size() - h.data_offset;
+  xyz->reserve(3 * std::min(h.points, available / (2 * tokens_per_point) + 1));
+  std::size_t n = 0, line_no = h.data_line, pos = h.data_offset;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    const auto tokens = split_whitespace(text.substr(pos, eol - pos));
+    pos = eol + 1;
+    ++line_no;
+    if (tokens.empty()) continue;
+    if (n == h.points) throw bad(path, line_no, "more data lines than POINTS " + std::to_string(h.points));
+    if (tokens.size() != tokens_per_point)
+      throw bad(path, line_no, "expected " + std::to_string(tokens_per_point) + " values, found " +
+                                   std::to_string(tokens.size()));
+    for (int a = 0; a < 3; ++a) {
+      double v;
+      if (!parse_number(tokens[token_of[a]], &v))
+        throw bad(path, line_no, "field '" + h.fields[ix[a]].name + "': '" + tokens[token_of[a]] + "' is not a number");
+      xyz->push_back(static_cast<float>(v));
+    }
+    ++n;
+  }
+  if (n != h.points)
+    throw bad(path, line_no, "ascii data: expected " + std::to_string(h.points) + " points (POINTS), found " +
+                                 std::to_string(n));
+}
+
+}  // namespace
 
 std::vector<float> read_pcd(const std::string& path) {
   const std::string text = read_file(path);
   const PcdHeader h = parse_pcd_header(text, path);
-  std::size_t record = 0;
-  const auto offsets = field_offsets(h, &record);
-  const int ix[3] = {field_index(h, "x"), field_index(h, "y"), field_index(h, "z")};
-  std::vector<float> xyz(3 * h.points);
   const auto* data = reinterpret_cast<const std::uint8_t*>(text.data()) + h.data_offset;
   const std::size_t available = text.size() - h.data_offset;
-
-  if (h.data == "binary") {
-    if (available != record * h.points)
-      throw bad(path, h.data_line, "binary data: expected " + std::to_string(record * h.points) + " bytes (" +
-                                       std::to_string(h.points) + " points of " + std::to_string(record) +
-                                       " bytes), found " + std::to_string(available));
-    for (std::size_t i = 0; i < h.points; ++i)
-      for (int a = 0; a < 3; ++a) xyz[3 * i + a] = read_float(data + i * record + offsets[ix[a]], h.fields[ix[a]].size);
-  } else if (h.data == "binary_compressed") {
-    if (available < 8) throw bad(path, h.data_line, "binary_compressed data: missing the two size words");
-    std::uint32_t sizes[2];
-    std::memcpy(sizes, data, 8);
-    if (sizes[1] != record * h.points)
-      throw bad(path, h.data_line, "binary_compressed data: uncompressed size " + std::to_string(sizes[1]) +
-                                       " does not match " + std::to_string(h.points) + " points of " +
-                                       std::to_string(record) + " bytes");
-    if (available - 8 < sizes[0])
-      throw bad(path, h.data_line, "binary_compressed data: expected " + std::to_string(sizes[0]) +
-                                       " compressed bytes, found " + std::to_string(available - 8));
-    std::vector<std::uint8_t> raw;
-    try {
-      raw = lzf_decompress(data + 8, sizes[0], sizes[1]);
-    } catch (const std::exception& e) {
-      throw bad(path, h.data_line, std::string("binary_compressed data: ") + e.what());
-    }
-    // Decompressed data is field-major: all points' first field, then the next.
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t base = offsets[ix[a]] * h.points, size = h.fields[ix[a]].size;
-      for (std::size_t i = 0; i < h.points; ++i) xyz[3 * i + a] = read_float(raw.data() + base + i * size, size);
-    }
-  } else {
-    std::size_t tokens_per_point = 0;
-    for (const auto& f : h.fields) tokens_per_point += f.count;
-    std::size_t token_of[3];
-    for (int a = 0; a < 3; ++a) {
-      token_of[a] = 0;
-      for (int f = 0; f < ix[a]; ++f) token_of[a] += h.fields[f].count;
-    }
-    std::istringstream in(text.substr(h.data_offset));
-    std::string line;
-    std::size_t n = 0, line_no = h.data_line;
-    while (std::getline(in, line)) {
-      ++line_no;
-      const auto tokens = split_whitespace(line);
-      if (tokens.empty()) continue;
-      if (n == h.points)
-        throw bad(path, line_no, "more data lines than POINTS " + std::to_string(h.points));
-      if (tokens.size() != tokens_per_point)
-        throw bad(path, line_no, "expected " + std::to_string(tokens_per_point) + " values, found " +
-                                     std::to_string(tokens.size()));
-      for (int a = 0; a < 3; ++a) {
-        double v;
-        if (!parse_number(tokens[token_of[a]], &v))
-          throw bad(path, line_no, "field '" + h.fields[ix[a]].name + "': '" + tokens[token_of[a]] + "' is not a number");
-        xyz[3 * n + a] = static_cast<float>(v);
-      }
-      ++n;
-    }
-    if (n != h.points)
-      throw bad(path, line_no, "ascii data: expected " + std::to_string(h.points) + " points (POINTS), found " +
-                                   std::to_string(n));
-  }
+  std::vector<float> xyz;
+  if (h.data == "binary") read_binary(h, data, available, path, &xyz);
+  else if (h.data == "binary_compressed") read_compressed(h, data, available, path, &xyz);
+  else read_ascii(h, text, path, &xyz);
   return xyz;
 }
 

@@ -37,6 +37,28 @@ void expect(std::size_t found, std::size_t wanted, const std::string& path, std:
                               std::to_string(found));
 }
 
+// Beyond 100 km from the origin a float32 map coordinate steps by 8 mm or
+// more, and the voxel keys leave their range long before: such a pose is a
+// corrupt file, not a place.
+constexpr double kMaxTranslationM = 1e5;
+// Six-decimal pose files (BALM's) are orthonormal to about 1e-6.
+constexpr double kRotationTolerance = 1e-3;
+
+// Rejects a translation out of range (naming its field) or a rotation block
+// that is not a proper rotation.
+void check_pose(const Pose3& p, const std::string& path, std::size_t line, const int translation_fields[3],
+                const char* rotation_fields) {
+  for (int a = 0; a < 3; ++a)
+    if (!(std::fabs(p.translation()[a]) <= kMaxTranslationM))
+      throw bad(path, line, "field " + std::to_string(translation_fields[a]) + ": translation " +
+                                std::to_string(p.translation()[a]) + " m is beyond +-100 km");
+  const Eigen::Matrix3d r = p.linear();
+  const double off = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (off > kRotationTolerance || r.determinant() < 0)
+    throw bad(path, line, std::string(rotation_fields) + ": not a rotation matrix (max |R^T R - I| = " +
+                              std::to_string(off) + ", det = " + std::to_string(r.determinant()) + ")");
+}
+
 Pose3 from_rows(const std::vector<double>& v) {  // 12 values, 3x4 row-major
   Pose3 p = Pose3::Identity();
   for (int r = 0; r < 3; ++r)
@@ -90,7 +112,10 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
     for (const Line& l : lines) {
       const auto v = numbers(split_whitespace(l.text), path, l.number);
       expect(v.size(), 12, path, l.number, "a 3x4 row-major pose");
-      file.poses.push_back({from_rows(v), 0, false, l.number});
+      const int t[3] = {4, 8, 12};
+      const Pose3 pose = from_rows(v);
+      check_pose(pose, path, l.number, t, "fields 1-3, 5-7, 9-11");
+      file.poses.push_back({pose, 0, false, l.number});
     }
   } else if (file.format == PoseFormat::Tum) {
     for (const Line& l : lines) {
@@ -101,6 +126,8 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
       Pose3 p = Pose3::Identity();
       p.linear() = q.normalized().toRotationMatrix();
       p.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+      const int t[3] = {2, 3, 4};
+      check_pose(p, path, l.number, t, "fields 5-8");
       file.poses.push_back({p, v[0], true, l.number});
     }
   } else {
@@ -116,7 +143,10 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
       }
       if (rows[12] != 0 || rows[13] != 0 || rows[14] != 0)
         throw bad(path, lines[i + 3].number, "the last row of a pose must be 0,0,0,timestamp");
-      file.poses.push_back({from_rows(rows), rows[15], true, lines[i].number});
+      const int t[3] = {4, 8, 12};  // the fourth value of rows 1-3
+      const Pose3 pose = from_rows(rows);
+      check_pose(pose, path, lines[i].number, t, "rows 1-3, values 1-3");
+      file.poses.push_back({pose, rows[15], true, lines[i].number});
     }
   }
   return file;

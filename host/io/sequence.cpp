@@ -1,7 +1,9 @@
 #include "sequence.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -26,14 +28,23 @@ bool stem_number(const fs::path& p, unsigned long long* n) {
   if (last == std::string::npos) return false;
   auto first = last;
   while (first > 0 && std::isdigit(static_cast<unsigned char>(stem[first - 1]))) --first;
-  *n = std::stoull(stem.substr(first, last - first + 1));
+  const std::string digits = stem.substr(first, last - first + 1);
+  errno = 0;
+  *n = std::strtoull(digits.c_str(), nullptr, 10);
+  if (errno == ERANGE)
+    throw std::runtime_error(p.string() + ": the number " + digits + " in the file name does not fit in 64 bits");
   return true;
 }
 
 std::vector<Found> list_scans(const fs::path& dir, const std::string& ext) {
   std::vector<Found> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().extension() != ext) continue;
+    if (e.path().extension() != ext) continue;
+    // A scan's name on anything but a readable file is an error, not a gap.
+    if (!e.is_regular_file())
+      throw std::runtime_error(e.path().string() + ": named like a scan but " +
+                               (e.is_directory() ? "a directory" : !fs::exists(e.path()) ? "a dangling link"
+                                                                                         : "not a regular file"));
     Found f{e.path(), 0};
     if (!stem_number(f.path, &f.number))
       throw std::runtime_error(f.path.string() + ": no number in the file name to pair it with a pose");

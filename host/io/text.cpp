@@ -1,21 +1,29 @@
 #include "text.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
+#include <cstdio>
+#include <memory>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace esoc {
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  return s.str();
+  // One read into a string sized from the file: no growing copies per scan.
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, &std::fclose);
+  struct stat st {};
+  if (fstat(fileno(f), &st) != 0) throw std::runtime_error(path + ": cannot stat (" + std::strerror(errno) + ")");
+  if (!S_ISREG(st.st_mode)) throw std::runtime_error(path + ": not a regular file");
+  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
+  if (std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fgetc(f) != EOF)
+    throw std::runtime_error(path + ": read error or the file changed while it was read");
+  return bytes;
 }
 
 std::vector<std::string> split_whitespace(const std::string& line) {
