@@ -11,6 +11,8 @@ option(ESOC_BUILD_TESTS "Build the esoc-lam tests" ${ESOC_MAIN_PROJECT})
 # The recorded data the tests, the benchmarks and the accuracy script read.
 set(ESOC_TEST_DATA "${PROJECT_SOURCE_DIR}/tests/data")
 
+include(cmake/Warnings.cmake)
+
 find_package(OpenCL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -32,3 +34,4 @@ option(ESOC_BUILD_BENCHMARKS "Build esoc-bench (Google Benchmark)" ${ESOC_MAIN_P
 if(ESOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+esoc_warnings_for_targets("${PROJECT_SOURCE_DIR}")

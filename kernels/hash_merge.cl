@@ -4,7 +4,7 @@
  * of a place carries the least drift). A new voxel of fewer than `min_points`
  * points next to a voxel of at least that many is taken for range outliers of
  * that surface and dropped (counted as sparse); an isolated sparse one, a far
- * surface seen thinly, is kept (README, hash engine semantics). Cost linear in
+ * surface seen thinly, is kept (docs/hash-engine.md, step 7). Cost linear in
  * the scan's voxels, whatever the map's size. */
 #include "common/esoc_hash.h"
 #include "common/esoc_kernel.h"

@@ -1,4 +1,4 @@
-/* Map init (paper 4.3.4 Map_init, DESIGN.md step 6): the first scan's voxels,
+/* Map init (paper 4.3.4 Map_init, semantics step 6): the first scan's voxels,
  * Q1..Q4 in order, become the map. */
 #include "common/esoc_kernel.h"
 

@@ -1,4 +1,4 @@
-/* Map transform (paper 4.3.4 Eq. 4-7, DESIGN.md step 5): every map point from
+/* Map transform (paper 4.3.4 Eq. 4-7, semantics step 5): every map point from
  * the frame of the last triggered scan into the current one. */
 #include "common/esoc_kernel.h"
 

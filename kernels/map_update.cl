@@ -1,4 +1,4 @@
-/* Map update (paper 4.3.4 Map_update, DESIGN.md step 7): each new voxel
+/* Map update (paper 4.3.4 Map_update, semantics step 7): each new voxel
  * replaces the first map point within the tolerance (the newer view wins) or
  * is appended. Points appended earlier in this update are searched too. */
 #include "common/esoc_kernel.h"

@@ -1,4 +1,4 @@
-/* Quadrant scatter (paper 4.3.2, DESIGN.md step 3): fixed point, floor cut,
+/* Quadrant scatter (paper 4.3.2, semantics step 3): fixed point, floor cut,
  * and one memory per quadrant, input order kept. */
 #include "common/esoc_kernel.h"
 

@@ -1,4 +1,4 @@
-/* Scope limiter (paper 4.2.1, DESIGN.md step 2). When the raw scan may hold
+/* Scope limiter (paper 4.2.1, semantics step 2). When the raw scan may hold
  * more points in scope than the input capacity, two passes: the first counts
  * them so that the second can decimate evenly (every k-th). When the whole
  * scan fits, one pass keeps every point in scope (the stride is 1 anyway). */

@@ -1,4 +1,4 @@
-/* Voxel filter (paper 4.3.3, DESIGN.md step 4) for one quadrant. The host
+/* Voxel filter (paper 4.3.3, semantics step 4) for one quadrant. The host
  * launches it once per quadrant; the launches share no data, so a device with
  * an out-of-order queue runs them concurrently, as the paper's four
  * voxel_quadrant instances. */

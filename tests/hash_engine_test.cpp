@@ -114,7 +114,9 @@ TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
     }
     for (std::uint32_t status : {ESOC_POINT_VOXEL, ESOC_POINT_NONFINITE, ESOC_POINT_OUT_OF_RANGE, ESOC_POINT_FLOOR})
       EXPECT_GT(outcomes[status], 0u) << "status " << status;
-    if (k == 1) EXPECT_GT(outcomes[ESOC_POINT_OFF_GRID], 0u);
+    if (k == 1) {
+      EXPECT_GT(outcomes[ESOC_POINT_OFF_GRID], 0u);
+    }
   }
 }
 

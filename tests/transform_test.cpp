@@ -1,4 +1,4 @@
-// The transform property (DESIGN.md step 5): a static world scanned from two
+// The transform property (semantics step 5): a static world scanned from two
 // poses lands on the same map points after the map transform.
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// The device side of the pipeline: the stages of DESIGN.md steps 2-7 on
+// The device side of the pipeline: the stages of semantics steps 2-7 on
 // buffers allocated once at capacity. Implemented by the OpenCL kernels and
 // by the CPU reference; the host logic (gate, motion, export) is shared.
 #pragma once

@@ -1,4 +1,4 @@
-// The odometry gate and the revisit rule (paper 4.2.2, DESIGN.md step 1).
+// The odometry gate and the revisit rule (paper 4.2.2, semantics step 1).
 #pragma once
 
 #include <vector>

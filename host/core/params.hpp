@@ -1,4 +1,4 @@
-// Every constant of the paper's pipeline, with its default (DESIGN.md).
+// Every constant of the paper's pipeline, with its default (docs/semantics.md).
 #pragma once
 
 #include <cstdint>
@@ -25,14 +25,14 @@ struct Params {
   std::uint32_t map_capacity = 16384;      // map points
   double gate_translation_m = 0.10;  // gate per axis (4.2.2)
   double gate_rotation_deg = 1.0;    // gate on yaw (4.2.2)
-  double revisit_m = 0.10;           // revisit radius per axis (DESIGN.md step 1)
+  double revisit_m = 0.10;           // revisit radius per axis (semantics step 1)
   bool six_dof = false;              // map transform: planar (paper) or full 6-DoF
   double hash_leaf_m = 0.10;         // hash engine: voxel side (the paper's 100 mm neighbourhood)
   // Hash engine: a new voxel of fewer points, next to a voxel of the scan with
   // at least this many, is taken for range outliers of that surface and stays
   // out of the map (a lone outlier makes a voxel of its own, off the surface,
   // and the first view stays); sparse voxels with no denser neighbour, far
-  // surfaces seen thinly, enter it (README, hash engine semantics).
+  // surfaces seen thinly, enter it (docs/hash-engine.md, step 7).
   std::uint32_t hash_min_points = 3;
 
   // Throws std::invalid_argument naming the offending field.

@@ -1,4 +1,4 @@
-// One scan at a time through the gate and a backend (DESIGN.md steps 1-8).
+// One scan at a time through the gate and a backend (semantics steps 1-8).
 #pragma once
 
 #include <memory>
@@ -30,7 +30,7 @@ class Pipeline {
   ScanRecord process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose);
 
   // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
-  // the world frame through that scan's full pose (DESIGN.md step 8).
+  // the world frame through that scan's full pose (semantics step 8).
   std::vector<float> map(Frame frame);
 
   Backend& backend() { return *backend_; }

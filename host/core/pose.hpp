@@ -1,5 +1,5 @@
 // Poses: the LiDAR's full pose in the world and the planar odometry
-// (x, y, yaw) the pipeline runs on (DESIGN.md "Frames and inputs").
+// (x, y, yaw) the pipeline runs on (docs/semantics.md, "Frames and inputs").
 #pragma once
 
 #include <Eigen/Geometry>
@@ -22,7 +22,7 @@ PlanarPose planar(const Pose3& pose);
 double wrap_angle(double a);
 
 // Relative motion from frame j to frame k, computed in double and handed to
-// the map transform as four floats (DESIGN.md step 5).
+// the map transform as four floats (semantics step 5).
 esoc_motion relative_motion(const PlanarPose& j, const PlanarPose& k);
 
 // The full rigid motion taking points of frame j into frame k (T_k^-1 T_j),

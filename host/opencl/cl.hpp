@@ -1,4 +1,4 @@
-// The one place the OpenCL C++ bindings are configured (DESIGN.md: exceptions,
+// The one place the OpenCL C++ bindings are configured (docs/semantics.md: exceptions,
 // target and minimum version 1.2, the Intel FPGA runtime's level).
 #pragma once
 

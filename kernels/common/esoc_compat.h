@@ -32,7 +32,7 @@ typedef std::uint64_t esoc_u64;
 #endif
 #endif
 
-/* DESIGN.md step 3: round half to even, for |v| < 2^31, from the truncating
+/* semantics step 3: round half to even, for |v| < 2^31, from the truncating
  * float-to-int conversion: v minus its integer part is exact, and the tie rule
  * is a select. No libm call, no double logic on the FPGA, and no branches on
  * PoCL 3.1, which expands convert_int_rte and rint into branches (this form

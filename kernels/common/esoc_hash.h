@@ -39,8 +39,8 @@ typedef struct {
 } esoc_map_slot;
 
 ESOC_FN int esoc_in_world(esoc_p3f p) {
-  return (esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M) & (esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M) &
-         (esoc_fabsf(p.z) < ESOC_WORLD_LIMIT_M);
+  return (int)(esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M) & (int)(esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M) &
+         (int)(esoc_fabsf(p.z) < ESOC_WORLD_LIMIT_M);
 }
 
 /* floor(x) as an integer, for |x| < 2^31: truncation (the C and OpenCL
@@ -194,7 +194,7 @@ ESOC_FN esoc_u32 esoc_map_find(ESOC_GLOBAL const esoc_map_slot *map, esoc_u64 ke
 
 /* Whether one of the 26 cells around `key` holds a voxel of scan `scan` with
  * at least `min_points` points: then a sparser voxel at `key` is taken for
- * range outliers of that surface (README, hash engine semantics). `table`
+ * range outliers of that surface (docs/hash-engine.md, step 7). `table`
  * and `sums` are the scan's, `mask` its scan table mask. */
 ESOC_FN int esoc_dense_neighbour(ESOC_GLOBAL const esoc_scan_slot *table, ESOC_GLOBAL const esoc_voxel_sum *sums,
                                  esoc_u64 key, esoc_u32 mask, esoc_u32 scan, esoc_u32 min_points) {

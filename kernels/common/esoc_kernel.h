@@ -1,4 +1,4 @@
-/* Kernel-side glue: contraction off (DESIGN.md: bit-exact across backends),
+/* Kernel-side glue: contraction off (docs/semantics.md: bit-exact across backends),
  * FPGA attributes only where aoc compiles, and packed 96-bit point access
  * (the paper's on-chip word: three 32-bit coordinates). */
 #ifndef ESOC_KERNEL_H
@@ -47,7 +47,7 @@
 #endif
 
 /* The scope limiter's decimation stride for a raw scan: 1 when the whole
- * scan fits the input capacity, else from a counting pass (DESIGN.md step 2). */
+ * scan fits the input capacity, else from a counting pass (semantics step 2). */
 ESOC_FN uint esoc_scope_stride(__global const float *raw, uint n, float max_range_sq) {
   if (n <= ESOC_INPUT_CAP) return 1;
   uint in_scope = 0;

@@ -1,5 +1,5 @@
 /* The per-point pure functions of eSoC-SLAM, written once for every backend
- * (OpenCL kernels, CPU reference). DESIGN.md fixes their semantics; the
+ * (OpenCL kernels, CPU reference). docs/semantics.md fixes their semantics; the
  * stage loops that call them live in the kernels/ stage files and in
  * host/core/reference_stages.cpp. Float work must be compiled with contraction
  * off. */
@@ -25,7 +25,8 @@ typedef struct { float r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz; 
 /* Scope limiter (4.2.1): keep finite points whose 3D range is at most R.
  * The squared range avoids sqrt, which OpenCL does not round correctly. */
 ESOC_FN int esoc_scope_class(float x, float y, float z, float max_range_sq) {
-  int finite = esoc_isfinite(x) & esoc_isfinite(y) & esoc_isfinite(z);
+  /* & of ints, not &&: no branch per axis (C++ bools cast to int). */
+  int finite = (int)esoc_isfinite(x) & (int)esoc_isfinite(y) & (int)esoc_isfinite(z);
   float r2 = x * x + y * y + z * z;
   int c = r2 <= max_range_sq ? ESOC_SCOPE_KEEP : ESOC_SCOPE_OUT_OF_RANGE;
   return finite ? c : ESOC_SCOPE_NONFINITE;
@@ -81,7 +82,7 @@ ESOC_FN esoc_p3f esoc_to_metres(esoc_p3i v, float inv_scale) {
   return r;
 }
 
-/* Map transform (4.3.4, DESIGN.md step 5): a point of frame j into frame k. */
+/* Map transform (4.3.4, semantics step 5): a point of frame j into frame k. */
 ESOC_FN esoc_p3f esoc_transform(esoc_p3f p, esoc_motion m) {
   float tx = p.x - m.diff_x;
   float ty = p.y - m.diff_y;

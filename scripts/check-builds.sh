@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# CI's other builds: the whole suite built with Clang, and with GCC under
+# AddressSanitizer + UndefinedBehaviorSanitizer, both with warnings as errors.
+# Build trees: build-clang/, build-asan/. Installs clang when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+if ! command -v clang++ > /dev/null; then
+  as_root=()
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends clang
+fi
+
+variant() {  # name, then cmake arguments
+  local dir="build-$1"
+  shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESOC_WERROR=ON -DESOC_BUILD_BENCHMARKS=OFF "$@" \
+    > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+  cmake --build "$dir" -j "$(nproc)" >> "$dir.log" 2>&1 || { grep -E "error|warning" "$dir.log" | head -50; exit 1; }
+  ctest --test-dir "$dir" -j "$(nproc)" > "$dir-test.log" 2>&1 || { grep -E "Failed|\*\*\*|ERROR" "$dir-test.log"; exit 1; }
+  echo "$dir: $(grep 'tests passed' "$dir-test.log")"
+}
+
+CC=clang CXX=clang++ variant clang
+sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# PoCL's compiler and its work threads allocate for the process's lifetime:
+# leaks are not what this run looks for.
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  variant asan "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize"
