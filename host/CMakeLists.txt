@@ -2,6 +2,7 @@
 add_library(esoc_core STATIC
   core/backend.cpp
   core/gate.cpp
+  core/param_table.cpp
   core/params.cpp
   core/pipeline.cpp
   core/pose.cpp

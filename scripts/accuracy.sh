@@ -17,19 +17,19 @@ $lam simulate --out "$work/tilted" --seed 1 --tilt 8 > /dev/null
 
 echo "| sequence | map error | map coverage | map points | baseline error | baseline coverage | baseline points |"
 echo "|---|---|---|---|---|---|---|"
-row() {  # label input transform range [map flags]
+row() {  # label input range [map flags]: evaluate takes the map's settings from the map
   local map="$work/$(echo "$1" | tr ' ,()' '____').pcd"
-  $lam map --input "$2" --transform "$3" --range "$4" --out "$map" "${@:5}" > /dev/null
-  $lam evaluate "$map" --input "$2" --range "$4" --row "$1" --out "${map%.pcd}.json" | tail -n 1
+  $lam map --input "$2" --range "$3" --out "$map" "${@:4}" > /dev/null
+  $lam evaluate "$map" --input "$2" --row "$1" --out "${map%.pcd}.json" | tail -n 1
 }
 for r in 2 5; do
-  row "simulated clean, ${r} m" "$work/clean" planar "$r"
-  row "simulated clean, hash engine, ${r} m" "$work/clean" planar "$r" --engine hash
-  row "simulated realistic drift, ${r} m" "$work/drift" planar "$r"
-  row "simulated realistic drift, hash engine, ${r} m" "$work/drift" planar "$r" --engine hash
-  row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" planar "$r"
-  row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" 6dof "$r"
-  row "BALM (real), planar, ${r} m" "$balm" planar "$r"
-  row "BALM (real), 6-DoF, ${r} m" "$balm" 6dof "$r"
-  row "BALM (real), hash engine, ${r} m" "$balm" planar "$r" --engine hash
+  row "simulated clean, ${r} m" "$work/clean" "$r" --transform planar
+  row "simulated clean, hash engine, ${r} m" "$work/clean" "$r" --engine hash
+  row "simulated realistic drift, ${r} m" "$work/drift" "$r" --transform planar
+  row "simulated realistic drift, hash engine, ${r} m" "$work/drift" "$r" --engine hash
+  row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" "$r" --transform planar
+  row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" "$r" --transform 6dof
+  row "BALM (real), planar, ${r} m" "$balm" "$r" --transform planar
+  row "BALM (real), 6-DoF, ${r} m" "$balm" "$r" --transform 6dof
+  row "BALM (real), hash engine, ${r} m" "$balm" "$r" --engine hash
 done

@@ -3,6 +3,7 @@ target_include_directories(esoc_test_support PUBLIC .)
 target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest)
 target_compile_definitions(esoc_test_support PUBLIC
   ESOC_TEST_DATA="${ESOC_TEST_DATA}"
+  ESOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ESOC_CLI="$<TARGET_FILE:esoc-lam>")
 
 # One executable per concern; each test is registered with ctest by name.
@@ -15,6 +16,7 @@ foreach(name
     sequence_test
     real_data_test
     cli_test
+    param_table_test
     opencl_runtime_test
     eval_test
     accuracy_test

@@ -91,6 +91,8 @@ int run_map(const std::vector<std::string>& tokens) {
     throw UsageError("--snapshot-every and --snapshot-dir go together");
   const Params params = read_params(args);
   args.finish();
+  if (cl.onchip && params.engine == Engine::Hash)
+    throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
 
   require_writable_dir(out, "out");
   if (!report.empty()) require_writable_dir(report, "report");

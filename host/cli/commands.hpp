@@ -13,6 +13,6 @@ int run_compile(const std::vector<std::string>& args);
 int run_evaluate(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args);
 
-extern const char* const kUsage;
+std::string usage();
 
 }  // namespace esoc::cli

@@ -20,11 +20,11 @@ int main(int argc, char** argv) {
     if (command == "evaluate") return run_evaluate(args);
     if (command == "render") return run_render(args);
     if (command == "--help" || command == "-h" || command == "help") {
-      std::fputs(kUsage, stdout);
+      std::fputs(usage().c_str(), stdout);
       return 0;
     }
     std::fprintf(stderr, "esoc-lam: %s\n%s", command.empty() ? "no command given" : ("unknown command '" + command + "'").c_str(),
-                 kUsage);
+                 usage().c_str());
     return 2;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "esoc-lam %s: %s (see esoc-lam --help)\n", command.c_str(), e.what());

@@ -1,8 +1,10 @@
 #include "commands.hpp"
+#include "params_flags.hpp"
 
 namespace esoc::cli {
+namespace {
 
-const char* const kUsage = R"(usage: esoc-lam COMMAND [options]
+const char* const kCommands = R"(usage: esoc-lam COMMAND [options]
 
 commands:
   map       map a sequence of scans into a 3D voxel map
@@ -32,21 +34,7 @@ esoc-lam map --input DIR --out MAP.pcd [options]
   --max-scans N          map only the first N scans
   --snapshot-every N     also write the map every N mapped scans ...
   --snapshot-dir DIR     ... into DIR/map_NNNNNN.pcd
-  paper parameters (defaults in brackets):
-  --range M [2.0]  --scale UNITS_PER_M [1000]  --floor Z_M [-0.38]
-  --neighbour M [0.100]  --match M [0.035]
-  --input-capacity N [16384]  --quadrant-capacity N [2048]
-  --voxel-capacity N [256]  --map-capacity N [16384]  --raw-capacity N [262144]
-  --gate-translation M [0.10]  --gate-rotation DEG [1.0]  --revisit M [0.10]
-  --transform planar|6dof [planar]: 6dof moves the map with the full relative
-                         pose (tilted or hand-held sensors; beyond the paper)
-  --engine paper|hash [paper]: hash keeps the map as a voxel hash in the world
-                         frame, linear in the points (beyond the paper); its
-                         defaults: --input-capacity = --raw-capacity, --map-capacity 2097152
-  --leaf M [0.10]        hash engine voxel side
-  --min-points N [3]     hash engine: a new voxel of fewer points next to one of
-                         at least N is taken for range outliers (dropped,
-                         counted as sparse_voxel); 1 keeps every voxel
+  and the parameters below
 
 esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),
@@ -78,6 +66,13 @@ esoc-lam compile --out FILE [--device NAME] [capacity flags]
 
 esoc-lam devices
   lists every OpenCL platform and device (the names --device matches)
+
+parameters of map, evaluate, render, compile and esoc-fpga-model [defaults]; a
+flag the chosen engine does not use is an error:
 )";
+
+}  // namespace
+
+std::string usage() { return kCommands + params_usage(); }
 
 }  // namespace esoc::cli

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "atomic_file.hpp"
+#include "param_table.hpp"
 #include "summary.hpp"
 
 namespace esoc {
@@ -71,16 +72,11 @@ void write_report(const std::string& path, const RunInfo& info, const std::vecto
     const Params& p = info.params;
     out << "{\n  \"input\": " << quoted(info.input) << ",\n  \"backend\": " << quoted(info.backend)
         << ",\n  \"device\": " << quoted(info.device) << ",\n  \"frame\": " << quoted(info.frame)
-        << ",\n  \"params\": {\"range_m\": " << number(p.max_range_m) << ", \"scale\": " << number(p.scale)
-        << ", \"floor_m\": " << number(p.floor_z_m) << ", \"neighbour_m\": " << number(p.neighbour_m)
-        << ", \"match_m\": " << number(p.match_m) << ", \"raw_capacity\": " << p.raw_capacity
-        << ", \"input_capacity\": " << p.input_capacity << ", \"quadrant_capacity\": " << p.quadrant_capacity
-        << ", \"voxel_capacity\": " << p.voxel_capacity << ", \"map_capacity\": " << p.map_capacity
-        << ", \"gate_translation_m\": " << number(p.gate_translation_m)
-        << ", \"gate_rotation_deg\": " << number(p.gate_rotation_deg) << ", \"revisit_m\": " << number(p.revisit_m)
-        << ", \"transform\": " << quoted(p.six_dof ? "6dof" : "planar")
-        << ", \"engine\": " << quoted(p.engine == Engine::Hash ? "hash" : "paper") << ", \"leaf_m\": " << number(p.hash_leaf_m)
-        << "},\n  \"scans\": [\n";
+        << ",\n  \"params\": {";
+    for (const ParamField& f : param_fields())
+      out << (&f == &param_fields().front() ? "" : ", ") << quoted(f.name) << ": "
+          << (f.numeric ? f.get(p) : quoted(f.get(p)));
+    out << "},\n  \"scans\": [\n";
     for (std::size_t i = 0; i < records.size(); ++i) {
       write_record(out, records[i]);
       out << (i + 1 < records.size() ? ",\n" : "\n");

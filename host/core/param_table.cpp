@@ -1,0 +1,106 @@
+#include "param_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace esoc {
+
+std::string exact_text(double v) {
+  char buf[32];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+namespace {
+
+double to_number(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw std::invalid_argument("expected a number, found '" + text + "'");
+  return v;
+}
+
+std::uint32_t to_count(const std::string& text) {
+  const double v = to_number(text);
+  if (v < 0 || v != std::floor(v) || v > 4294967295.0)
+    throw std::invalid_argument("expected a whole number from 0 to 2^32 - 1, found '" + text + "'");
+  return static_cast<std::uint32_t>(v);
+}
+
+// One row per parameter; the member is named once, in the two conversions.
+#define ESOC_NUMBER(flag, group, metavar, member, help)                                   \
+  ParamField{flag, ParamGroup::group, metavar, help, true,                                 \
+             [](const Params& p) { return exact_text(p.member); },                         \
+             [](Params& p, const std::string& t) { p.member = to_number(t); }}
+#define ESOC_COUNT(flag, group, metavar, member, help)                                    \
+  ParamField{flag, ParamGroup::group, metavar, help, true,                                 \
+             [](const Params& p) { return std::to_string(p.member); },                     \
+             [](Params& p, const std::string& t) { p.member = to_count(t); }}
+
+}  // namespace
+
+const std::vector<ParamField>& param_fields() {
+  static const std::vector<ParamField> fields = {
+      {"engine", ParamGroup::Engine, "paper|hash",
+       "the paper's stages (LiDAR-frame map) or a world-frame voxel hash, linear in the points",
+       false, [](const Params& p) { return std::string(p.engine == Engine::Hash ? "hash" : "paper"); },
+       [](Params& p, const std::string& t) {
+         if (t != "paper" && t != "hash") throw std::invalid_argument("expected paper or hash, found '" + t + "'");
+         p = engine_defaults(t == "hash" ? Engine::Hash : Engine::Paper);
+       }},
+      ESOC_NUMBER("gate-translation", Gate, "M", gate_translation_m, "a scan runs once it moved this far on x or y"),
+      ESOC_NUMBER("gate-rotation", Gate, "DEG", gate_rotation_deg, "... or turned this far"),
+      ESOC_NUMBER("revisit", Gate, "M", revisit_m, "within this of an integrated position per axis: a revisit"),
+      ESOC_NUMBER("range", Scan, "M", max_range_m, "scope limiter: keep points within this 3D range"),
+      ESOC_NUMBER("scale", Scan, "UNITS_PER_M", scale, "fixed-point units per metre"),
+      ESOC_NUMBER("floor", Scan, "Z_M", floor_z_m, "drop points below this height in the LiDAR frame"),
+      ESOC_COUNT("raw-capacity", Scan, "N", raw_capacity, "points of one raw scan (a larger scan is an error)"),
+      ESOC_COUNT("input-capacity", Scan, "N", input_capacity, "points after the scope limiter (every k-th beyond)"),
+      ESOC_COUNT("map-capacity", Scan, "N", map_capacity, "map points (voxels of the hash engine)"),
+      ESOC_NUMBER("neighbour", Paper, "M", neighbour_m, "voxel filter neighbourhood per axis"),
+      ESOC_NUMBER("match", Paper, "M", match_m, "map update match tolerance per axis"),
+      ESOC_COUNT("quadrant-capacity", Paper, "N", quadrant_capacity, "points per quadrant"),
+      ESOC_COUNT("voxel-capacity", Paper, "N", voxel_capacity, "voxels per quadrant"),
+      {"transform", ParamGroup::Paper, "planar|6dof",
+       "map transform: planar (the paper) or the full relative pose (tilted sensors)", false,
+       [](const Params& p) { return std::string(p.six_dof ? "6dof" : "planar"); },
+       [](Params& p, const std::string& t) {
+         if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
+         p.six_dof = t == "6dof";
+       }},
+      ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side"),
+      ESOC_COUNT("min-points", Hash, "N", hash_min_points,
+                 "a new voxel of fewer points next to one of at least N is taken for range outliers"),
+  };
+  return fields;
+}
+
+#undef ESOC_NUMBER
+#undef ESOC_COUNT
+
+const char* group_name(ParamGroup g) {
+  switch (g) {
+    case ParamGroup::Engine: return "engine";
+    case ParamGroup::Gate: return "gate";
+    case ParamGroup::Scan: return "scan";
+    case ParamGroup::Paper: return "paper engine";
+    case ParamGroup::Hash: return "hash engine";
+  }
+  return "?";
+}
+
+bool engine_uses(Engine engine, ParamGroup group) {
+  if (group == ParamGroup::Paper) return engine == Engine::Paper;
+  if (group == ParamGroup::Hash) return engine == Engine::Hash;
+  return true;
+}
+
+Params engine_defaults(Engine engine) { return engine == Engine::Hash ? hash_engine_defaults(Params{}) : Params{}; }
+
+}  // namespace esoc

@@ -1,0 +1,47 @@
+// The one table of the pipeline's parameters: name (the CLI flag without
+// "--"), group, help, and exact text conversions. Parsing, --help, the
+// report's parameter section and the map's record of how it was made are all
+// generated from it, so they cannot disagree.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "params.hpp"
+
+namespace esoc {
+
+enum class ParamGroup {
+  Engine,  // which engine (chooses the others' defaults)
+  Gate,    // the odometry gate, both engines
+  Scan,    // scope limiter, fixed point, floor, capacities: both engines
+  Paper,   // the paper engine's stages only
+  Hash,    // the hash engine only
+};
+
+struct ParamField {
+  const char* name;     // "range"
+  ParamGroup group;
+  const char* metavar;  // "M"
+  const char* help;
+  bool numeric;         // a JSON number (else a string)
+  std::string (*get)(const Params&);
+  // Throws std::invalid_argument("expected ...") when `text` is not valid.
+  void (*set)(Params&, const std::string& text);
+};
+
+// Every parameter, engine first, in the order --help lists them.
+const std::vector<ParamField>& param_fields();
+
+const char* group_name(ParamGroup g);
+
+// Whether `engine` reads the parameters of `group`.
+bool engine_uses(Engine engine, ParamGroup group);
+
+// Defaults of an engine: the paper's, or the hash engine's capacities.
+Params engine_defaults(Engine engine);
+
+// A double as the shortest text that reads back to the same value.
+std::string exact_text(double v);
+
+}  // namespace esoc

@@ -1,0 +1,126 @@
+// The parameter table: exact text conversions, engine groups, and the places
+// generated from it (--help, the report) or written by hand from it (the
+// synopsis in docs/cli.md) agreeing with it.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "param_table.hpp"
+#include "support.hpp"
+#include "text.hpp"
+
+namespace esoc::test {
+namespace {
+
+std::string run(const std::string& args) {
+  FILE* p = ::popen((std::string(ESOC_CLI) + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), p)) > 0;) out.append(buf, n);
+  ::pclose(p);
+  return out;
+}
+
+int exit_code(const std::string& args) {
+  const int status = std::system((std::string(ESOC_CLI) + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ParamTable, EveryValueReadsBackExactly) {
+  for (const Engine engine : {Engine::Paper, Engine::Hash}) {
+    const Params p = engine_defaults(engine);
+    for (const ParamField& f : param_fields()) {
+      if (f.group == ParamGroup::Engine) continue;
+      Params q = p;
+      f.set(q, f.get(p));
+      EXPECT_EQ(f.get(q), f.get(p)) << f.name;
+    }
+  }
+  for (const double v : {0.1, 0.035, -0.38, 1.0 / 3.0, 1e-9, 123456.789})
+    EXPECT_EQ(std::strtod(exact_text(v).c_str(), nullptr), v) << exact_text(v);
+  EXPECT_EQ(exact_text(0.1), "0.1");
+}
+
+TEST(ParamTable, BadValuesAreRefusedNamingWhatWasExpected) {
+  Params p;
+  for (const ParamField& f : param_fields()) {
+    if (std::string(f.name) == "range") EXPECT_THROW(f.set(p, "2m"), std::invalid_argument);
+    if (std::string(f.name) == "map-capacity") EXPECT_THROW(f.set(p, "1.5"), std::invalid_argument);
+    if (std::string(f.name) == "transform") EXPECT_THROW(f.set(p, "3d"), std::invalid_argument);
+  }
+}
+
+TEST(ParamTable, AFlagTheEngineDoesNotUseIsAUsageErrorNamingIt) {
+  EXPECT_EQ(exit_code("map --input x --out y --engine hash --neighbour 5"), 2);
+  EXPECT_NE(run("map --input x --out y --engine hash --quadrant-capacity 7").find(
+                "--quadrant-capacity is a paper engine parameter; --engine hash does not use it"),
+            std::string::npos);
+  EXPECT_NE(run("map --input x --out y --engine hash --transform 6dof").find("--transform is a paper engine"),
+            std::string::npos);
+  EXPECT_NE(run("map --input x --out y --leaf 0.2").find("--leaf is a hash engine parameter; --engine paper"),
+            std::string::npos);
+  EXPECT_EQ(exit_code("map --input x --out y --engine hash --onchip"), 2);
+  EXPECT_EQ(exit_code("evaluate m.pcd --input x --min-points 2"), 2);
+}
+
+TEST(ParamTable, HelpListsEveryParameterWithItsDefault) {
+  const std::string help = run("--help");
+  for (const ParamField& f : param_fields()) {
+    const Params& d = engine_defaults(f.group == ParamGroup::Hash ? Engine::Hash : Engine::Paper);
+    const std::regex line("--" + std::string(f.name) + " [^\n]*\\[" + std::regex_replace(f.get(d), std::regex("\\."), "\\.") +
+                          "(\\]|;)");
+    EXPECT_TRUE(std::regex_search(help, line)) << f.name;
+  }
+}
+
+// The "parameters, by group" block of docs/cli.md lists the table's flags,
+// group by group, in the table's order, with their metavariables.
+TEST(ParamTable, TheSynopsisInTheDocsListsEveryParameterByGroup) {
+  const std::string doc = read_file(std::string(ESOC_SOURCE_DIR) + "/docs/cli.md");
+  const auto start = doc.find("parameters, by group");
+  ASSERT_NE(start, std::string::npos);
+  const std::string block = doc.substr(start, doc.find("```", start) - start);
+  std::map<std::string, std::vector<std::string>> listed;
+  std::string group;
+  std::istringstream in(block);
+  std::getline(in, group);  // the heading
+  for (std::string line; std::getline(in, line);) {
+    const std::smatch m = [&] {
+      std::smatch g;
+      std::regex_search(line, g, std::regex("^  ([a-z ]+):"));
+      return g;
+    }();
+    if (!m.empty()) group = m[1];
+    const std::regex flag("\\[--([a-z-]+) ([^\\]]+)\\]");
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), flag); it != std::sregex_iterator(); ++it)
+      listed[group].push_back((*it)[1].str() + " " + (*it)[2].str());
+  }
+  std::map<std::string, std::vector<std::string>> table;
+  for (const ParamField& f : param_fields())
+    table[group_name(f.group)].push_back(std::string(f.name) + " " + f.metavar);
+  EXPECT_EQ(listed, table);
+}
+
+TEST(ParamTable, TheReportHoldsEveryParameter) {
+  const std::string dir = temp_dir("report");
+  ASSERT_EQ(exit_code("simulate --out " + dir + "/seq --scans 20"), 0);
+  ASSERT_EQ(exit_code("map --backend reference --engine hash --min-points 2 --input " + dir + "/seq --out " + dir +
+                      "/m.pcd --report " + dir + "/r.json"),
+            0);
+  const std::string report = read_file(dir + "/r.json");
+  const Params p = [] {
+    Params q = engine_defaults(Engine::Hash);
+    q.hash_min_points = 2;
+    return q;
+  }();
+  for (const ParamField& f : param_fields()) {
+    const std::string value = f.numeric ? f.get(p) : "\"" + f.get(p) + "\"";
+    EXPECT_NE(report.find("\"" + std::string(f.name) + "\": " + value), std::string::npos) << f.name;
+  }
+}
+
+}  // namespace
+}  // namespace esoc::test
