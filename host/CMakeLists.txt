@@ -32,7 +32,7 @@ target_include_directories(esoc_opencl PUBLIC opencl)
 target_link_libraries(esoc_opencl PUBLIC esoc_core OpenCL::OpenCL PRIVATE esoc_kernel_source esoc_io)
 
 # Top-down pictures of a map (pixels only; io/png writes them).
-add_library(esoc_render STATIC render/raster.cpp)
+add_library(esoc_render STATIC render/legend.cpp render/raster.cpp)
 add_library(esoc::render ALIAS esoc_render)
 target_include_directories(esoc_render PUBLIC render)
 target_link_libraries(esoc_render PUBLIC Eigen3::Eigen)
@@ -47,6 +47,7 @@ add_library(esoc_io STATIC
   io/png.cpp
   io/poses.cpp
   io/report.cpp
+  io/run_record.cpp
   io/sequence.cpp
   io/text.cpp
   io/world_file.cpp)
@@ -80,6 +81,7 @@ target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::n
 # Command-line plumbing shared by esoc-lam and board/de1soc's model.
 add_library(esoc_cli_support STATIC
   cli/args.cpp
+  cli/input_flags.cpp
   cli/params_flags.cpp
   cli/progress.cpp)
 add_library(esoc::cli_support ALIAS esoc_cli_support)

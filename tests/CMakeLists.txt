@@ -17,6 +17,8 @@ foreach(name
     real_data_test
     cli_test
     param_table_test
+    run_record_test
+    render_test
     opencl_runtime_test
     eval_test
     accuracy_test

@@ -295,7 +295,9 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   EXPECT_TRUE(same_bits(hash_ref, map_with("opencl", hash)));
   const eval::ScanSource source{scans.size(), [&](std::size_t i) { return scans[i]; }};
   const auto score = [&](const std::vector<float>& map) {
-    return eval::evaluate(map, source, poses, poses, world, Params{}, eval::QualityOptions{}).map;
+    return eval::evaluate(map, source, poses, poses, eval::mapped_scans(poses, Params{}), world, Params{},
+                          eval::QualityOptions{})
+        .map;
   };
   const eval::CloudQuality h = score(hash_ref), paper = score(map_with("reference", Params{}));
   EXPECT_LE(h.error_share, paper.error_share + 0.001);

@@ -63,7 +63,15 @@ TEST(ParamTable, AFlagTheEngineDoesNotUseIsAUsageErrorNamingIt) {
   EXPECT_NE(run("map --input x --out y --leaf 0.2").find("--leaf is a hash engine parameter; --engine paper"),
             std::string::npos);
   EXPECT_EQ(exit_code("map --input x --out y --engine hash --onchip"), 2);
-  EXPECT_EQ(exit_code("evaluate m.pcd --input x --min-points 2"), 2);
+}
+
+TEST(ParamTable, EvaluateTakesTheEngineFromTheMapsRecord) {
+  const std::string dir = temp_dir("record");
+  ASSERT_EQ(exit_code("simulate --out " + dir + "/seq --scans 20"), 0);
+  ASSERT_EQ(exit_code("map --backend reference --engine hash --input " + dir + "/seq --out " + dir + "/m.pcd"), 0);
+  EXPECT_NE(run("evaluate " + dir + "/m.pcd --neighbour 5").find("--neighbour is a paper engine parameter"),
+            std::string::npos);
+  EXPECT_EQ(exit_code("evaluate " + dir + "/m.pcd --min-points 2"), 0);
 }
 
 TEST(ParamTable, HelpListsEveryParameterWithItsDefault) {

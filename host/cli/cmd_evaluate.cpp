@@ -5,8 +5,8 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "evaluate.hpp"
+#include "input_flags.hpp"
 #include "params_flags.hpp"
-#include "pcd.hpp"
 #include "sequence.hpp"
 #include "world_file.hpp"
 
@@ -33,11 +33,15 @@ void print(const char* what, const eval::CloudQuality& q) {
 
 }  // namespace
 
-int run_evaluate(const std::vector<std::string>& tokens) {
+int run_evaluate(const std::vector<std::string>& given) {
+  if (Args(given, {}).positional().size() != 1)
+    throw UsageError("expected one map file: esoc-lam evaluate MAP.pcd [--input SEQ]");
+  const std::string map_path = Args(given, {}).positional()[0];
+  const RecordedMap recorded = read_recorded_map(map_path);
+  const RunRecord* record = recorded.record ? &*recorded.record : nullptr;
+  const std::vector<std::string> tokens = record ? with_recorded_params(given, *record) : given;
   Args args(tokens, {});
-  if (args.positional().size() != 1) throw UsageError("expected one map file: esoc-lam evaluate MAP.pcd --input SEQ");
-  const std::string map_path = args.positional()[0];
-  const std::string input = args.required("input");
+  const InputFlags in = read_input_flags(args, record);
   std::string world_path = args.text("world", "");
   std::string gt_path = args.text("gt-poses", "");
   const std::string out = args.text("out", "");
@@ -45,27 +49,42 @@ int run_evaluate(const std::vector<std::string>& tokens) {
   eval::QualityOptions qo;
   qo.error_threshold_m = args.number("error-threshold", qo.error_threshold_m);
   qo.coverage_radius_m = args.number("coverage-radius", qo.coverage_radius_m);
-  SequenceOptions so;
-  so.poses = args.text("poses", "");
   const Params params = read_params(args);
   args.finish(1);
+  if (in.input.empty()) throw UsageError("--input is required: the map has no run record naming its sequence");
   if (!(qo.error_threshold_m > 0) || !(qo.coverage_radius_m > 0))
     throw UsageError("--error-threshold and --coverage-radius must be positive");
 
+  const std::string& input = in.input;
   if (world_path.empty() && fs::exists(fs::path(input) / "world.txt")) world_path = (fs::path(input) / "world.txt").string();
   if (gt_path.empty() && fs::exists(fs::path(input) / "gt_poses.txt")) gt_path = (fs::path(input) / "gt_poses.txt").string();
-  const std::vector<float> map = read_pcd(map_path);
+  const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
-  const Sequence seq = Sequence::open(input, so);
-  SequenceOptions gso = so;
-  if (!gt_path.empty()) gso.poses = gt_path;
-  const std::vector<Pose3> odometry = seq.poses();
-  const std::vector<Pose3> truth = gt_path.empty() ? odometry : Sequence::open(input, gso).poses();
+  const Sequence seq = Sequence::open(input, in.sequence);
+  SequenceOptions gso = in.sequence;
+  if (!gt_path.empty()) gso.poses = gt_path, gso.format = PoseFormat::Auto;
+  std::vector<Pose3> odometry = seq.poses();
+  std::vector<Pose3> truth = gt_path.empty() ? odometry : Sequence::open(input, gso).poses();
+  // The scans the map was made from: the record's (a run with --max-scans
+  // made fewer), unless a gate flag asks what another gate would have mapped.
+  std::size_t scans = seq.size();
+  std::vector<std::size_t> mapped;
+  if (record && !gives_gate_flag(given)) {
+    if (record->outcomes.size() > seq.size())
+      throw std::runtime_error(map_path + ": its run record lists " + std::to_string(record->outcomes.size()) +
+                               " scans, but " + input + " has " + std::to_string(seq.size()));
+    scans = record->outcomes.size();
+    mapped = mapped_indices(record->outcomes);
+  } else {
+    mapped = eval::mapped_scans(odometry, params);
+  }
+  odometry.resize(scans);
+  truth.resize(scans);
 
   std::optional<sim::World> world;
   if (!world_path.empty()) world = read_world(world_path);
-  const eval::ScanSource scans{seq.size(), [&](std::size_t i) { return seq.load(i); }};
-  const eval::Evaluation e = eval::evaluate(map, scans, odometry, truth, world, params, qo);
+  const eval::ScanSource source{scans, [&](std::size_t i) { return seq.load(i); }};
+  const eval::Evaluation e = eval::evaluate(map, source, odometry, truth, mapped, world, params, qo);
   const eval::CloudQuality &mq = e.map, &bq = e.baseline;
 
   const std::string truth_name = world_path.empty() ? "reference cloud" : world_path;

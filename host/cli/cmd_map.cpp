@@ -5,13 +5,16 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "input_flags.hpp"
 #include "opencl_backend.hpp"
 #include "params_flags.hpp"
 #include "pcd.hpp"
 #include "pipeline.hpp"
 #include "progress.hpp"
+#include "poses.hpp"
 #include "reference_backend.hpp"
 #include "report.hpp"
+#include "run_record.hpp"
 #include "sequence.hpp"
 #include "summary.hpp"
 
@@ -60,9 +63,12 @@ void print_summary(const Summary& s, const std::string& out, double wall_s) {
 
 int run_map(const std::vector<std::string>& tokens) {
   Args args(tokens, {"in-order", "onchip"});
-  const std::string input = args.required("input");
   const std::string out = args.required("out");
   const std::string report = args.text("report", "");
+  const std::string trajectory = args.text("trajectory", "");
+  const std::string trajectory_format = args.text("trajectory-format", "kitti");
+  if (trajectory_format != "kitti" && trajectory_format != "tum")
+    throw UsageError("--trajectory-format: expected kitti or tum, found '" + trajectory_format + "'");
   const std::string backend_name = args.text("backend", "opencl");
   const std::string frame_name = args.text("frame", "world");
   if (frame_name != "world" && frame_name != "lidar")
@@ -75,15 +81,9 @@ int run_map(const std::vector<std::string>& tokens) {
   cl.binary = args.text("binary", "");
   cl.onchip = args.enabled("onchip");
   cl.buffers = buffer_mode(args.text("buffers", "device"));
-  SequenceOptions so;
-  so.poses = args.text("poses", "");
-  try {
-    so.format = parse_pose_format(args.text("pose-format", "auto"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  so.time_tolerance_s = args.number("time-tolerance", so.time_tolerance_s);
-  if (so.time_tolerance_s < 0) throw UsageError("--time-tolerance: expected a non-negative number of seconds");
+  const InputFlags in = read_input_flags(args);
+  const std::string& input = in.input;
+  const SequenceOptions& so = in.sequence;
   const std::uint64_t max_scans = args.count("max-scans", 0);
   const std::uint64_t snapshot_every = args.count("snapshot-every", 0);
   const std::string snapshot_dir = args.text("snapshot-dir", "");
@@ -91,11 +91,13 @@ int run_map(const std::vector<std::string>& tokens) {
     throw UsageError("--snapshot-every and --snapshot-dir go together");
   const Params params = read_params(args);
   args.finish();
+  if (input.empty()) throw UsageError("--input is required");
   if (cl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
 
   require_writable_dir(out, "out");
   if (!report.empty()) require_writable_dir(report, "report");
+  if (!trajectory.empty()) require_writable_dir(trajectory, "trajectory");
   if (!snapshot_dir.empty() && !std::filesystem::is_directory(snapshot_dir))
     throw std::runtime_error("--snapshot-dir " + snapshot_dir + ": not a directory");
 
@@ -110,6 +112,8 @@ int run_map(const std::vector<std::string>& tokens) {
 
   const std::size_t n = max_scans ? std::min<std::size_t>(max_scans, seq.size()) : seq.size();
   std::vector<ScanRecord> records;
+  std::vector<Pose3> used;  // the pose the pipeline ran each scan on
+  std::vector<double> times;
   Progress progress("map", n);
   std::size_t mapped = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -121,6 +125,8 @@ int run_map(const std::vector<std::string>& tokens) {
       throw std::runtime_error(scan.path + ": " + e.what());
     }
     records.push_back(r);
+    used.push_back(scan.pose);
+    times.push_back(scan.time);
     if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0)
       write_pcd(snapshot_name(snapshot_dir, i), pipeline.map(frame));
     progress.update(i + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
@@ -135,11 +141,26 @@ int run_map(const std::vector<std::string>& tokens) {
     throw std::runtime_error("the map is empty: every point was dropped (" + std::to_string(summary.points_in) +
                              " points in; drops:" + why + "); nothing written");
   }
-  write_pcd(out, map);
+  RunRecord record;
+  record.input = std::filesystem::absolute(input).string();
+  record.poses = std::filesystem::absolute(seq.pose_path()).string();
+  record.pose_format = pose_format_name(seq.pose_format());
+  record.time_tolerance_s = so.time_tolerance_s;
+  record.frame = frame_name;
+  record.params = record_params(params);
+  for (const auto& r : records) record.outcomes.push_back(r.outcome);
+  if (!trajectory.empty()) {
+    record.trajectory = std::filesystem::absolute(trajectory).string();
+    record.trajectory_format = trajectory_format;
+  }
+  write_pcd(out, map, record_comments(record));
   try {
     if (!report.empty()) write_report(report, {input, backend_name, device, frame_name, params}, records);
+    if (trajectory_format == "tum" && !trajectory.empty()) write_tum_poses(trajectory, times, used);
+    else if (!trajectory.empty()) write_kitti_poses(trajectory, used);
   } catch (...) {
-    std::filesystem::remove(out);  // all outputs or none
+    for (const auto& written : {out, report})  // all outputs or none
+      if (!written.empty()) std::filesystem::remove(written);
     throw;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

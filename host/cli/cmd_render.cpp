@@ -2,8 +2,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "input_flags.hpp"
 #include "params_flags.hpp"
-#include "pcd.hpp"
 #include "png.hpp"
 #include "raster.hpp"
 #include "reference.hpp"
@@ -11,29 +11,32 @@
 
 namespace esoc::cli {
 
-int run_render(const std::vector<std::string>& tokens) {
-  Args args(tokens, {});
-  if (args.positional().size() != 1) throw UsageError("expected one map file: esoc-lam render MAP.pcd --out map.png");
-  const std::string map_path = args.positional()[0];
+int run_render(const std::vector<std::string>& given) {
+  if (Args(given, {}).positional().size() != 1)
+    throw UsageError("expected one map file: esoc-lam render MAP.pcd --out map.png");
+  const std::string map_path = Args(given, {}).positional()[0];
+  const RecordedMap recorded = read_recorded_map(map_path);
+  const RunRecord* record = recorded.record ? &*recorded.record : nullptr;
+  Args args(record ? with_recorded_params(given, *record) : given, {});
   const std::string out = args.required("out");
-  const std::string input = args.text("input", "");
+  const InputFlags in = read_input_flags(args, record);
   const std::uint64_t circles = args.count("circles", 6);
   const std::uint64_t pixels = args.count("pixels", 900);
-  SequenceOptions so;
-  so.poses = args.text("poses", "");
   const Params params = read_params(args);  // range and gate, to place the scope circles
   args.finish(1);
   if (pixels < 64 || pixels > 8192) throw UsageError("--pixels: expected 64 to 8192");
 
   render::TopDown scene;
-  scene.map = read_pcd(map_path);
+  scene.map = recorded.xyz;
   scene.max_pixels = static_cast<int>(pixels);
   scene.scope_radius_m = params.max_range_m;
-  if (!input.empty()) {
-    const std::vector<Pose3> poses = Sequence::open(input, so).poses();
+  if (!in.input.empty()) {
+    std::vector<Pose3> poses = Sequence::open(in.input, in.sequence).poses();
+    const bool recorded_gate = record && !gives_gate_flag(given) && record->outcomes.size() <= poses.size();
+    if (recorded_gate) poses.resize(record->outcomes.size());
     for (const auto& pose : poses) scene.trajectory.emplace_back(pose.translation().head<2>());
     // The scope circle at evenly spaced mapped scans.
-    const auto mapped = eval::mapped_scans(poses, params);
+    const auto mapped = recorded_gate ? mapped_indices(record->outcomes) : eval::mapped_scans(poses, params);
     for (std::uint64_t c = 0; c < circles && !mapped.empty(); ++c) {
       const std::size_t at = mapped[c * (mapped.size() - 1) / std::max<std::uint64_t>(1, circles - 1)];
       scene.scope_centres.emplace_back(poses[at].translation().head<2>());
@@ -43,7 +46,7 @@ int run_render(const std::vector<std::string>& tokens) {
   const render::Image image = render::draw(scene);
   write_png(out, image);
   std::printf("%s: %dx%d pixels, %zu map points%s\n", out.c_str(), image.width, image.height, scene.map.size() / 3,
-              input.empty() ? "" : ", with the trajectory and scope circles");
+              in.input.empty() ? "" : ", with the trajectory and scope circles");
   return 0;
 }
 

@@ -19,6 +19,8 @@ esoc-lam map --input DIR --out MAP.pcd [options]
                          scans (DIR/scans/*.pcd or DIR/*.pcd) with a pose file
   --out MAP.pcd          the map, binary PCD (x y z float32), written atomically
   --report R.json        per-scan report: outcome, drops, voxels, latency, device times
+  --trajectory FILE      the pose each scan was mapped with, one line per scan
+  --trajectory-format kitti|tum   default kitti (TUM: the scan's time, else its index)
   --frame world|lidar    map frame: world (default) or the last scan's LiDAR frame
   --backend opencl|reference   default opencl
   --device NAME          OpenCL platform or device name to match (default: first)
@@ -47,18 +49,22 @@ esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
   --gyro-walk RAD_PER_S_SQRT_S [0]
 
-esoc-lam evaluate MAP.pcd --input SEQ [--out Q.json] [--world FILE] [--gt-poses FILE]
+esoc-lam evaluate MAP.pcd [--input SEQ] [--out Q.json] [--world FILE] [--gt-poses FILE]
   the map's error (share of points farther than --error-threshold [0.05] m from
-  the true surface: SEQ/world.txt when present, else the reference cloud of all
-  scans placed with SEQ/gt_poses.txt or the sequence's poses), coverage (share
-  of the surface the mapped scans observed with a map point within
-  --coverage-radius [0.15] m), size, bounding box and spacing; the same for the
-  naive baseline (all scans on the odometry, averaged on a 10 cm grid). Takes
-  the map's --range, --floor and gate flags. --row LABEL prints a table row.
+  the true surface: SEQ/world.txt when present, else the reference cloud of the
+  mapped sequence's scans placed with SEQ/gt_poses.txt or the sequence's
+  poses), coverage (share of the surface the mapped scans observed with a map
+  point within --coverage-radius [0.15] m), size, bounding box and spacing; the
+  same for the naive baseline (the scans on the odometry, averaged on a 10 cm
+  grid). The map's record (its header) gives the input, the pose file, the
+  parameters and which scans were mapped; --input, --poses, --pose-format,
+  --time-tolerance and parameter flags override it. --row LABEL prints a table row.
 
-esoc-lam render MAP.pcd --out map.png [--input SEQ] [--range M] [--circles N] [--pixels N]
-  a top-down picture: map points coloured by height (blue low, yellow high),
-  with SEQ's trajectory (red) and the scope circle at N mapped poses (grey)
+esoc-lam render MAP.pcd --out map.png [--input SEQ] [--circles N] [--pixels N]
+  a top-down picture: map points coloured by height (blue low, yellow high,
+  with a legend), a scale bar, the trajectory (red) and the scope circle at N
+  mapped poses (grey); the input and the range come from the map's record
+  unless given
 
 esoc-lam compile --out FILE [--device NAME] [capacity flags]
   builds the kernels for a device and writes the program binary, for --binary

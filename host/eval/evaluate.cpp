@@ -7,8 +7,8 @@
 namespace esoc::eval {
 
 Evaluation evaluate(const std::vector<float>& map, const ScanSource& scans, const std::vector<Pose3>& odometry,
-                    const std::vector<Pose3>& truth, const std::optional<sim::World>& world, const Params& params,
-                    const QualityOptions& options) {
+                    const std::vector<Pose3>& truth, const std::vector<std::size_t>& mapped_scans,
+                    const std::optional<sim::World>& world, const Params& params, const QualityOptions& options) {
   // One pass over the scans: the reference cloud (truth poses, 2 cm) and the
   // naive baseline (odometry poses, 10 cm).
   VoxelAverage reference_grid(0.02), baseline_grid(0.10);
@@ -16,7 +16,7 @@ Evaluation evaluate(const std::vector<float>& map, const ScanSource& scans, cons
   const std::vector<float> reference = reference_grid.centroids(), baseline = baseline_grid.centroids();
 
   std::vector<Eigen::Vector3d> mapped;
-  for (const std::size_t i : mapped_scans(odometry, params)) mapped.push_back(truth.at(i).translation());
+  for (const std::size_t i : mapped_scans) mapped.push_back(truth.at(i).translation());
   const std::vector<float> observed = within_range(reference, mapped, params.max_range_m);
 
   SurfaceDistance surface;

@@ -89,7 +89,12 @@ PcdHeader parse_pcd_header(const std::string& text, const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     auto tokens = split_whitespace(line);
-    if (tokens.empty() || tokens[0][0] == '#') continue;
+    if (!tokens.empty() && tokens[0][0] == '#') {
+      const auto text = line.find_first_not_of("# ");
+      h.comments.push_back(text == std::string::npos ? "" : line.substr(text));
+      continue;
+    }
+    if (tokens.empty()) continue;
     const std::string key = tokens[0];
     tokens.erase(tokens.begin());
     if (key == "VERSION" || key == "VIEWPOINT") continue;
@@ -259,10 +264,15 @@ std::vector<float> read_pcd(const std::string& path) {
   return xyz;
 }
 
-void write_pcd(const std::string& path, const std::vector<float>& xyz) {
+void write_pcd(const std::string& path, const std::vector<float>& xyz, const std::vector<std::string>& comments) {
+  for (const auto& c : comments)
+    if (c.find_first_of("\r\n") != std::string::npos)
+      throw std::invalid_argument(path + ": a header comment may not hold a line break: '" + c + "'");
   const std::size_t n = xyz.size() / 3;
   write_atomically(path, [&](std::ostream& out) {
-    out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+    out << "# .PCD v0.7 - Point Cloud Data file format\n";
+    for (const auto& c : comments) out << "# " << c << "\n";
+    out << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
            "COUNT 1 1 1\nWIDTH "
         << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
     out.write(reinterpret_cast<const char*>(xyz.data()), static_cast<std::streamsize>(sizeof(float) * 3 * n));

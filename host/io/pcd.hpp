@@ -21,6 +21,7 @@ struct PcdHeader {
   std::string data;        // ascii, binary or binary_compressed
   std::size_t data_offset = 0;  // byte offset of the first data byte
   std::size_t data_line = 0;    // line number of the DATA line
+  std::vector<std::string> comments;  // header comment lines, without the leading "# "
 };
 
 // Parses the header of `text` (the file's bytes); errors name `path` and the line.
@@ -30,7 +31,9 @@ PcdHeader parse_pcd_header(const std::string& text, const std::string& path);
 // naming the file and the line or field at fault.
 std::vector<float> read_pcd(const std::string& path);
 
-// Writes packed xyz as a binary PCD (fields x y z, float32), atomically.
-void write_pcd(const std::string& path, const std::vector<float>& xyz);
+// Writes packed xyz as a binary PCD (fields x y z, float32), atomically,
+// with `comments` as header comment lines (PCL skips them). A comment may
+// not hold a newline.
+void write_pcd(const std::string& path, const std::vector<float>& xyz, const std::vector<std::string>& comments = {});
 
 }  // namespace esoc

@@ -165,4 +165,18 @@ void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses)
   });
 }
 
+void write_tum_poses(const std::string& path, const std::vector<double>& times, const std::vector<Pose3>& poses) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "# timestamp tx ty tz qx qy qz qw\n";
+    char buf[256];
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const Eigen::Quaterniond q(poses[i].linear());
+      const Eigen::Vector3d& t = poses[i].translation();
+      std::snprintf(buf, sizeof(buf), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", times.at(i), t.x(), t.y(),
+                    t.z(), q.x(), q.y(), q.z(), q.w());
+      out << buf;
+    }
+  });
+}
+
 }  // namespace esoc

@@ -35,4 +35,7 @@ PoseFile read_poses(const std::string& path, PoseFormat format = PoseFormat::Aut
 // Writes poses as KITTI lines, atomically.
 void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses);
 
+// Writes poses as TUM lines (t x y z qx qy qz qw), one time per pose, atomically.
+void write_tum_poses(const std::string& path, const std::vector<double>& times, const std::vector<Pose3>& poses);
+
 }  // namespace esoc

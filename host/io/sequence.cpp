@@ -125,14 +125,20 @@ Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& opti
         throw std::runtime_error(scans[i].path.string() + ": no pose in " + seq.pose_path_ + " within " +
                                  std::to_string(options.time_tolerance_s) + " s of its time " +
                                  std::to_string(times[i]) + " (nearest: line " + std::to_string(best->line) + ")");
-      seq.scans_.push_back({scans[i].path.string(), best->pose});
+      seq.scans_.push_back({scans[i].path.string(), best->pose, times[i], true});
     }
   } else {
-    for (const auto& s : scans) {
+    const std::vector<double> listed = fs::exists(dir / "times.txt") ? scan_times(dir, scans) : std::vector<double>{};
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const Found& s = scans[i];
       if (s.number >= poses.poses.size())
         throw std::runtime_error(s.path.string() + ": needs pose " + std::to_string(s.number) + " but " +
                                  seq.pose_path_ + " has only " + std::to_string(poses.poses.size()) + " poses");
-      seq.scans_.push_back({s.path.string(), poses.poses[s.number].pose});
+      const PoseEntry& p = poses.poses[s.number];
+      ScanEntry e{s.path.string(), p.pose, static_cast<double>(i), false};
+      if (!listed.empty()) e.time = listed[i], e.has_time = true;
+      else if (p.has_time) e.time = p.time, e.has_time = true;
+      seq.scans_.push_back(e);
     }
   }
   return seq;

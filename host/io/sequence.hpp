@@ -24,6 +24,10 @@ struct SequenceOptions {
 struct ScanEntry {
   std::string path;
   Pose3 pose = Pose3::Identity();
+  // Seconds: from times.txt, the TUM pairing or the CSV pose; else the
+  // scan's place in the sequence (has_time false).
+  double time = 0;
+  bool has_time = false;
 };
 
 class Sequence {

@@ -1,5 +1,7 @@
 #include "raster.hpp"
 
+#include "legend.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,16 +12,17 @@ namespace {
 
 struct Canvas {
   Image& img;
-  Eigen::Vector2d origin;  // world (x, y) of pixel (0, height-1)
+  Eigen::Vector2d origin;  // world (x, y) of pixel (0, height - 1 - reserved)
   double px_per_m;
+  int reserved;            // rows at the bottom kept for the legend
 
   bool pixel(double wx, double wy, int* u, int* v) const {
     *u = static_cast<int>(std::lround((wx - origin.x()) * px_per_m));
-    *v = img.height - 1 - static_cast<int>(std::lround((wy - origin.y()) * px_per_m));
-    return *u >= 0 && *v >= 0 && *u < img.width && *v < img.height;
+    *v = img.height - 1 - reserved - static_cast<int>(std::lround((wy - origin.y()) * px_per_m));
+    return *u >= 0 && *v >= 0 && *u < img.width && *v < img.height - reserved;
   }
   void put(int u, int v, const std::uint8_t c[3]) {
-    if (u < 0 || v < 0 || u >= img.width || v >= img.height) return;
+    if (u < 0 || v < 0 || u >= img.width || v >= img.height - reserved) return;
     std::copy(c, c + 3, &img.rgb[3 * (std::size_t(v) * img.width + u)]);
   }
   void dot(double wx, double wy, int size, const std::uint8_t c[3]) {
@@ -76,8 +79,9 @@ Image draw(const TopDown& s) {
   Image img;
   img.width = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) * px_per_m)));
   img.height = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) * px_per_m)));
+  img.height += kLegendHeight;  // the strip below the map
   img.rgb.assign(3 * std::size_t(img.width) * img.height, 255);
-  Canvas c{img, lo, px_per_m};
+  Canvas c{img, lo, px_per_m, kLegendHeight};
 
   // Low points first, so that the tops of things stay visible.
   std::vector<std::size_t> order(n);
@@ -92,6 +96,7 @@ Image draw(const TopDown& s) {
   const std::uint8_t red[3] = {210, 30, 30}, grey[3] = {120, 120, 120};
   for (const auto& centre : s.scope_centres) c.circle(centre, s.scope_radius_m, grey);
   for (std::size_t i = 1; i < s.trajectory.size(); ++i) c.line(s.trajectory[i - 1], s.trajectory[i], red);
+  draw_legend(img, px_per_m, zlo, zhi);
   return img;
 }
 

@@ -1,0 +1,74 @@
+#include "input_flags.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "param_table.hpp"
+#include "pcd.hpp"
+#include "text.hpp"
+
+namespace esoc::cli {
+namespace {
+
+bool gives(const std::vector<std::string>& tokens, const std::string& name) {
+  return std::any_of(tokens.begin(), tokens.end(), [&](const std::string& t) {
+    return t == "--" + name || t.rfind("--" + name + "=", 0) == 0;
+  });
+}
+
+const ParamField* field(const std::string& name) {
+  for (const ParamField& f : param_fields())
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
+}  // namespace
+
+InputFlags read_input_flags(Args& args, const RunRecord* record) {
+  InputFlags f;
+  f.input = args.text("input", record ? record->input : "");
+  f.sequence.poses = args.text("poses", record ? record->poses : "");
+  try {
+    f.sequence.format = parse_pose_format(args.text("pose-format", record ? record->pose_format : "auto"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  f.sequence.time_tolerance_s =
+      args.number("time-tolerance", record ? record->time_tolerance_s : f.sequence.time_tolerance_s);
+  if (f.sequence.time_tolerance_s < 0) throw UsageError("--time-tolerance: expected a non-negative number of seconds");
+  return f;
+}
+
+RecordedMap read_recorded_map(const std::string& path) {
+  const std::string bytes = read_file(path);
+  RecordedMap m;
+  m.record = parse_record(parse_pcd_header(bytes, path).comments, path);
+  m.xyz = read_pcd(path);
+  return m;
+}
+
+std::vector<std::string> with_recorded_params(const std::vector<std::string>& tokens, const RunRecord& record) {
+  std::string engine = "paper";
+  for (const auto& [name, value] : record.params)
+    if (name == "engine") engine = value;
+  for (std::size_t i = 0; i + 1 < tokens.size(); ++i)
+    if (tokens[i] == "--engine") engine = tokens[i + 1];
+  const Engine in_force = engine == "hash" ? Engine::Hash : Engine::Paper;
+  std::vector<std::string> out = tokens;
+  for (const auto& [name, value] : record.params) {
+    const ParamField* f = field(name);
+    if (!f) throw std::runtime_error("the map's run record names an unknown parameter '" + name + "'");
+    if (gives(tokens, name) || !engine_uses(in_force, f->group)) continue;
+    out.push_back("--" + name);
+    out.push_back(value);
+  }
+  return out;
+}
+
+bool gives_gate_flag(const std::vector<std::string>& tokens) {
+  for (const ParamField& f : param_fields())
+    if (f.group == ParamGroup::Gate && gives(tokens, f.name)) return true;
+  return false;
+}
+
+}  // namespace esoc::cli

@@ -1,0 +1,40 @@
+// The input flags every command that reads a sequence takes (--input,
+// --poses, --pose-format, --time-tolerance), and the map's run record as
+// their defaults for the commands that read a map (evaluate, render).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "run_record.hpp"
+#include "sequence.hpp"
+
+namespace esoc::cli {
+
+struct InputFlags {
+  std::string input;  // empty when neither given nor recorded
+  SequenceOptions sequence;
+};
+
+// --input and the pose pairing flags; the record's values where a flag is not given.
+InputFlags read_input_flags(Args& args, const RunRecord* record = nullptr);
+
+// A map's points and, when it has one, its run record.
+struct RecordedMap {
+  std::vector<float> xyz;
+  std::optional<RunRecord> record;
+};
+RecordedMap read_recorded_map(const std::string& path);
+
+// `tokens` plus "--name value" for each recorded parameter they do not give
+// (and that the engine in force uses), so that an explicit flag overrides
+// the record and the rest reproduce the run.
+std::vector<std::string> with_recorded_params(const std::vector<std::string>& tokens, const RunRecord& record);
+
+// Whether `tokens` give a gate parameter (then the record's outcomes no
+// longer describe the run asked for).
+bool gives_gate_flag(const std::vector<std::string>& tokens);
+
+}  // namespace esoc::cli

@@ -1,0 +1,118 @@
+#include "run_record.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "param_table.hpp"
+
+namespace esoc {
+namespace {
+
+constexpr const char* kPrefix = "esoc-lam ";
+constexpr const char* kVersion = "run-record 1";
+
+// One letter per scan keeps the record of a long run one short line.
+char outcome_letter(Outcome o) {
+  switch (o) {
+    case Outcome::Init: return 'i';
+    case Outcome::Integrated: return 'm';
+    case Outcome::Revisit: return 'r';
+    case Outcome::Skipped: return 's';
+  }
+  return '?';
+}
+
+std::runtime_error bad(const std::string& path, const std::string& key, const std::string& what) {
+  return std::runtime_error(path + ": header comment 'esoc-lam " + key + "': " + what);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> record_params(const Params& p) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ParamField& f : param_fields())
+    if (engine_uses(p.engine, f.group)) out.emplace_back(f.name, f.get(p));
+  return out;
+}
+
+std::vector<std::string> record_comments(const RunRecord& r) {
+  std::vector<std::string> lines = {std::string(kPrefix) + kVersion};
+  auto add = [&](const std::string& key, const std::string& value) {
+    if (value.find_first_of("\r\n") != std::string::npos)
+      throw std::invalid_argument(key + " '" + value + "' holds a line break: it cannot be recorded in the map");
+    lines.push_back(kPrefix + key + " " + value);
+  };
+  add("input", r.input);
+  add("poses", r.poses);
+  add("pose-format", r.pose_format);
+  add("time-tolerance", exact_text(r.time_tolerance_s));
+  add("frame", r.frame);
+  for (const auto& [name, value] : r.params) add("param", name + " " + value);
+  std::string letters;
+  for (const Outcome o : r.outcomes) letters += outcome_letter(o);
+  add("outcomes", letters);
+  if (!r.trajectory.empty()) {
+    add("trajectory", r.trajectory);
+    add("trajectory-format", r.trajectory_format);
+  }
+  return lines;
+}
+
+std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, const std::string& path) {
+  RunRecord r;
+  bool found = false, have_outcomes = false;
+  for (const std::string& c : comments) {
+    if (c.rfind(kPrefix, 0) != 0) continue;
+    const std::string rest = c.substr(std::string(kPrefix).size());
+    const auto space = rest.find(' ');
+    const std::string key = rest.substr(0, space), value = space == std::string::npos ? "" : rest.substr(space + 1);
+    if (rest == kVersion) {
+      found = true;
+    } else if (key == "run-record") {
+      throw bad(path, key, "version " + value + " is not one this esoc-lam reads (1)");
+    } else if (key == "input") {
+      r.input = value;
+    } else if (key == "poses") {
+      r.poses = value;
+    } else if (key == "pose-format") {
+      r.pose_format = value;
+    } else if (key == "time-tolerance") {
+      char* end = nullptr;
+      r.time_tolerance_s = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end || !(r.time_tolerance_s >= 0)) throw bad(path, key, "expected seconds, found '" + value + "'");
+    } else if (key == "frame") {
+      r.frame = value;
+    } else if (key == "param") {
+      const auto sep = value.find(' ');
+      if (sep == std::string::npos) throw bad(path, key, "expected NAME VALUE, found '" + value + "'");
+      r.params.emplace_back(value.substr(0, sep), value.substr(sep + 1));
+    } else if (key == "outcomes") {
+      have_outcomes = true;
+      for (const char l : value) {
+        if (l == 'i') r.outcomes.push_back(Outcome::Init);
+        else if (l == 'm') r.outcomes.push_back(Outcome::Integrated);
+        else if (l == 'r') r.outcomes.push_back(Outcome::Revisit);
+        else if (l == 's') r.outcomes.push_back(Outcome::Skipped);
+        else throw bad(path, key, std::string("expected the letters i, m, r and s, found '") + l + "'");
+      }
+    } else if (key == "trajectory") {
+      r.trajectory = value;
+    } else if (key == "trajectory-format") {
+      r.trajectory_format = value;
+    }
+  }
+  if (!found) return std::nullopt;
+  if (r.input.empty() || r.poses.empty() || !have_outcomes)
+    throw std::runtime_error(path + ": the run record lacks its input, poses or outcomes");
+  return r;
+}
+
+std::vector<std::size_t> mapped_indices(const std::vector<Outcome>& outcomes) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+    if (outcomes[i] == Outcome::Init || outcomes[i] == Outcome::Integrated) out.push_back(i);
+  return out;
+}
+
+}  // namespace esoc

@@ -1,0 +1,42 @@
+// How a map was made, kept in the map's PCD header as comment lines
+// "esoc-lam KEY VALUE" (PCL and other readers skip them), so that `evaluate`
+// and `render` score and draw the map as it was made: its parameters, its
+// input and pose pairing, and what the gate did with every scan.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gate.hpp"
+#include "params.hpp"
+
+namespace esoc {
+
+struct RunRecord {
+  std::string input;                  // the sequence
+  std::string poses, pose_format;     // the pose file it was paired with
+  double time_tolerance_s = 0.05;
+  std::string frame = "world";        // the map's frame
+  // "flag" -> "value" of every parameter the engine uses (the parameter table's text).
+  std::vector<std::pair<std::string, std::string>> params;
+  std::vector<Outcome> outcomes;      // every processed scan, in order
+  std::string trajectory, trajectory_format;  // empty when none was written
+};
+
+// The parameters of `p` that its engine uses, as flag/value text.
+std::vector<std::pair<std::string, std::string>> record_params(const Params& p);
+
+// The header comment lines of `record`; throws std::invalid_argument when a
+// path holds a line break.
+std::vector<std::string> record_comments(const RunRecord& record);
+
+// The record in a map's header comments, or nothing when the map has none
+// (made by another program). Throws naming `path` and the key at fault.
+std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, const std::string& path);
+
+// The indices of the mapped scans (init and integrated).
+std::vector<std::size_t> mapped_indices(const std::vector<Outcome>& outcomes);
+
+}  // namespace esoc
