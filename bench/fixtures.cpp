@@ -4,8 +4,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "opencl_backend.hpp"
-#include "reference_backend.hpp"
+#include "backend_factory.hpp"
+#include "param_table.hpp"
 #include "rs16.hpp"
 #include "sequence.hpp"
 #include "trajectory.hpp"
@@ -56,31 +56,20 @@ std::vector<float> ball_cloud(std::size_t n, float radius, std::uint64_t seed) {
 }
 
 Params params_for(const std::string& engine, double range) {
-  Params p = engine == "hash" ? hash_engine_defaults(Params{}) : Params{};
+  Params p = engine_defaults(engine == "hash" ? Engine::Hash : Engine::Paper);
   p.max_range_m = range;
   return p;
 }
 
-Stepper::Stepper(const std::string& backend, const Params& params) : params_(params) {
-  if (backend == "reference") backend_ = std::make_unique<ReferenceBackend>(params);
-  else backend_ = std::make_unique<OpenClBackend>(params, OpenClOptions{});
+Stepper::Stepper(const std::string& backend, const Params& params)
+    : params_(params), engine_(make_engine(backend, params)) {
   times_.fill(-1.0);
 }
 
 void Stepper::step(const std::vector<float>& xyz, const Pose3& pose) {
-  const auto n = static_cast<std::uint32_t>(xyz.size() / 3);
-  if (params_.engine == Engine::Hash) {
-    backend_->hash_scan(xyz.data(), n, rigid_of(pose));
-    backend_->hash_merge();
-  } else {
-    if (started_) backend_->map_transform(relative_motion(planar(last_pose_), planar(pose)));
-    backend_->scope_limit(xyz.data(), n);
-    backend_->quadrant_scatter();
-    backend_->voxel_filter();
-    if (started_) backend_->map_update();
-    else backend_->map_init();
-  }
-  counters_ = backend_->finish(&times_);
+  const ScanPose at{pose, last_pose_, planar(pose), planar(last_pose_)};
+  engine_->run(started_ ? Outcome::Integrated : Outcome::Init, xyz, at);
+  counters_ = engine_->finish(&times_);
   last_pose_ = pose;
   started_ = true;
 }
@@ -108,9 +97,8 @@ void Stepper::prefill(std::size_t voxels, const ScanSet& warmup) {
     Pose3 far = Pose3::Identity();
     far.translation() = Eigen::Vector3d(100.0 + 20.0 * chunk, 0.0, 0.0);
     const std::size_t before = map_size();
-    backend_->hash_scan(grid.data(), static_cast<std::uint32_t>(grid.size() / 3), rigid_of(far));
-    backend_->hash_merge();
-    counters_ = backend_->finish(nullptr);
+    engine_->run(Outcome::Integrated, grid, ScanPose{far, far, planar(far), planar(far)});
+    counters_ = engine_->finish(nullptr);
     if (map_size() == before) throw std::runtime_error("map prefill: a chunk of cells added no voxel");
   }
 }

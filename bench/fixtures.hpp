@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "backend.hpp"
+#include "map_engine.hpp"
 #include "pose.hpp"
 
 namespace esoc::bench {
@@ -39,11 +39,11 @@ class Stepper {
   std::uint32_t map_size() const { return counters_[ESOC_C_MAP_SIZE]; }
   const StageTimes& times() const { return times_; }
   const Counters& counters() const { return counters_; }
-  std::string describe() const { return backend_->describe(); }
+  std::string describe() const { return engine_->describe(); }
 
  private:
   Params params_;
-  std::unique_ptr<Backend> backend_;
+  std::unique_ptr<MapEngine> engine_;
   Pose3 last_pose_ = Pose3::Identity();
   bool started_ = false;
   Counters counters_{};

@@ -93,9 +93,6 @@ void HlsBackend::map_update() { run_map_handler(kEsocMapUpdate, {}, {}); }
 void HlsBackend::map_transform(const esoc_motion& motion) { run_map_handler(kEsocMapTransform, motion, {}); }
 void HlsBackend::map_transform_rigid(const esoc_rigid& rigid) { run_map_handler(kEsocMapTransformRigid, {}, rigid); }
 
-void HlsBackend::hash_scan(const float*, std::uint32_t, const esoc_rigid&) { throw std::logic_error("the HLS components have no hash engine"); }
-void HlsBackend::hash_merge() { throw std::logic_error("the HLS components have no hash engine"); }
-std::vector<float> HlsBackend::read_hash_map() { throw std::logic_error("the HLS components have no hash engine"); }
 
 void HlsBackend::load_map(const std::vector<float>& xyz) {
   require_map_fits(params_, xyz);

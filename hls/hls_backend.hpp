@@ -1,16 +1,16 @@
-// The HLS components behind the pipeline's Backend interface, so that the
+// The HLS components (the paper engine) behind the PaperBackend interface, so that the
 // testbench runs the same scans through them as through the reference and the
 // kernels. The streams between components are tapped into StageBuffers for
 // the stage-by-stage comparison. One instance at a time: the map handler's
 // map is the component's own static on-chip memory.
 #pragma once
 
-#include "backend.hpp"
+#include "paper_backend.hpp"
 #include "components.hpp"
 
 namespace esoc::hls {
 
-class HlsBackend final : public Backend {
+class HlsBackend final : public PaperBackend {
  public:
   explicit HlsBackend(const Params& params);  // params' capacities must be the components' (ESOC_*_CAP)
   ~HlsBackend() override;
@@ -23,10 +23,6 @@ class HlsBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
-  // The HLS components implement the paper's engine; these throw.
-  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
-  void hash_merge() override;
-  std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;
   std::vector<float> read_map() override;

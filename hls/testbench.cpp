@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hls_backend.hpp"
+#include "paper_engine.hpp"
 #include "pipeline.hpp"
 #include "pose.hpp"
 #include "rs16.hpp"
@@ -66,7 +67,7 @@ TEST(HlsComponents, MapHandlerMatchesReferenceOnSeededMaps) {
     const auto scan = random_cloud(seed + 100, 6000, 2.0f);
     auto ref = make_backend("reference", p);
     hls::HlsBackend hls(p);
-    for (Backend* b : {ref.get(), static_cast<Backend*>(&hls)}) {
+    for (PaperBackend* b : {ref.get(), static_cast<PaperBackend*>(&hls)}) {
       b->load_map(map);
       b->map_transform(m);
       b->map_transform_rigid(r);
@@ -87,10 +88,10 @@ TEST(HlsComponents, WholeDriveMapsEqualTheReference) {
   sensor.range_noise_m = 0.01;
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
-  Pipeline ref(p, make_backend("reference", p));
+  Pipeline ref = make_pipeline("reference", p);
   std::vector<Counters> expected;
   for (std::size_t i = 0; i < scans.size(); ++i) expected.push_back(ref.process(i, scans[i], poses[i]).counters);
-  Pipeline hls(p, std::make_unique<hls::HlsBackend>(p));
+  Pipeline hls(p, std::make_unique<PaperEngine>(p, std::make_unique<hls::HlsBackend>(p)));
   for (std::size_t i = 0; i < scans.size(); ++i) EXPECT_EQ(hls.process(i, scans[i], poses[i]).counters, expected[i]);
   EXPECT_TRUE(same_bits(ref.map(Frame::World), hls.map(Frame::World)));
 }
@@ -106,7 +107,7 @@ TEST(HlsComponents, EveryCapacityOverflowIsCountedLikeTheReference) {
   for (std::uint32_t i = 0; i + 5 < p.map_capacity; ++i) full_map.insert(full_map.end(), {50.0f + i, 50.0f, 0.0f});
   auto ref = make_backend("reference", p);
   hls::HlsBackend hls(p);
-  for (Backend* b : {ref.get(), static_cast<Backend*>(&hls)}) {
+  for (PaperBackend* b : {ref.get(), static_cast<PaperBackend*>(&hls)}) {
     b->load_map(full_map);
     run_scan_stages(*b, scan);
     b->map_update();

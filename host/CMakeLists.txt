@@ -2,6 +2,10 @@
 add_library(esoc_core STATIC
   core/backend.cpp
   core/gate.cpp
+  core/hash_engine.cpp
+  core/hash_tables.cpp
+  core/paper_backend.cpp
+  core/paper_engine.cpp
   core/param_table.cpp
   core/params.cpp
   core/pipeline.cpp
@@ -21,11 +25,14 @@ target_compile_features(esoc_core PUBLIC cxx_std_17)
 set_source_files_properties(core/reference_classify.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>;$<$<CXX_COMPILER_ID:GNU>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
 
-# The OpenCL backend and runtime wrapper.
+# The OpenCL backends of both engines, the runtime wrapper, and the factory
+# that names every backend.
 add_library(esoc_opencl STATIC
+  opencl/backend_factory.cpp
+  opencl/cl_device.cpp
   opencl/cl_runtime.cpp
-  opencl/opencl_backend.cpp
-  opencl/opencl_backend_hash.cpp
+  opencl/opencl_hash_backend.cpp
+  opencl/opencl_paper_backend.cpp
   opencl/program_file.cpp)
 add_library(esoc::opencl ALIAS esoc_opencl)
 target_include_directories(esoc_opencl PUBLIC opencl)

@@ -1,38 +1,54 @@
-# The OpenCL program, embedded in the host as one expanded source string.
-set(ESOC_KERNEL_SOURCES
-  esoc_lam.cl
-  build_info.cl
-  hash_merge.cl
-  hash_points.cl
-  hash_scan.cl
-  scope_limit.cl
-  quadrant_scatter.cl
-  voxel_filter.cl
-  map_init.cl
-  map_transform.cl
-  map_transform_rigid.cl
-  map_update.cl
+# The two OpenCL programs, each embedded in the host as one expanded source
+# string: the paper engine's (kernels/paper/) and the hash engine's
+# (kernels/hash/), sharing the per-point headers of kernels/common/.
+set(ESOC_COMMON_KERNEL_SOURCES
+  common/build_info.cl
   common/esoc_compat.h
   common/esoc_counters.h
   common/esoc_hash.h
   common/esoc_kernel.h
   common/esoc_point.h)
-list(TRANSFORM ESOC_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
-set(ESOC_KERNEL_SOURCES ${ESOC_KERNEL_SOURCES} PARENT_SCOPE)  # for board/de1soc
+set(ESOC_PAPER_KERNEL_SOURCES
+  paper/paper.cl
+  paper/scope_limit.cl
+  paper/quadrant_scatter.cl
+  paper/voxel_filter.cl
+  paper/map_init.cl
+  paper/map_transform.cl
+  paper/map_transform_rigid.cl
+  paper/map_update.cl
+  ${ESOC_COMMON_KERNEL_SOURCES})
+set(ESOC_HASH_KERNEL_SOURCES
+  hash/hash.cl
+  hash/hash_points.cl
+  hash/hash_scan.cl
+  hash/hash_merge.cl
+  ${ESOC_COMMON_KERNEL_SOURCES})
+list(TRANSFORM ESOC_PAPER_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+list(TRANSFORM ESOC_HASH_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+# For board/de1soc's aoc targets.
+set(ESOC_PAPER_KERNEL_SOURCES ${ESOC_PAPER_KERNEL_SOURCES} PARENT_SCOPE)
+set(ESOC_HASH_KERNEL_SOURCES ${ESOC_HASH_KERNEL_SOURCES} PARENT_SCOPE)
 
-set(embedded "${CMAKE_CURRENT_BINARY_DIR}/esoc_lam_cl.cpp")
-add_custom_command(
-  OUTPUT "${embedded}"
-  COMMAND "${CMAKE_COMMAND}"
-    -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/esoc_lam.cl
-    -DOUTPUT=${embedded}
-    -DSYMBOL=esoc_lam_cl_source
-    "-DINCLUDE_DIRS=${CMAKE_CURRENT_SOURCE_DIR}|${CMAKE_CURRENT_SOURCE_DIR}/common"
-    -P "${PROJECT_SOURCE_DIR}/cmake/EmbedOpenCL.cmake"
-  DEPENDS ${ESOC_KERNEL_SOURCES} "${PROJECT_SOURCE_DIR}/cmake/EmbedOpenCL.cmake"
-  COMMENT "Embedding the OpenCL program"
-  VERBATIM)
-add_library(esoc_kernel_source STATIC "${embedded}")
+# program: paper or hash; the C++ symbol is esoc_<program>_cl_source.
+function(esoc_embed_program program sources)
+  set(embedded "${CMAKE_CURRENT_BINARY_DIR}/esoc_${program}_cl.cpp")
+  add_custom_command(
+    OUTPUT "${embedded}"
+    COMMAND "${CMAKE_COMMAND}"
+      -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/${program}/${program}.cl
+      -DOUTPUT=${embedded}
+      -DSYMBOL=esoc_${program}_cl_source
+      "-DINCLUDE_DIRS=${CMAKE_CURRENT_SOURCE_DIR}|${CMAKE_CURRENT_SOURCE_DIR}/common"
+      -P "${PROJECT_SOURCE_DIR}/cmake/EmbedOpenCL.cmake"
+    DEPENDS ${sources} "${PROJECT_SOURCE_DIR}/cmake/EmbedOpenCL.cmake"
+    COMMENT "Embedding the ${program} OpenCL program"
+    VERBATIM)
+  set(embedded_${program} "${embedded}" PARENT_SCOPE)
+endfunction()
+esoc_embed_program(paper "${ESOC_PAPER_KERNEL_SOURCES}")
+esoc_embed_program(hash "${ESOC_HASH_KERNEL_SOURCES}")
+add_library(esoc_kernel_source STATIC "${embedded_paper}" "${embedded_hash}")
 add_library(esoc::kernel_source ALIAS esoc_kernel_source)
 
 # The per-point headers, shared by the kernels and the CPU reference.

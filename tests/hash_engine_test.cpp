@@ -41,14 +41,14 @@ struct Step {
 // Runs the steps on a backend; returns each step's counters and the final map.
 std::pair<std::vector<Counters>, std::vector<float>> run(const std::string& backend, const Params& p,
                                                          const std::vector<Step>& steps) {
-  auto b = make_backend(backend, p);
+  auto b = make_hash(backend, p);
   std::vector<Counters> counters;
   for (const auto& s : steps) {
     b->hash_scan(s.scan.data(), static_cast<std::uint32_t>(s.scan.size() / 3), rigid_of(s.pose));
     b->hash_merge();
     counters.push_back(b->finish(nullptr));
   }
-  return {counters, b->read_hash_map()};
+  return {counters, b->read_map()};
 }
 
 void expect_backends_agree(const Params& p, const std::vector<Step>& steps) {
@@ -285,7 +285,7 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
   auto map_with = [&](const std::string& backend, const Params& p) {
-    Pipeline pipeline(p, make_backend(backend, p));
+    Pipeline pipeline = make_pipeline(backend, p);
     for (std::size_t i = 0; i < scans.size(); ++i) pipeline.process(i, scans[i], poses[i]);
     return pipeline.map(Frame::World);
   };
@@ -302,6 +302,31 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   const eval::CloudQuality h = score(hash_ref), paper = score(map_with("reference", Params{}));
   EXPECT_LE(h.error_share, paper.error_share + 0.001);
   EXPECT_GE(h.coverage_share, paper.coverage_share);
+}
+
+// The engine's own defaults (the CLI's), a sensor pitched on its mount (a
+// world frame that mixes every axis), and the fixed launch geometry of
+// hash_points: OpenCL C contracts a * b + c into an FMA unless the program
+// says otherwise, which this caught when a program's first include was a
+// per-point header.
+TEST(HashEngine, ATiltedDriveMapsEqualOnBothBackendsAtTheDefaultCapacities) {
+  const sim::World world = sim::furnished_room(2);
+  sim::Drive drive;
+  drive.mount_pitch_deg = 8;
+  std::vector<Pose3> poses = sim::loop_around_table(drive);
+  poses.resize(150);
+  std::mt19937_64 rng(2);
+  std::vector<std::vector<float>> scans;
+  for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sim::Rs16{}, rng));
+  Params p = hash_engine_defaults(Params{});
+  auto map_with = [&](const std::string& backend) {
+    Pipeline pipeline = make_pipeline(backend, p);
+    for (std::size_t i = 0; i < scans.size(); ++i) pipeline.process(i, scans[i], poses[i]);
+    return pipeline.map(Frame::World);
+  };
+  const auto ref = map_with("reference");
+  EXPECT_GT(ref.size(), 3 * 1000u);
+  EXPECT_TRUE(same_bits(ref, map_with("opencl")));
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // The OpenCL runtime wrapper: readable errors, build logs, device choice.
+#include <algorithm>
 #include <gtest/gtest.h>
 
+#include "cl_device.hpp"
 #include "cl_runtime.hpp"
 
 namespace esoc::cl_runtime {
@@ -36,3 +38,24 @@ TEST(OpenClRuntime, FailedBuildCarriesTheBuildLog) {
 
 }  // namespace
 }  // namespace esoc::cl_runtime
+
+namespace esoc::test {
+namespace {
+
+// Every point count a scan can have launches hash_points in one of the few
+// sizes the warm-up compiled: a scan of a new size compiles nothing.
+TEST(OpenClRuntime, EveryPointCountUpToTheRawCapacityLaunchesInAWarmedUpSize) {
+  const std::size_t capacity = Params{}.raw_capacity;
+  const std::vector<std::size_t> sizes = ndrange_sizes(capacity);
+  EXPECT_LE(sizes.size(), 8u);
+  for (std::size_t n = 0; n <= capacity; ++n) {
+    const std::size_t g = ndrange_size(n, capacity);
+    ASSERT_GE(g, n);
+    ASSERT_EQ(g % kLocalSize, 0u) << n;
+    ASSERT_TRUE(std::find(sizes.begin(), sizes.end(), g) != sizes.end()) << n;
+  }
+  EXPECT_THROW(ndrange_size(capacity + 1, capacity), std::logic_error);
+}
+
+}  // namespace
+}  // namespace esoc::test

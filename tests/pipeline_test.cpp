@@ -1,6 +1,7 @@
 // The whole pipeline on a simulated sequence: the OpenCL map equals the
 // reference map bit for bit, scan for scan.
-#include "opencl_backend.hpp"
+#include "backend_factory.hpp"
+#include "opencl_paper_backend.hpp"
 #include "pipeline.hpp"
 #include "program_file.hpp"
 #include "text.hpp"
@@ -25,7 +26,7 @@ MappedRun map_simulated(const std::string& backend, const Params& params, std::s
   std::mt19937_64 rng(3);
   sim::Rs16 sensor;
   sensor.range_noise_m = 0.01;
-  Pipeline pipeline(params, make_backend(backend, params));
+  Pipeline pipeline = make_pipeline(backend, params);
   MappedRun run;
   for (std::size_t i = 0; i < poses.size(); ++i)
     run.records.push_back(pipeline.process(i, sim::scan(world, poses[i], sensor, rng), poses[i]));
@@ -81,8 +82,7 @@ TEST(Pipeline, InOrderAndOutOfOrderQueuesGiveTheSameMap) {
   second.translation() = Eigen::Vector3d(0.2, 0.1, 0);
   std::vector<float> maps[2];
   for (int k = 0; k < 2; ++k) {
-    auto backend = k == 0 ? make_backend("opencl", p) : std::unique_ptr<Backend>(new OpenClBackend(p, in_order));
-    Pipeline pipeline(p, std::move(backend));
+    Pipeline pipeline(p, make_engine("opencl", p, k == 0 ? OpenClOptions{} : in_order));
     pipeline.process(0, cloud, Pose3::Identity());
     EXPECT_EQ(pipeline.process(1, random_cloud(10, 20000, 2.5f), second).outcome, Outcome::Integrated);
     maps[k] = pipeline.map(Frame::Lidar);
@@ -98,7 +98,7 @@ std::vector<float> map_with(const OpenClOptions& options, std::size_t scans) {
   std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   poses.resize(scans);
   std::mt19937_64 rng(6);
-  Pipeline pipeline(p, std::make_unique<OpenClBackend>(p, options));
+  Pipeline pipeline(p, make_engine("opencl", p, options));
   for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Rs16{}, rng), poses[i]);
   return pipeline.map(Frame::World);
 }
@@ -113,7 +113,7 @@ TEST(Pipeline, ZeroCopyBuffersGiveTheSameMap) {
 
 TEST(Pipeline, PrecompiledProgramGivesTheSameMap) {
   const std::string path = temp_dir("binary") + "/esoc_lam.bin";
-  write_program_file(path, OpenClBackend(Params{}, {}).program_binary());
+  write_program_file(path, OpenClPaperBackend(Params{}, {}).binary());
   OpenClOptions binary;
   binary.binary = path;
   EXPECT_TRUE(same_bits(map_with({}, 60), map_with(binary, 60)));
@@ -121,13 +121,13 @@ TEST(Pipeline, PrecompiledProgramGivesTheSameMap) {
 
 TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {
   const std::string path = temp_dir("binary") + "/esoc_lam.bin";
-  write_program_file(path, OpenClBackend(Params{}, {}).program_binary());
+  write_program_file(path, OpenClPaperBackend(Params{}, {}).binary());
   Params p;
   p.voxel_capacity = 128;
   OpenClOptions binary;
   binary.binary = path;
   try {
-    OpenClBackend backend(p, binary);
+    OpenClPaperBackend backend(p, binary);
     FAIL() << "accepted a binary built for other capacities";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path + " was built with ESOC_VOXEL_CAP=256 but --voxel-capacity is 128"),
@@ -138,17 +138,17 @@ TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {
 
 TEST(Pipeline, TruncatedProgramBinaryIsAnErrorNotACrash) {
   const std::string dir = temp_dir("binary");
-  write_program_file(dir + "/good.bin", OpenClBackend(Params{}, {}).program_binary());
+  write_program_file(dir + "/good.bin", OpenClPaperBackend(Params{}, {}).binary());
   const std::string bytes = read_file(dir + "/good.bin");
   std::ofstream(dir + "/cut.bin", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   OpenClOptions binary;
   binary.binary = dir + "/cut.bin";
-  EXPECT_THROW(OpenClBackend(Params{}, binary), std::runtime_error);
+  EXPECT_THROW(OpenClPaperBackend(Params{}, binary), std::runtime_error);
 }
 
 TEST(Pipeline, WorldExportAppliesTheLastTriggeredPose) {
   Params p;
-  Pipeline pipeline(p, make_backend("reference", p));
+  Pipeline pipeline = make_pipeline("reference", p);
   Pose3 pose = Pose3::Identity();
   pose.translation() = Eigen::Vector3d(10, 20, 0.4);
   pipeline.process(0, {0.5f, 0.5f, 0.1f}, pose);

@@ -71,7 +71,7 @@ struct BalmRun {
 
 BalmRun map_balm(const std::string& backend, const Params& p) {
   const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
-  Pipeline pipeline(p, make_backend(backend, p));
+  Pipeline pipeline = make_pipeline(backend, p);
   BalmRun run;
   for (std::size_t i = 0; i < seq.size(); ++i) run.records.push_back(pipeline.process(i, seq.load(i), seq.scan(i).pose));
   run.map = pipeline.map(Frame::World);

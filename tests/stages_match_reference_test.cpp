@@ -190,7 +190,7 @@ void expect_map_stages_match(const Params& p, const MapCase& mc, const esoc_moti
   auto ref = make_backend("reference", p);
   auto cl = make_backend("opencl", p);
   auto onchip = make_backend("opencl-onchip", p);
-  for (Backend* b : {ref.get(), cl.get(), onchip.get()}) {
+  for (PaperBackend* b : {ref.get(), cl.get(), onchip.get()}) {
     b->load_map(mc.map);
     b->map_transform(m);
     b->scope_limit(mc.scan.data(), static_cast<std::uint32_t>(mc.scan.size() / 3));
@@ -224,7 +224,7 @@ TEST(MapStages, RigidTransformMatchesReferenceOnSeededMaps) {
     k.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
     auto ref = make_backend("reference", Params{});
     auto cl = make_backend("opencl", Params{});
-    for (Backend* b : {ref.get(), cl.get()}) {
+    for (PaperBackend* b : {ref.get(), cl.get()}) {
       b->load_map(random_cloud(seed, 7000, 3.0f));
       b->map_transform_rigid(relative_rigid(j, k));
     }
@@ -273,7 +273,7 @@ TEST(MapStages, InitMatchesReferenceAndConvertsByMultiplying) {
   const auto cloud = random_cloud(41, 8000, 2.0f);
   auto ref = make_backend("reference", Params{});
   auto cl = make_backend("opencl", Params{});
-  for (Backend* b : {ref.get(), cl.get()}) {
+  for (PaperBackend* b : {ref.get(), cl.get()}) {
     run_scan_stages(*b, cloud);
     b->map_init();
   }

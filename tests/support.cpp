@@ -3,8 +3,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "opencl_backend.hpp"
-#include "reference_backend.hpp"
+#include "backend_factory.hpp"
 
 namespace esoc::test {
 
@@ -16,14 +15,23 @@ std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent)
   return xyz;
 }
 
-std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params) {
-  if (name == "reference") return std::make_unique<ReferenceBackend>(params);
+std::unique_ptr<PaperBackend> make_backend(const std::string& name, const Params& params) {
   OpenClOptions options;
   options.onchip = name == "opencl-onchip";
-  return std::make_unique<OpenClBackend>(params, options);
+  return make_paper_backend(options.onchip ? "opencl" : name, params, options);
 }
 
-StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud) {
+std::unique_ptr<HashBackend> make_hash(const std::string& name, const Params& params) {
+  return make_hash_backend(name, params);
+}
+
+Pipeline make_pipeline(const std::string& name, const Params& params) {
+  OpenClOptions options;
+  options.onchip = name == "opencl-onchip";
+  return Pipeline(params, make_engine(options.onchip ? "opencl" : name, params, options));
+}
+
+StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cloud) {
   backend.scope_limit(cloud.data(), static_cast<std::uint32_t>(cloud.size() / 3));
   backend.quadrant_scatter();
   backend.voxel_filter();

@@ -9,9 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "backend.hpp"
 #include "gate.hpp"
+#include "hash_backend.hpp"
+#include "paper_backend.hpp"
 #include "params.hpp"
+#include "pipeline.hpp"
 
 namespace esoc {
 inline void PrintTo(Outcome o, std::ostream* os) { *os << outcome_name(o); }
@@ -22,12 +24,16 @@ namespace esoc::test {
 // Seeded uniform points in a cube of half-width `extent` metres (packed xyz).
 std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent);
 
-// Builds "reference", "opencl" (PoCL in CI) or "opencl-onchip" (the FPGA
-// variant of the kernels, built for PoCL).
-std::unique_ptr<Backend> make_backend(const std::string& name, const Params& params);
+// The paper engine's backend "reference", "opencl" (PoCL in CI) or
+// "opencl-onchip" (the FPGA variant of the kernels, built for PoCL).
+std::unique_ptr<PaperBackend> make_backend(const std::string& name, const Params& params);
+// The hash engine's backend "reference" or "opencl".
+std::unique_ptr<HashBackend> make_hash(const std::string& name, const Params& params);
+// A pipeline of the engine in params on the named backend.
+Pipeline make_pipeline(const std::string& name, const Params& params);
 
 // Runs the scan stages (scope limiter, scatter, voxel filter) on `cloud`.
-StageBuffers run_scan_stages(Backend& backend, const std::vector<float>& cloud);
+StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cloud);
 
 // Equal counters and equal valid prefixes of every buffer, bit for bit.
 ::testing::AssertionResult same_buffers(const Params& p, const StageBuffers& a, const StageBuffers& b);

@@ -4,6 +4,9 @@
 #   esoc_aocx_emulator  aoc -march=emulator: the x86 emulator, also run by ctest
 #   esoc_aoc_report     aoc -rtl -report: RTL and the HTML area/loop report (minutes)
 #   esoc_aocx           aoc: the hardware bitstream esoc_lam.aocx (hours)
+# for the paper engine's program (kernels/paper/), and esoc_hash_aocx_emulator,
+# esoc_hash_aoc_report, esoc_hash_aocx (esoc_hash.aocx) for the hash engine's
+# (kernels/hash/; neither verified here, the hash one not modelled either).
 # The capacities are baked into a program; the host checks them when it loads it.
 
 # The resource budget and cycle model: plain C++, built and tested everywhere.
@@ -33,27 +36,37 @@ set(kernels "${PROJECT_SOURCE_DIR}/kernels")
 # The paper's capacities unless configured otherwise; no -fp-relaxed or -fpc,
 # which would reorder or fuse float operations and break bit-exactness.
 set(ESOC_AOC_CAPACITIES -DESOC_INPUT_CAP=16384u -DESOC_QUAD_CAP=2048u -DESOC_VOXEL_CAP=256u -DESOC_MAP_CAP=16384u
-    CACHE STRING "capacity definitions the bitstream is built with")
-set(aoc_common "-I${kernels}" ${ESOC_AOC_CAPACITIES} -board=${ESOC_AOC_BOARD} "${kernels}/esoc_lam.cl")
-set(sources ${ESOC_KERNEL_SOURCES})
+    CACHE STRING "capacity definitions the paper bitstream is built with")
+# The hash engine's defaults (input = raw capacity, 2^21 map voxels).
+set(ESOC_AOC_HASH_CAPACITIES -DESOC_INPUT_CAP=262144u -DESOC_QUAD_CAP=2048u -DESOC_VOXEL_CAP=256u
+    -DESOC_MAP_CAP=2097152u CACHE STRING "capacity definitions the hash bitstream is built with")
 
-add_custom_command(OUTPUT esoc_lam_emulator.aocx
-  COMMAND ${ESOC_AOC} -march=emulator ${aoc_common} -o esoc_lam_emulator.aocx
-  DEPENDS ${sources} VERBATIM COMMENT "aoc: emulator build")
-if(ESOC_BUILD_TESTS)
-  add_custom_target(esoc_aocx_emulator ALL DEPENDS esoc_lam_emulator.aocx)  # the emulator test needs it
-else()
-  add_custom_target(esoc_aocx_emulator DEPENDS esoc_lam_emulator.aocx)
-endif()
-
-add_custom_target(esoc_aoc_report
-  COMMAND ${ESOC_AOC} -rtl -report ${aoc_common} -o esoc_lam_report.aocr
-  DEPENDS ${sources} VERBATIM COMMENT "aoc: RTL and report (see esoc_lam_report/reports/report.html)")
-
-add_custom_command(OUTPUT esoc_lam.aocx
-  COMMAND ${ESOC_AOC} -report ${aoc_common} -o esoc_lam.aocx
-  DEPENDS ${sources} VERBATIM COMMENT "aoc: hardware build for ${ESOC_AOC_BOARD} (takes hours)")
-add_custom_target(esoc_aocx DEPENDS esoc_lam.aocx)
+# Emulator, report and hardware targets of one program: paper (esoc_aocx,
+# esoc_aoc_report, esoc_aocx_emulator, as before) or hash (esoc_hash_aocx, ...).
+function(esoc_aoc_targets program prefix capacities sources)
+  set(common "-I${kernels}" ${capacities} -board=${ESOC_AOC_BOARD} "${kernels}/${program}/${program}.cl")
+  add_custom_command(OUTPUT ${prefix}_emulator.aocx
+    COMMAND ${ESOC_AOC} -march=emulator ${common} -o ${prefix}_emulator.aocx
+    DEPENDS ${sources} VERBATIM COMMENT "aoc: ${program} program, emulator build")
+  set(target_prefix esoc)
+  if(NOT program STREQUAL "paper")
+    set(target_prefix esoc_${program})
+  endif()
+  if(ESOC_BUILD_TESTS AND program STREQUAL "paper")
+    add_custom_target(${target_prefix}_aocx_emulator ALL DEPENDS ${prefix}_emulator.aocx)  # the emulator test needs it
+  else()
+    add_custom_target(${target_prefix}_aocx_emulator DEPENDS ${prefix}_emulator.aocx)
+  endif()
+  add_custom_target(${target_prefix}_aoc_report
+    COMMAND ${ESOC_AOC} -rtl -report ${common} -o ${prefix}_report.aocr
+    DEPENDS ${sources} VERBATIM COMMENT "aoc: ${program} program, RTL and report (${prefix}_report/reports/report.html)")
+  add_custom_command(OUTPUT ${prefix}.aocx
+    COMMAND ${ESOC_AOC} -report ${common} -o ${prefix}.aocx
+    DEPENDS ${sources} VERBATIM COMMENT "aoc: ${program} program, hardware build for ${ESOC_AOC_BOARD} (hours)")
+  add_custom_target(${target_prefix}_aocx DEPENDS ${prefix}.aocx)
+endfunction()
+esoc_aoc_targets(paper esoc_lam "${ESOC_AOC_CAPACITIES}" "${ESOC_PAPER_KERNEL_SOURCES}")
+esoc_aoc_targets(hash esoc_hash "${ESOC_AOC_HASH_CAPACITIES}" "${ESOC_HASH_KERNEL_SOURCES}")
 
 if(ESOC_BUILD_TESTS)
   # The emulated kernels against the reference, on a simulated sequence.

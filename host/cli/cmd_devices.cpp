@@ -3,7 +3,8 @@
 #include "args.hpp"
 #include "cl_runtime.hpp"
 #include "commands.hpp"
-#include "opencl_backend.hpp"
+#include "opencl_hash_backend.hpp"
+#include "opencl_paper_backend.hpp"
 #include "params_flags.hpp"
 #include "program_file.hpp"
 
@@ -29,10 +30,19 @@ int run_compile(const std::vector<std::string>& tokens) {
   options.device = args.text("device", "");
   const Params params = read_params(args);
   args.finish();
-  const OpenClBackend backend(params, options);
-  const auto binary = backend.program_binary();
+  // The chosen engine's program (--engine): each engine has its own.
+  std::vector<unsigned char> binary;
+  std::string device;
+  if (params.engine == Engine::Hash) {
+    const OpenClHashBackend backend(params, options);
+    binary = backend.binary(), device = backend.describe();
+  } else {
+    const OpenClPaperBackend backend(params, options);
+    binary = backend.binary(), device = backend.describe();
+  }
   write_program_file(out, binary);
-  std::printf("%s: %zu bytes for %s\n", out.c_str(), binary.size(), backend.describe().c_str());
+  std::printf("%s: %zu bytes of the %s engine's program for %s\n", out.c_str(), binary.size(),
+              params.engine == Engine::Hash ? "hash" : "paper", device.c_str());
   return 0;
 }
 

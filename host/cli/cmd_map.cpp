@@ -6,13 +6,12 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "input_flags.hpp"
-#include "opencl_backend.hpp"
+#include "backend_factory.hpp"
 #include "params_flags.hpp"
 #include "pcd.hpp"
 #include "pipeline.hpp"
 #include "progress.hpp"
 #include "poses.hpp"
-#include "reference_backend.hpp"
 #include "report.hpp"
 #include "run_record.hpp"
 #include "sequence.hpp"
@@ -103,11 +102,8 @@ int run_map(const std::vector<std::string>& tokens) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const Sequence seq = Sequence::open(input, so);
-  std::unique_ptr<Backend> backend;
-  if (backend_name == "reference") backend = std::make_unique<ReferenceBackend>(params);
-  else backend = std::make_unique<OpenClBackend>(params, cl);
-  const std::string device = backend->describe();
-  Pipeline pipeline(params, std::move(backend));
+  Pipeline pipeline(params, make_engine(backend_name, params, cl));
+  const std::string device = pipeline.engine().describe();
   const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;
 
   const std::size_t n = max_scans ? std::min<std::size_t>(max_scans, seq.size()) : seq.size();

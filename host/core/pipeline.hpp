@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "backend.hpp"
 #include "gate.hpp"
+#include "map_engine.hpp"
 #include "pose.hpp"
 
 namespace esoc {
@@ -20,11 +20,9 @@ struct ScanRecord {
   std::uint32_t map_size = 0;
 };
 
-enum class Frame { World, Lidar };
-
 class Pipeline {
  public:
-  Pipeline(const Params& params, std::unique_ptr<Backend> backend);
+  Pipeline(const Params& params, std::unique_ptr<MapEngine> engine);
 
   // Processes one scan (packed xyz, LiDAR frame) taken at `pose`.
   ScanRecord process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose);
@@ -33,23 +31,16 @@ class Pipeline {
   // the world frame through that scan's full pose (semantics step 8).
   std::vector<float> map(Frame frame);
 
-  Backend& backend() { return *backend_; }
+  MapEngine& engine() { return *engine_; }
   bool started() const { return started_; }
 
  private:
-  void enqueue_paper_engine(Outcome o, const std::vector<float>& xyz, const esoc_motion& planar_motion,
-                            const esoc_rigid& rigid_motion);
-  void enqueue_hash_engine(Outcome o, const std::vector<float>& xyz, const Pose3& pose);
-
   Params params_;
-  std::unique_ptr<Backend> backend_;
+  std::unique_ptr<MapEngine> engine_;
   Gate gate_;
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;
 };
-
-// Points of a map (packed xyz) under a rigid transform, in double.
-std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& pose);
 
 }  // namespace esoc

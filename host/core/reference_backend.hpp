@@ -1,8 +1,9 @@
-// The CPU reference backend: each stage runs at once on host memory; its
-// "device time" is the stage's wall time.
+// The CPU reference backends of both engines: each stage runs at once on
+// host memory; its "device time" is the stage's wall time.
 #pragma once
 
-#include "backend.hpp"
+#include "hash_backend.hpp"
+#include "paper_backend.hpp"
 
 namespace esoc {
 
@@ -13,9 +14,22 @@ struct InnerTrips {
   std::uint64_t map_update = 0;
 };
 
-class ReferenceBackend final : public Backend {
+// Stage wall times since the last finish().
+class StageClock {
  public:
-  explicit ReferenceBackend(const Params& params);
+  StageClock() { times_.fill(-1.0); }
+  template <class F>
+  void timed(Stage s, F&& work);
+  // The times since the last take, into `out` when given.
+  void take(StageTimes* out);
+
+ private:
+  StageTimes times_;
+};
+
+class ReferencePaperBackend final : public PaperBackend {
+ public:
+  explicit ReferencePaperBackend(const Params& params);
 
   std::string describe() const override { return "reference (CPU)"; }
   void scope_limit(const float* xyz, std::uint32_t n) override;
@@ -25,9 +39,6 @@ class ReferenceBackend final : public Backend {
   void map_transform(const esoc_motion& motion) override;
   void map_transform_rigid(const esoc_rigid& motion) override;
   void map_update() override;
-  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
-  void hash_merge() override;
-  std::vector<float> read_hash_map() override;
   void load_map(const std::vector<float>& xyz) override;
   Counters finish(StageTimes* times) override;
   std::vector<float> read_map() override;
@@ -35,14 +46,27 @@ class ReferenceBackend final : public Backend {
   const InnerTrips& last_trips() const { return finished_trips_; }
 
  private:
-  template <class F>
-  void timed(Stage s, F&& work);
-
   Params params_;
   StageBuffers buffers_;
-  HashTables tables_;
-  StageTimes times_;
+  StageClock clock_;
   InnerTrips trips_, finished_trips_;
+};
+
+class ReferenceHashBackend final : public HashBackend {
+ public:
+  explicit ReferenceHashBackend(const Params& params);
+
+  std::string describe() const override { return "reference (CPU)"; }
+  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
+  void hash_merge() override;
+  std::vector<float> read_map() override { return hash_map_points(tables_.map); }
+  Counters finish(StageTimes* times) override;
+
+ private:
+  Params params_;
+  Counters counters_{};
+  HashTables tables_;
+  StageClock clock_;
 };
 
 }  // namespace esoc

@@ -230,7 +230,7 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   if (search_trips) *search_trips = compared;
 }
 
-void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, StageBuffers& b,
+void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, Counters& c,
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
   const std::uint32_t mask = esoc_scan_mask(n, p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
@@ -262,15 +262,13 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
       ++s.count;
     }
   }
-  Counters& c = b.counters;
   store_scope_counters(c, n, tally.nonfinite, tally.out_of_range, tally.in_scope, tally.kept);
   c[ESOC_C_FLOOR] = tally.floor_cut;
   c[ESOC_C_KEY_RANGE] = tally.off_grid;
   c[ESOC_C_SCAN_VOXELS] = voxels;
 }
 
-void hash_merge(const Params& p, StageBuffers& b, HashTables& t) {
-  Counters& c = b.counters;
+void hash_merge(const Params& p, Counters& c, HashTables& t) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
   const std::uint32_t scan_mask =
       esoc_scan_mask(c[ESOC_C_POINTS_IN], p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));

@@ -5,7 +5,8 @@
 
 #include <cstdint>
 
-#include "backend.hpp"
+#include "hash_backend.hpp"
+#include "paper_backend.hpp"
 
 namespace esoc::reference {
 
@@ -35,8 +36,8 @@ struct DecidedChunk {
 void classify_chunk(const float* raw, std::uint32_t m, float max_range_sq, const esoc_rigid& world_from_lidar,
                     float scale, std::int32_t floor_fixed, float inv_leaf, DecidedChunk& out);
 // The hash engine's stages for scan t.scan_number (advance_scan_number first).
-void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, StageBuffers& b,
+void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, Counters& c,
                HashTables& t);
-void hash_merge(const Params& p, StageBuffers& b, HashTables& t);
+void hash_merge(const Params& p, Counters& c, HashTables& t);
 
 }  // namespace esoc::reference

@@ -6,6 +6,10 @@
 
 #if defined(__OPENCL_C_VERSION__) || defined(__OPENCL_VERSION__)
 #define ESOC_OPENCL 1
+/* Contraction off before any per-point function (docs/semantics.md:
+ * bit-exact across backends): OpenCL C contracts a * b + c into an FMA by
+ * default, and the C++ reference is built with -ffp-contract=off. */
+#pragma OPENCL FP_CONTRACT OFF
 typedef int esoc_i32;
 typedef uint esoc_u32;
 typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */

@@ -4,7 +4,6 @@
 // latency per loop. An estimate until a board run measures it.
 #pragma once
 
-#include "backend.hpp"
 #include "gate.hpp"
 #include "reference_backend.hpp"
 

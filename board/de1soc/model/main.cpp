@@ -11,6 +11,9 @@
 
 #include "args.hpp"
 #include "cycles.hpp"
+#include "input_flags.hpp"
+#include "paper_engine.hpp"
+#include "reference_backend.hpp"
 #include "params_flags.hpp"
 #include "pipeline.hpp"
 #include "resources.hpp"
@@ -52,16 +55,19 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run_cycles(cli::Args& args) {
-  const std::string input = args.required("input");
+  const cli::InputFlags in = cli::read_input_flags(args);
+  const std::string& input = in.input;
   CycleAssumptions a;
   a.voxel_units = static_cast<int>(args.count("voxel-units", 1));
   const Params p = cli::read_params(args);
   args.finish();
+  if (input.empty()) throw cli::UsageError("--input is required");
   if (a.voxel_units < 1 || a.voxel_units > 4) throw cli::UsageError("--voxel-units: expected 1 to 4");
-  const Sequence seq = Sequence::open(input);
-  auto backend = std::make_unique<ReferenceBackend>(p);
-  ReferenceBackend& ref = *backend;
-  Pipeline pipeline(p, std::move(backend));
+  if (p.engine != Engine::Paper) throw cli::UsageError("the cycle model covers the paper engine's kernels only");
+  const Sequence seq = Sequence::open(input, in.sequence);
+  auto backend = std::make_unique<ReferencePaperBackend>(p);
+  ReferencePaperBackend& ref = *backend;
+  Pipeline pipeline(p, std::make_unique<PaperEngine>(p, std::move(backend)));
   std::map<std::string, std::vector<double>> cycles;
   std::vector<double> all;
   std::uint32_t map_before = 0;

@@ -1,0 +1,45 @@
+// The hash engine's stages (docs/hash-engine.md): a raw scan, scope-limited
+// on the way, into the scan's voxels through its pose, then those into the
+// world-frame map table. The OpenCL kernels (kernels/hash/) and the CPU
+// reference implement them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "backend.hpp"
+#include "esoc_hash.h"
+
+namespace esoc {
+
+// The hash engine's tables.
+struct HashTables {
+  std::vector<esoc_scan_slot> scan;  // hash_scan_slots, free unless marked with scan_number
+  std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
+  std::vector<esoc_map_slot> map;    // hash_map_slots
+  std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
+};
+
+HashTables allocate_hash_tables(const Params& params);
+
+// The number the next scan marks its scan-table slots with (a slot marked
+// otherwise is free, so the table need not be cleared between scans). True
+// when the number starts over at 1, at the first scan and after 2^32 - 1
+// scans: the caller then frees every slot (free_scan_slot) first.
+bool advance_scan_number(std::uint32_t& number);
+// A free scan-table slot (key ESOC_EMPTY_KEY, scan 0).
+esoc_scan_slot free_scan_slot();
+
+// The occupied map slots' points in key order (packed xyz): a deterministic
+// export, whatever the table layout.
+std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map);
+
+class HashBackend : public Backend {
+ public:
+  virtual void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) = 0;
+  virtual void hash_merge() = 0;
+  // The map, world frame, in key order (hash_map_points).
+  virtual std::vector<float> read_map() = 0;
+};
+
+}  // namespace esoc

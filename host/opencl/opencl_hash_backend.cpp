@@ -1,0 +1,141 @@
+#include "opencl_hash_backend.hpp"
+
+#include "cl_runtime.hpp"
+
+extern const char esoc_hash_cl_source[];
+
+namespace esoc {
+
+OpenClHashBackend::OpenClHashBackend(const Params& params, const OpenClOptions& options)
+    : params_(params), device_(options) {
+  params_.validate();
+  program_ = device_.program(esoc_hash_cl_source, params_, false);
+  allocate();
+  try {
+    make_kernels();
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("setting the hash kernels' arguments", e);
+  }
+  warm_up();
+}
+
+void OpenClHashBackend::allocate() {
+  raw_ = device_.buffer(sizeof(float) * 3 * params_.raw_capacity, true);
+  points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
+  scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
+  voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
+  map_table_ = device_.buffer(sizeof(esoc_map_slot) * params_.hash_map_slots());
+  counters_ = device_.buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
+  // The empty map, written once: its records are not a power of two in size,
+  // which enqueueFillBuffer needs. The first scan frees the scan table.
+  esoc_map_slot free_map{};
+  free_map.key = ESOC_EMPTY_KEY;
+  const std::vector<esoc_map_slot> empty(params_.hash_map_slots(), free_map);
+  const Counters zero{};
+  try {
+    device_.upload(map_table_, sizeof(esoc_map_slot) * empty.size(), empty.data(), {}, nullptr);
+    device_.upload(counters_, sizeof(zero), zero.data(), {}, nullptr);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("clearing the hash map table", e);
+  }
+}
+
+void OpenClHashBackend::make_kernels() {
+  points_kernel_ = device_.kernel(program_, "hash_points");
+  points_kernel_.setArg(0, raw_);
+  points_kernel_.setArg(2, params_.max_range_sq());
+  points_kernel_.setArg(6, params_.scale_f());
+  points_kernel_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
+  points_kernel_.setArg(8, params_.hash_inv_leaf());
+  points_kernel_.setArg(9, points_);
+  const auto scan_mask = static_cast<cl_uint>(params_.hash_scan_slots() - 1);
+  scan_kernel_ = device_.kernel(program_, "hash_scan");
+  scan_kernel_.setArg(0, points_);
+  scan_kernel_.setArg(2, scan_mask);
+  scan_kernel_.setArg(4, scan_table_);
+  scan_kernel_.setArg(5, voxel_sums_);
+  scan_kernel_.setArg(6, counters_);
+  merge_kernel_ = device_.kernel(program_, "hash_merge");
+  merge_kernel_.setArg(0, scan_table_);
+  merge_kernel_.setArg(1, voxel_sums_);
+  merge_kernel_.setArg(2, scan_mask);
+  merge_kernel_.setArg(4, params_.inv_scale());
+  merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash_min_points));
+  merge_kernel_.setArg(6, static_cast<cl_uint>(params_.hash_map_slots() - 1));
+  merge_kernel_.setArg(7, static_cast<cl_uint>(params_.map_capacity));
+  merge_kernel_.setArg(8, map_table_);
+  merge_kernel_.setArg(9, counters_);
+}
+
+// Every kernel once, hash_points at every launch size it will ever use, on
+// an empty scan: PoCL compiles at first launch, which belongs to start-up.
+void OpenClHashBackend::warm_up() {
+  points_kernel_.setArg(1, cl_uint{0});
+  set_rigid_args(points_kernel_, 3, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+  // One after the other: PoCL 3.1 asserts in its kernel cache
+  // (pocl_release_dlhandle_cache) when one kernel runs concurrently in two
+  // launch geometries on an out-of-order queue.
+  for (const std::size_t global : ndrange_sizes(params_.raw_capacity))
+    done_ = device_.ndrange(points_kernel_, Stage::HashScan, global, kLocalSize, cl_runtime::present({&done_}));
+  hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+  hash_merge();
+  finish(nullptr);
+}
+
+void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
+  require_raw_fits(params_, n);
+  if (advance_scan_number(scan_number_)) free_scan_table();
+  scan_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
+  cl::Event written, decided;
+  try {
+    // Non-blocking: finish() waits for it before `xyz` may go.
+    if (n > 0) device_.upload(raw_, sizeof(float) * 3 * n, xyz, cl_runtime::present({&done_}), &written);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
+  }
+  if (n > 0) {
+    // Data-parallel: one work-item per point (the padding ones return at once).
+    points_kernel_.setArg(1, static_cast<cl_uint>(n));
+    set_rigid_args(points_kernel_, 3, m);
+    decided = device_.ndrange(points_kernel_, Stage::HashScan, ndrange_size(n, params_.raw_capacity), kLocalSize,
+                              cl_runtime::present({&written, &done_}));
+  }
+  scan_kernel_.setArg(1, static_cast<cl_uint>(n));
+  done_ = device_.task(scan_kernel_, Stage::HashScan, cl_runtime::present({&decided, &written, &done_}));
+}
+
+void OpenClHashBackend::free_scan_table() {
+  const auto deps = cl_runtime::present({&done_});
+  cl::Event freed;
+  try {
+    device_.queue().enqueueFillBuffer(scan_table_, free_scan_slot(), 0,
+                                      sizeof(esoc_scan_slot) * params_.hash_scan_slots(), &deps, &freed);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("freeing the hash scan table", e);
+  }
+  done_ = freed;
+}
+
+void OpenClHashBackend::hash_merge() {
+  merge_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
+  done_ = device_.task(merge_kernel_, Stage::HashMerge, cl_runtime::present({&done_}));
+}
+
+Counters OpenClHashBackend::finish(StageTimes* times) {
+  const Counters c = device_.finish(counters_, times);
+  done_ = cl::Event();
+  return c;
+}
+
+std::vector<float> OpenClHashBackend::read_map() {
+  finish(nullptr);
+  std::vector<esoc_map_slot> map(params_.hash_map_slots());
+  try {
+    device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the hash map back", e);
+  }
+  return hash_map_points(map);
+}
+
+}  // namespace esoc

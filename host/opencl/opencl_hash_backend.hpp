@@ -1,0 +1,39 @@
+// The hash engine's stages as the kernels of kernels/hash/ on one device:
+// hash_points data-parallel (one work-item per point, a fixed launch
+// geometry), the insertion and the merge as single work-item tasks.
+#pragma once
+
+#include "cl_device.hpp"
+#include "hash_backend.hpp"
+
+namespace esoc {
+
+class OpenClHashBackend final : public HashBackend {
+ public:
+  OpenClHashBackend(const Params& params, const OpenClOptions& options);
+
+  std::string describe() const override { return device_.description(); }
+  void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
+  void hash_merge() override;
+  std::vector<float> read_map() override;
+  Counters finish(StageTimes* times) override;
+
+  // The program as the device built it, for --binary.
+  std::vector<unsigned char> binary() const { return program_binary(program_); }
+
+ private:
+  void allocate();
+  void make_kernels();
+  void warm_up();
+  void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
+
+  Params params_;
+  OpenClDevice device_;
+  cl::Program program_;
+  cl::Kernel points_kernel_, scan_kernel_, merge_kernel_;
+  cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, counters_;
+  std::uint32_t scan_number_ = 0;  // the current scan's, marking its scan-table slots
+  cl::Event done_;                 // the last command of the scan so far
+};
+
+}  // namespace esoc
