@@ -20,7 +20,17 @@ struct HashTables {
   std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
 };
 
+// The tables of an empty map; the map table starts small and grows by need.
 HashTables allocate_hash_tables(const Params& params);
+
+// Map-table slots (a power of two from kInitialMapSlots to the capacity's
+// hash_map_slots) that hold the map and the most a scan of `scan_points`
+// can append at a load of at most 1/2. The table's size changes only where
+// probes end, never what the map holds: the export is in key order.
+constexpr std::uint32_t kInitialMapSlots = 1u << 16;
+std::uint32_t map_slots_needed(const Params& params, std::uint32_t map_size, std::uint32_t scan_points);
+// The same map in a table of `slots` slots.
+std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std::uint32_t slots);
 
 // The number the next scan marks its scan-table slots with (a slot marked
 // otherwise is free, so the table need not be cleared between scans). True

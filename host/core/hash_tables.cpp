@@ -29,16 +29,33 @@ void advise_huge_pages(void* p, std::size_t bytes) {
 
 HashTables allocate_hash_tables(const Params& params) {
   HashTables t;
-  esoc_map_slot free_map{};
-  free_map.key = ESOC_EMPTY_KEY;
   t.scan.assign(params.hash_scan_slots(), free_scan_slot());
   t.sums.assign(params.input_capacity, esoc_voxel_sum{});
-  // The map table is far larger than the TLB covers (96 MiB at the default
-  // capacity) and probed at random: ask for huge pages before it is touched.
-  t.map.reserve(params.hash_map_slots());
-  advise_huge_pages(t.map.data(), sizeof(esoc_map_slot) * params.hash_map_slots());
-  t.map.assign(params.hash_map_slots(), free_map);
+  t.map = rehash_map({}, map_slots_needed(params, 0, 0));
   return t;
+}
+
+std::uint32_t map_slots_needed(const Params& params, std::uint32_t map_size, std::uint32_t scan_points) {
+  // A scan appends at most one voxel per point, and no more than the input
+  // capacity; the table keeps a load of at most 1/2 through the merge.
+  const std::uint64_t most = std::uint64_t{map_size} + std::min(scan_points, params.input_capacity);
+  std::uint64_t slots = kInitialMapSlots;
+  while (slots < 2 * most) slots *= 2;
+  return static_cast<std::uint32_t>(std::min<std::uint64_t>(slots, params.hash_map_slots()));
+}
+
+std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std::uint32_t slots) {
+  esoc_map_slot free_map{};
+  free_map.key = ESOC_EMPTY_KEY;
+  // A large table is far larger than the TLB covers and probed at random:
+  // ask for huge pages before it is touched.
+  std::vector<esoc_map_slot> out;
+  out.reserve(slots);
+  advise_huge_pages(out.data(), sizeof(esoc_map_slot) * slots);
+  out.assign(slots, free_map);
+  for (const esoc_map_slot& s : map)
+    if (s.key != ESOC_EMPTY_KEY) out[esoc_map_find(out.data(), s.key, slots - 1)] = s;
+  return out;
 }
 
 esoc_scan_slot free_scan_slot() { return esoc_scan_slot{ESOC_EMPTY_KEY, 0, 0}; }

@@ -24,20 +24,41 @@ void OpenClHashBackend::allocate() {
   points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
   scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
   voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
-  map_table_ = device_.buffer(sizeof(esoc_map_slot) * params_.hash_map_slots());
   counters_ = device_.buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
-  // The empty map, written once: its records are not a power of two in size,
-  // which enqueueFillBuffer needs. The first scan frees the scan table.
-  esoc_map_slot free_map{};
-  free_map.key = ESOC_EMPTY_KEY;
-  const std::vector<esoc_map_slot> empty(params_.hash_map_slots(), free_map);
   const Counters zero{};
   try {
-    device_.upload(map_table_, sizeof(esoc_map_slot) * empty.size(), empty.data(), {}, nullptr);
     device_.upload(counters_, sizeof(zero), zero.data(), {}, nullptr);
   } catch (const cl::Error& e) {
-    throw cl_runtime::error("clearing the hash map table", e);
+    throw cl_runtime::error("clearing the counters", e);
   }
+  // The empty map, written whole: its records are not a power of two in
+  // size, which enqueueFillBuffer needs. The first scan frees the scan table.
+  upload_map(rehash_map({}, map_slots_needed(params_, 0, 0)));
+}
+
+void OpenClHashBackend::upload_map(const std::vector<esoc_map_slot>& map) {
+  map_slots_ = static_cast<std::uint32_t>(map.size());
+  map_table_ = device_.buffer(sizeof(esoc_map_slot) * map.size());
+  try {
+    device_.upload(map_table_, sizeof(esoc_map_slot) * map.size(), map.data(), {}, nullptr);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("writing the hash map table", e);
+  }
+  if (merge_kernel_()) {
+    merge_kernel_.setArg(6, static_cast<cl_uint>(map_slots_ - 1));
+    merge_kernel_.setArg(8, map_table_);
+  }
+}
+
+void OpenClHashBackend::grow_map(std::uint32_t slots) {
+  finish(nullptr);
+  std::vector<esoc_map_slot> map(map_slots_);
+  try {
+    device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the hash map table to grow it", e);
+  }
+  upload_map(rehash_map(map, slots));
 }
 
 void OpenClHashBackend::make_kernels() {
@@ -61,7 +82,7 @@ void OpenClHashBackend::make_kernels() {
   merge_kernel_.setArg(2, scan_mask);
   merge_kernel_.setArg(4, params_.inv_scale());
   merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash_min_points));
-  merge_kernel_.setArg(6, static_cast<cl_uint>(params_.hash_map_slots() - 1));
+  merge_kernel_.setArg(6, static_cast<cl_uint>(map_slots_ - 1));
   merge_kernel_.setArg(7, static_cast<cl_uint>(params_.map_capacity));
   merge_kernel_.setArg(8, map_table_);
   merge_kernel_.setArg(9, counters_);
@@ -84,6 +105,8 @@ void OpenClHashBackend::warm_up() {
 
 void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
   require_raw_fits(params_, n);
+  const std::uint32_t slots = map_slots_needed(params_, map_size_, n);
+  if (slots > map_slots_) grow_map(slots);
   if (advance_scan_number(scan_number_)) free_scan_table();
   scan_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
   cl::Event written, decided;
@@ -124,12 +147,13 @@ void OpenClHashBackend::hash_merge() {
 Counters OpenClHashBackend::finish(StageTimes* times) {
   const Counters c = device_.finish(counters_, times);
   done_ = cl::Event();
+  map_size_ = c[ESOC_C_MAP_SIZE];
   return c;
 }
 
 std::vector<float> OpenClHashBackend::read_map() {
   finish(nullptr);
-  std::vector<esoc_map_slot> map(params_.hash_map_slots());
+  std::vector<esoc_map_slot> map(map_slots_);
   try {
     device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
   } catch (const cl::Error& e) {

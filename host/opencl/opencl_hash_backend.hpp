@@ -26,6 +26,8 @@ class OpenClHashBackend final : public HashBackend {
   void make_kernels();
   void warm_up();
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
+  void upload_map(const std::vector<esoc_map_slot>& map);  // a new map table of map.size() slots
+  void grow_map(std::uint32_t slots);                      // the map rehashed into more slots, on the host
 
   Params params_;
   OpenClDevice device_;
@@ -33,6 +35,8 @@ class OpenClHashBackend final : public HashBackend {
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_;
   cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, counters_;
   std::uint32_t scan_number_ = 0;  // the current scan's, marking its scan-table slots
+  std::uint32_t map_slots_ = 0;    // the map table's size now (it grows by need)
+  std::uint32_t map_size_ = 0;     // voxels in the map after the last finish
   cl::Event done_;                 // the last command of the scan so far
 };
 
