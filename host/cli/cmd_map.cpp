@@ -111,12 +111,14 @@ int run_map(const std::vector<std::string>& tokens) {
   std::vector<Pose3> used;  // the pose the pipeline ran each scan on
   std::vector<double> times;
   Progress progress("map", n);
+  std::vector<float> xyz;  // one scan's points, its memory reused
   std::size_t mapped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& scan = seq.scan(i);
     ScanRecord r;
     try {
-      r = pipeline.process(i, seq.load(i), scan.pose);
+      seq.load(i, xyz);
+      r = pipeline.process(i, xyz, scan.pose);
     } catch (const std::length_error& e) {
       throw std::runtime_error(scan.path + ": " + e.what());
     }

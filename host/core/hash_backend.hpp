@@ -20,7 +20,9 @@ struct HashTables {
   std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
 };
 
-// The tables of an empty map; the map table starts small and grows by need.
+// The tables of an empty map: the map table starts small and grows by need;
+// the scan table is left for the first scan to free (advance_scan_number)
+// and the sums for the scans to size (one per point at most).
 HashTables allocate_hash_tables(const Params& params);
 
 // Map-table slots (a power of two from kInitialMapSlots to the capacity's

@@ -28,9 +28,7 @@ void advise_huge_pages(void* p, std::size_t bytes) {
 }  // namespace
 
 HashTables allocate_hash_tables(const Params& params) {
-  HashTables t;
-  t.scan.assign(params.hash_scan_slots(), free_scan_slot());
-  t.sums.assign(params.input_capacity, esoc_voxel_sum{});
+  HashTables t;  // the scan table is freed (filled) at the first scan, the sums sized by the scans
   t.map = rehash_map({}, map_slots_needed(params, 0, 0));
   return t;
 }

@@ -75,7 +75,9 @@ ReferenceHashBackend::ReferenceHashBackend(const Params& params)
 
 void ReferenceHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) {
   require_raw_fits(params_, n);
-  if (advance_scan_number(tables_.scan_number)) std::fill(tables_.scan.begin(), tables_.scan.end(), free_scan_slot());
+  if (advance_scan_number(tables_.scan_number)) tables_.scan.assign(params_.hash_scan_slots(), free_scan_slot());
+  const std::size_t voxels_at_most = std::min(n, params_.input_capacity);
+  if (tables_.sums.size() < voxels_at_most) tables_.sums.resize(voxels_at_most);
   const std::uint32_t slots = map_slots_needed(params_, counters_[ESOC_C_MAP_SIZE], n);
   if (slots > tables_.map.size()) tables_.map = rehash_map(tables_.map, slots);
   clock_.timed(Stage::HashScan, [&] { reference::hash_scan(params_, xyz, n, world_from_lidar, counters_, tables_); });

@@ -8,6 +8,9 @@ namespace esoc {
 
 // Packed xyz; throws naming the file when its size is not a whole number of points.
 std::vector<float> read_kitti_bin(const std::string& path);
+// The same into `xyz`, reusing its memory: a sequence read scan after scan
+// allocates and page-faults once, not per scan.
+void read_kitti_bin(const std::string& path, std::vector<float>& xyz);
 
 // Writes packed xyz with a zero intensity, atomically.
 void write_kitti_bin(const std::string& path, const std::vector<float>& xyz, float intensity);

@@ -153,11 +153,19 @@ std::vector<Pose3> Sequence::poses() const {
 
 std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scans_.at(i).path); }
 
+void Sequence::load(std::size_t i, std::vector<float>& xyz) const { read_scan(scans_.at(i).path, xyz); }
+
 std::vector<float> read_scan(const std::string& path) {
+  std::vector<float> xyz;
+  read_scan(path, xyz);
+  return xyz;
+}
+
+void read_scan(const std::string& path, std::vector<float>& xyz) {
   const std::string ext = fs::path(path).extension().string();
-  if (ext == ".bin") return read_kitti_bin(path);
-  if (ext == ".pcd") return read_pcd(path);
-  throw std::runtime_error(path + ": unknown scan format (expected .bin or .pcd)");
+  if (ext == ".bin") read_kitti_bin(path, xyz);
+  else if (ext == ".pcd") xyz = read_pcd(path);
+  else throw std::runtime_error(path + ": unknown scan format (expected .bin or .pcd)");
 }
 
 }  // namespace esoc

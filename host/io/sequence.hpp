@@ -44,6 +44,8 @@ class Sequence {
 
   // The scan's points, packed xyz in the LiDAR frame.
   std::vector<float> load(std::size_t i) const;
+  // The same into `xyz`, reusing its memory (see read_scan).
+  void load(std::size_t i, std::vector<float>& xyz) const;
 
  private:
   std::vector<ScanEntry> scans_;
@@ -53,5 +55,7 @@ class Sequence {
 
 // Packed xyz of a .bin or .pcd scan, by its extension.
 std::vector<float> read_scan(const std::string& path);
+// The same into `xyz`; a .bin scan reuses its memory.
+void read_scan(const std::string& path, std::vector<float>& xyz);
 
 }  // namespace esoc
