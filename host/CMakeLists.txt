@@ -48,10 +48,12 @@ target_compile_features(esoc_render PUBLIC cxx_std_17)
 # Point-cloud, pose and report files.
 add_library(esoc_io STATIC
   io/atomic_file.cpp
+  io/folder_source.cpp
   io/kitti_bin.cpp
   io/lzf.cpp
   io/pcd.cpp
   io/png.cpp
+  io/pose_pairing.cpp
   io/poses.cpp
   io/report.cpp
   io/run_record.cpp

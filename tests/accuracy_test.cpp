@@ -31,7 +31,7 @@ Simulated simulate(const sim::Drive& drive, const sim::OdometryErrors& errors, d
 eval::Evaluation map_and_evaluate(const Simulated& s, const Params& p) {
   Pipeline pipeline = make_pipeline("reference", p);
   for (std::size_t i = 0; i < s.scans.size(); ++i) pipeline.process(i, s.scans[i], s.odometry[i]);
-  const eval::ScanSource source{s.scans.size(), [&](std::size_t i) { return s.scans[i]; }};
+  MemorySource source(s.scans, s.truth);
   return eval::evaluate(pipeline.map(Frame::World), source, s.odometry, s.truth, eval::mapped_scans(s.odometry, p),
                         s.world, p, eval::QualityOptions{});
 }

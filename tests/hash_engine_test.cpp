@@ -293,8 +293,8 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   hash.map_capacity = 1 << 16;
   const auto hash_ref = map_with("reference", hash);
   EXPECT_TRUE(same_bits(hash_ref, map_with("opencl", hash)));
-  const eval::ScanSource source{scans.size(), [&](std::size_t i) { return scans[i]; }};
   const auto score = [&](const std::vector<float>& map) {
+    MemorySource source(scans, poses);
     return eval::evaluate(map, source, poses, poses, eval::mapped_scans(poses, Params{}), world, Params{},
                           eval::QualityOptions{})
         .map;

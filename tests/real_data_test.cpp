@@ -2,6 +2,7 @@
 // agree on it; the BALM sequence maps to the end with equal maps.
 #include <filesystem>
 
+#include "folder_source.hpp"
 #include "pcd.hpp"
 #include "pipeline.hpp"
 #include "sequence.hpp"
@@ -73,7 +74,8 @@ BalmRun map_balm(const std::string& backend, const Params& p) {
   const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
   Pipeline pipeline = make_pipeline(backend, p);
   BalmRun run;
-  for (std::size_t i = 0; i < seq.size(); ++i) run.records.push_back(pipeline.process(i, seq.load(i), seq.scan(i).pose));
+  FolderSource source(seq);
+  for (Scan scan; source.next(scan);) run.records.push_back(pipeline.process(scan.index, scan.xyz, *scan.pose));
   run.map = pipeline.map(Frame::World);
   return run;
 }

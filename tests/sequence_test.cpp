@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "folder_source.hpp"
 #include "kitti_bin.hpp"
 #include "pcd.hpp"
+#include "pose_pairing.hpp"
 #include "poses.hpp"
 #include "sequence.hpp"
 #include "support.hpp"
@@ -138,6 +140,40 @@ TEST(Sequence, ADirectoryOrDanglingLinkNamedLikeAScanIsAnError) {
   fs::create_symlink(dir + "/missing.bin", dir + "/velodyne/000001.bin");
   e = error_of([&] { Sequence::open(dir); });
   EXPECT_NE(e.find("000001.bin: named like a scan but a dangling link"), std::string::npos) << e;
+}
+
+TEST(PosePairing, ByIndexAndByTimeOrAnErrorNamingTheScan) {
+  PoseFile f{"p.tum", PoseFormat::Tum, {}};
+  for (int i = 0; i < 3; ++i) {
+    Pose3 p = Pose3::Identity();
+    p.translation().x() = i;
+    f.poses.push_back({p, 10.0 + i, true, std::size_t(i + 1)});
+  }
+  EXPECT_EQ(pose_by_index(f, 2, "s").pose.translation().x(), 2.0);
+  EXPECT_EQ(pose_by_time(f, 11.04, 0.05, "s").pose.translation().x(), 1.0);
+  EXPECT_NE(error_of([&] { pose_by_index(f, 3, "s.bin"); }).find("s.bin: needs pose 3 but p.tum has only 3"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { pose_by_time(f, 11.4, 0.05, "s.pcd"); }).find("s.pcd: no pose in p.tum within"),
+            std::string::npos);
+}
+
+TEST(FolderSource, YieldsEveryScanInOrderWithItsPoseAndTime) {
+  const std::string dir = kitti_sequence(4, 4);
+  write_text(dir + "/times.txt", "0.5\n0.6\n0.7\n0.8\n");
+  const Sequence seq = Sequence::open(dir);
+  FolderSource source(seq, 3);
+  ASSERT_EQ(source.size(), std::optional<std::size_t>(3));
+  Scan scan;
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_TRUE(source.next(scan));
+    EXPECT_EQ(scan.index, i);
+    EXPECT_TRUE(scan.has_time);
+    EXPECT_DOUBLE_EQ(scan.time, 0.5 + 0.1 * i);
+    ASSERT_TRUE(scan.pose);
+    EXPECT_EQ(scan.pose->translation().x(), double(i));
+    EXPECT_TRUE(same_bits(scan.xyz, random_cloud(i, 10, 1.0f)));
+  }
+  EXPECT_FALSE(source.next(scan));
 }
 
 TEST(Sequence, TruncatedBinIsAnErrorNamingTheFile) {

@@ -5,6 +5,7 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "evaluate.hpp"
+#include "folder_source.hpp"
 #include "input_flags.hpp"
 #include "params_flags.hpp"
 #include "sequence.hpp"
@@ -83,7 +84,7 @@ int run_evaluate(const std::vector<std::string>& given) {
 
   std::optional<sim::World> world;
   if (!world_path.empty()) world = read_world(world_path);
-  const eval::ScanSource source{scans, [&](std::size_t i) { return seq.load(i); }};
+  FolderSource source(seq, scans);
   const eval::Evaluation e = eval::evaluate(map, source, odometry, truth, mapped, world, params, qo);
   const eval::CloudQuality &mq = e.map, &bq = e.baseline;
 

@@ -5,6 +5,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "folder_source.hpp"
 #include "input_flags.hpp"
 #include "backend_factory.hpp"
 #include "params_flags.hpp"
@@ -106,28 +107,27 @@ int run_map(const std::vector<std::string>& tokens) {
   const std::string device = pipeline.engine().describe();
   const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;
 
-  const std::size_t n = max_scans ? std::min<std::size_t>(max_scans, seq.size()) : seq.size();
+  FolderSource source(seq, max_scans);
   std::vector<ScanRecord> records;
   std::vector<Pose3> used;  // the pose the pipeline ran each scan on
   std::vector<double> times;
-  Progress progress("map", n);
-  std::vector<float> xyz;  // one scan's points, its memory reused
+  Progress progress("map", source.size().value_or(0));
+  Scan scan;  // its memory reused from scan to scan
   std::size_t mapped = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& scan = seq.scan(i);
+  while (source.next(scan)) {
+    if (!scan.pose) throw std::runtime_error(scan.name + ": no odometry pose to map it with");
     ScanRecord r;
     try {
-      seq.load(i, xyz);
-      r = pipeline.process(i, xyz, scan.pose);
+      r = pipeline.process(scan.index, scan.xyz, *scan.pose);
     } catch (const std::length_error& e) {
-      throw std::runtime_error(scan.path + ": " + e.what());
+      throw std::runtime_error(scan.name + ": " + e.what());
     }
     records.push_back(r);
-    used.push_back(scan.pose);
+    used.push_back(*scan.pose);
     times.push_back(scan.time);
     if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0)
-      write_pcd(snapshot_name(snapshot_dir, i), pipeline.map(frame));
-    progress.update(i + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
+      write_pcd(snapshot_name(snapshot_dir, scan.index), pipeline.map(frame));
+    progress.update(scan.index + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
   }
   progress.done();
 
@@ -162,8 +162,7 @@ int run_map(const std::vector<std::string>& tokens) {
     throw;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("input: %s (%zu scans, poses %s [%s])\nbackend: %s\n", input.c_str(), seq.size(),
-              seq.pose_path().c_str(), pose_format_name(seq.pose_format()), device.c_str());
+  std::printf("input: %s (%s)\nbackend: %s\n", input.c_str(), source.describe().c_str(), device.c_str());
   print_summary(summary, out, wall);
   return 0;
 }

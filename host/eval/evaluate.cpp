@@ -6,7 +6,7 @@
 
 namespace esoc::eval {
 
-Evaluation evaluate(const std::vector<float>& map, const ScanSource& scans, const std::vector<Pose3>& odometry,
+Evaluation evaluate(const std::vector<float>& map, ScanSource& scans, const std::vector<Pose3>& odometry,
                     const std::vector<Pose3>& truth, const std::vector<std::size_t>& mapped_scans,
                     const std::optional<sim::World>& world, const Params& params, const QualityOptions& options) {
   // One pass over the scans: the reference cloud (truth poses, 2 cm) and the

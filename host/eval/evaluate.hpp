@@ -20,7 +20,7 @@ struct Evaluation {
 // `odometry` are the poses the pipeline ran on, `truth` where the sensor was
 // (the same poses when a sequence has no ground truth), `mapped` the indices
 // of the scans the map integrated (init and integrated).
-Evaluation evaluate(const std::vector<float>& map, const ScanSource& scans, const std::vector<Pose3>& odometry,
+Evaluation evaluate(const std::vector<float>& map, ScanSource& scans, const std::vector<Pose3>& odometry,
                     const std::vector<Pose3>& truth, const std::vector<std::size_t>& mapped,
                     const std::optional<sim::World>& world, const Params& params, const QualityOptions& options);
 

@@ -5,10 +5,12 @@
 
 namespace esoc::eval {
 
-void accumulate(const ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
+void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
   const double r2 = params.max_range_m * params.max_range_m;
-  for (std::size_t i = 0; i < scans.count; ++i) {
-    const std::vector<float> xyz = scans.load(i);
+  Scan scan;
+  while (scans.next(scan)) {
+    const std::size_t i = scan.index;
+    const std::vector<float>& xyz = scan.xyz;
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
       if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.floor_z_m) continue;

@@ -2,19 +2,14 @@
 // compared with: clouds accumulated from every scan of a sequence.
 #pragma once
 
-#include <functional>
 #include <vector>
 
 #include "params.hpp"
 #include "pose.hpp"
+#include "scan_source.hpp"
 #include "voxel_grid.hpp"
 
 namespace esoc::eval {
-
-struct ScanSource {
-  std::size_t count = 0;
-  std::function<std::vector<float>(std::size_t)> load;  // packed xyz, LiDAR frame
-};
 
 // Where accumulated points go: placed with `poses`, averaged in `grid`.
 struct Placement {
@@ -26,7 +21,8 @@ struct Placement {
 // <= R, z >= floor in the LiDAR frame), into each placement: with the
 // ground-truth poses on 2 cm the reference cloud, with the odometry on 10 cm
 // the naive baseline. One pass over the scans serves them all.
-void accumulate(const ScanSource& scans, const Params& params, const std::vector<Placement>& into);
+// Each scan is placed with the poses at its index.
+void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into);
 
 // The scans the pipeline maps (init and integrated) for these odometry poses.
 std::vector<std::size_t> mapped_scans(const std::vector<Pose3>& odometry, const Params& params);

@@ -10,6 +10,7 @@
 
 #include "kitti_bin.hpp"
 #include "pcd.hpp"
+#include "pose_pairing.hpp"
 #include "text.hpp"
 
 namespace esoc {
@@ -118,23 +119,14 @@ Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& opti
   if (poses.format == PoseFormat::Tum) {
     const auto times = scan_times(dir, scans);
     for (std::size_t i = 0; i < scans.size(); ++i) {
-      const auto best = std::min_element(poses.poses.begin(), poses.poses.end(), [&](const auto& a, const auto& b) {
-        return std::fabs(a.time - times[i]) < std::fabs(b.time - times[i]);
-      });
-      if (std::fabs(best->time - times[i]) > options.time_tolerance_s)
-        throw std::runtime_error(scans[i].path.string() + ": no pose in " + seq.pose_path_ + " within " +
-                                 std::to_string(options.time_tolerance_s) + " s of its time " +
-                                 std::to_string(times[i]) + " (nearest: line " + std::to_string(best->line) + ")");
-      seq.scans_.push_back({scans[i].path.string(), best->pose, times[i], true});
+      const PoseEntry& p = pose_by_time(poses, times[i], options.time_tolerance_s, scans[i].path.string());
+      seq.scans_.push_back({scans[i].path.string(), p.pose, times[i], true});
     }
   } else {
     const std::vector<double> listed = fs::exists(dir / "times.txt") ? scan_times(dir, scans) : std::vector<double>{};
     for (std::size_t i = 0; i < scans.size(); ++i) {
       const Found& s = scans[i];
-      if (s.number >= poses.poses.size())
-        throw std::runtime_error(s.path.string() + ": needs pose " + std::to_string(s.number) + " but " +
-                                 seq.pose_path_ + " has only " + std::to_string(poses.poses.size()) + " poses");
-      const PoseEntry& p = poses.poses[s.number];
+      const PoseEntry& p = pose_by_index(poses, s.number, s.path.string());
       ScanEntry e{s.path.string(), p.pose, static_cast<double>(i), false};
       if (!listed.empty()) e.time = listed[i], e.has_time = true;
       else if (p.has_time) e.time = p.time, e.has_time = true;

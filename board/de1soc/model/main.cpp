@@ -11,6 +11,7 @@
 
 #include "args.hpp"
 #include "cycles.hpp"
+#include "folder_source.hpp"
 #include "input_flags.hpp"
 #include "paper_engine.hpp"
 #include "reference_backend.hpp"
@@ -71,8 +72,9 @@ int run_cycles(cli::Args& args) {
   std::map<std::string, std::vector<double>> cycles;
   std::vector<double> all;
   std::uint32_t map_before = 0;
-  for (std::size_t i = 0; i < seq.size(); ++i) {
-    const ScanRecord r = pipeline.process(i, seq.load(i), seq.scan(i).pose);
+  FolderSource source(seq);
+  for (Scan scan; source.next(scan);) {
+    const ScanRecord r = pipeline.process(scan.index, scan.xyz, *scan.pose);
     if (r.outcome != Outcome::Skipped) {
       const StageCycles s = scan_cycles(r.outcome, r.counters, ref.last_trips(), map_before, a);
       cycles[outcome_name(r.outcome)].push_back(s.total);

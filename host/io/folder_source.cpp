@@ -1,0 +1,28 @@
+#include "folder_source.hpp"
+
+#include <algorithm>
+
+namespace esoc {
+
+FolderSource::FolderSource(const Sequence& sequence, std::size_t limit)
+    : sequence_(sequence), count_(limit ? std::min(limit, sequence.size()) : sequence.size()) {}
+
+std::string FolderSource::describe() const {
+  return std::to_string(sequence_.size()) + " scans, poses " + sequence_.pose_path() + " [" +
+         pose_format_name(sequence_.pose_format()) + "]";
+}
+
+bool FolderSource::next(Scan& scan) {
+  if (at_ == count_) return false;
+  const ScanEntry& e = sequence_.scan(at_);
+  sequence_.load(at_, scan.xyz);
+  scan.index = at_;
+  scan.time = e.time;
+  scan.has_time = e.has_time;
+  scan.pose = e.pose;
+  scan.name = e.path;
+  ++at_;
+  return true;
+}
+
+}  // namespace esoc
