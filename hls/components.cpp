@@ -22,11 +22,7 @@ component hls_avalon_slave_component void esoc_scope_limit(EsocRawMaster& raw, h
     }
     ++seen;
   }
-  counters[ESOC_C_POINTS_IN] = n;
-  counters[ESOC_C_NONFINITE] = nonfinite;
-  counters[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  counters[ESOC_C_INPUT_CAP] = in_scope - out;
-  counters[ESOC_C_KEPT] = out;
+  ESOC_STORE_SCOPE_COUNTERS(counters, n, nonfinite, out_of_range, in_scope, out);
 }
 
 component hls_avalon_slave_component void esoc_quadrant_scatter(

@@ -44,13 +44,18 @@ TEST(ParamTable, EveryValueReadsBackExactly) {
   EXPECT_EQ(exact_text(0.1), "0.1");
 }
 
+const ParamField& field(const std::string& name) {
+  for (const ParamField& f : param_fields())
+    if (name == f.name) return f;
+  throw std::logic_error("no parameter " + name);
+}
+
 TEST(ParamTable, BadValuesAreRefusedNamingWhatWasExpected) {
   Params p;
-  for (const ParamField& f : param_fields()) {
-    if (std::string(f.name) == "range") EXPECT_THROW(f.set(p, "2m"), std::invalid_argument);
-    if (std::string(f.name) == "map-capacity") EXPECT_THROW(f.set(p, "1.5"), std::invalid_argument);
-    if (std::string(f.name) == "transform") EXPECT_THROW(f.set(p, "3d"), std::invalid_argument);
-  }
+  EXPECT_THROW(field("range").set(p, "2m"), std::invalid_argument);
+  EXPECT_THROW(field("map-capacity").set(p, "1.5"), std::invalid_argument);
+  EXPECT_THROW(field("transform").set(p, "3d"), std::invalid_argument);
+  EXPECT_THROW(field("engine").set(p, "octree"), std::invalid_argument);
 }
 
 TEST(ParamTable, AFlagTheEngineDoesNotUseIsAUsageErrorNamingIt) {

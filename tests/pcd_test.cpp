@@ -160,17 +160,21 @@ struct Malformed {
 
 class PcdMalformed : public ::testing::TestWithParam<Malformed> {};
 
-TEST_P(PcdMalformed, FailsNamingFileLineAndField) {
-  const std::string path = temp_dir("pcd") + "/" + GetParam().name + ".pcd";
-  write_bytes(path, GetParam().bytes);
+// Writes the case's bytes and reads them: the error must name the file and
+// hold the case's message.
+void expect_read_fails(const Malformed& m) {
+  const std::string path = temp_dir("pcd") + "/" + m.name + ".pcd";
+  write_bytes(path, m.bytes);
   try {
     read_pcd(path);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(m.message), std::string::npos) << e.what();
   }
 }
+
+TEST_P(PcdMalformed, FailsNamingFileLineAndField) { expect_read_fails(GetParam()); }
 
 const std::string kHeader = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n";
 
@@ -208,16 +212,8 @@ long peak_rss_kb() {
 }
 
 TEST_P(PcdCrafted, FailsNamingTheFieldInBoundedMemory) {
-  const std::string path = temp_dir("pcd") + "/" + GetParam().name + ".pcd";
-  write_bytes(path, GetParam().bytes);
   const long before = peak_rss_kb();
-  try {
-    read_pcd(path);
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
-  }
+  expect_read_fails(GetParam());
   EXPECT_LT(peak_rss_kb() - before, 64 * 1024) << "kB of peak memory grew reading a " << GetParam().bytes.size()
                                                << "-byte file";
 }

@@ -35,11 +35,9 @@ void print(const char* what, const eval::CloudQuality& q) {
 }  // namespace
 
 int run_evaluate(const std::vector<std::string>& given) {
-  if (Args(given, {}).positional().size() != 1)
-    throw UsageError("expected one map file: esoc-lam evaluate MAP.pcd [--input SEQ]");
-  const std::string map_path = Args(given, {}).positional()[0];
-  const RecordedMap recorded = read_recorded_map(map_path);
-  const RunRecord* record = recorded.record ? &*recorded.record : nullptr;
+  const RecordedMap recorded = read_map_argument(given, "esoc-lam evaluate MAP.pcd [--input SEQ]");
+  const std::string& map_path = recorded.path;
+  const RunRecord* record = recorded.run();
   const std::vector<std::string> tokens = record ? with_recorded_params(given, *record) : given;
   Args args(tokens, {});
   const InputFlags in = read_input_flags(args, record);

@@ -12,11 +12,9 @@
 namespace esoc::cli {
 
 int run_render(const std::vector<std::string>& given) {
-  if (Args(given, {}).positional().size() != 1)
-    throw UsageError("expected one map file: esoc-lam render MAP.pcd --out map.png");
-  const std::string map_path = Args(given, {}).positional()[0];
-  const RecordedMap recorded = read_recorded_map(map_path);
-  const RunRecord* record = recorded.record ? &*recorded.record : nullptr;
+  const RecordedMap recorded = read_map_argument(given, "esoc-lam render MAP.pcd --out map.png");
+  const std::string& map_path = recorded.path;
+  const RunRecord* record = recorded.run();
   Args args(record ? with_recorded_params(given, *record) : given, {});
   const std::string out = args.required("out");
   const InputFlags in = read_input_flags(args, record);

@@ -42,9 +42,16 @@ InputFlags read_input_flags(Args& args, const RunRecord* record) {
 RecordedMap read_recorded_map(const std::string& path) {
   const std::string bytes = read_file(path);
   RecordedMap m;
+  m.path = path;
   m.record = parse_record(parse_pcd_header(bytes, path).comments, path);
   m.xyz = read_pcd(path);
   return m;
+}
+
+RecordedMap read_map_argument(const std::vector<std::string>& tokens, const char* usage) {
+  const Args args(tokens, {});
+  if (args.positional().size() != 1) throw UsageError(std::string("expected one map file: ") + usage);
+  return read_recorded_map(args.positional()[0]);
 }
 
 std::vector<std::string> with_recorded_params(const std::vector<std::string>& tokens, const RunRecord& record) {

@@ -23,10 +23,16 @@ InputFlags read_input_flags(Args& args, const RunRecord* record = nullptr);
 
 // A map's points and, when it has one, its run record.
 struct RecordedMap {
+  std::string path;
   std::vector<float> xyz;
   std::optional<RunRecord> record;
+  const RunRecord* run() const { return record ? &*record : nullptr; }
 };
 RecordedMap read_recorded_map(const std::string& path);
+
+// The one map a command (evaluate, render) takes as its argument, read with
+// its record; `usage` is the command's synopsis for the error.
+RecordedMap read_map_argument(const std::vector<std::string>& tokens, const char* usage);
 
 // `tokens` plus "--name value" for each recorded parameter they do not give
 // (and that the engine in force uses), so that an explicit flag overrides

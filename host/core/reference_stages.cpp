@@ -21,24 +21,9 @@ void store(std::vector<std::int32_t>& b, std::size_t i, esoc_p3i p) {
   b[3 * i + 2] = p.z;
 }
 
-// The scope limiter's counters (both engines' first stage writes them).
-void store_scope_counters(Counters& c, std::uint32_t n, std::uint32_t nonfinite, std::uint32_t out_of_range,
-                          std::uint32_t in_scope, std::uint32_t kept) {
-  c[ESOC_C_POINTS_IN] = n;
-  c[ESOC_C_NONFINITE] = nonfinite;
-  c[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  c[ESOC_C_INPUT_CAP] = in_scope - kept;
-  c[ESOC_C_KEPT] = kept;
-}
-
 // Decimation needs the count in scope first; a scan that fits needs none.
 std::uint32_t scope_stride(const Params& p, const float* raw, std::uint32_t n) {
-  if (n <= p.input_capacity) return 1;
-  const float r2 = p.max_range_sq();
-  std::uint32_t in_scope = 0;
-  for (std::uint32_t i = 0; i < n; ++i)
-    in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], r2) == ESOC_SCOPE_KEEP;
-  return esoc_decimation_stride(in_scope, p.input_capacity);
+  return esoc_scope_stride(raw, n, p.max_range_sq(), p.input_capacity);
 }
 
 // The hash engine's counts over a scan's decided points, and the listing of
@@ -110,7 +95,7 @@ void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffer
     if (cls != ESOC_SCOPE_KEEP) continue;
     if (in_scope++ % stride == 0) store(b.kept, kept++, {q[0], q[1], q[2]});
   }
-  store_scope_counters(b.counters, n, nonfinite, out_of_range, in_scope, kept);
+  ESOC_STORE_SCOPE_COUNTERS(b.counters, n, nonfinite, out_of_range, in_scope, kept);
 }
 
 void quadrant_scatter(const Params& p, StageBuffers& b) {
@@ -262,7 +247,7 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
       ++s.count;
     }
   }
-  store_scope_counters(c, n, tally.nonfinite, tally.out_of_range, tally.in_scope, tally.kept);
+  ESOC_STORE_SCOPE_COUNTERS(c, n, tally.nonfinite, tally.out_of_range, tally.in_scope, tally.kept);
   c[ESOC_C_FLOOR] = tally.floor_cut;
   c[ESOC_C_KEY_RANGE] = tally.off_grid;
   c[ESOC_C_SCAN_VOXELS] = voxels;

@@ -23,4 +23,16 @@
 #define ESOC_C_SPARSE 28       /* hash engine, dropped: points of new voxels below the minimum next to a denser one */
 #define ESOC_C_COUNT 29
 
+/* The scope limiter's slots, as both engines' first stage writes them, into
+ * any indexable block (a __global pointer, a host array, an HLS Avalon
+ * master): a macro, since OpenCL C has no templates. */
+#define ESOC_STORE_SCOPE_COUNTERS(c, n, nonfinite, out_of_range, in_scope, kept) \
+  do {                                                                         \
+    (c)[ESOC_C_POINTS_IN] = (n);                                               \
+    (c)[ESOC_C_NONFINITE] = (nonfinite);                                       \
+    (c)[ESOC_C_OUT_OF_RANGE] = (out_of_range);                                 \
+    (c)[ESOC_C_INPUT_CAP] = (in_scope) - (kept);                               \
+    (c)[ESOC_C_KEPT] = (kept);                                                 \
+  } while (0)
+
 #endif /* ESOC_COUNTERS_H */

@@ -46,16 +46,6 @@
 #error "ESOC_MAP_CAP must be defined when building the kernels"
 #endif
 
-/* The scope limiter's decimation stride for a raw scan: 1 when the whole
- * scan fits the input capacity, else from a counting pass (semantics step 2). */
-ESOC_FN uint esoc_scope_stride(__global const float *raw, uint n, float max_range_sq) {
-  if (n <= ESOC_INPUT_CAP) return 1;
-  uint in_scope = 0;
-  for (uint i = 0; i < n; ++i)
-    in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], max_range_sq) == ESOC_SCOPE_KEEP;
-  return esoc_decimation_stride(in_scope, ESOC_INPUT_CAP);
-}
-
 ESOC_FN esoc_p3f esoc_load_p3f(__global const float *b, uint i) {
   esoc_p3f p;
   p.x = b[3 * i];

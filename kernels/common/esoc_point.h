@@ -37,6 +37,16 @@ ESOC_FN esoc_u32 esoc_decimation_stride(esoc_u32 in_scope, esoc_u32 capacity) {
   return in_scope > capacity ? (in_scope + capacity - 1u) / capacity : 1u;
 }
 
+/* The scope limiter's stride for a raw scan (semantics step 2): 1 when the
+ * whole scan fits the capacity, else from a pass counting the points in scope. */
+ESOC_FN esoc_u32 esoc_scope_stride(ESOC_GLOBAL const float *raw, esoc_u32 n, float max_range_sq, esoc_u32 capacity) {
+  if (n <= capacity) return 1u;
+  esoc_u32 in_scope = 0;
+  for (esoc_u32 i = 0; i < n; ++i)
+    in_scope += esoc_scope_class(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2], max_range_sq) == ESOC_SCOPE_KEEP;
+  return esoc_decimation_stride(in_scope, capacity);
+}
+
 /* Quadrant scatter (4.3.2): metres to integer fixed point (mm by default). */
 ESOC_FN esoc_p3i esoc_to_fixed(esoc_p3f p, float scale) {
   esoc_p3i r;

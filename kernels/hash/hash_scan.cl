@@ -46,11 +46,7 @@ ESOC_TASK __kernel void hash_scan(__global const esoc_hash_point *restrict point
     sums[voxel].sz += h.z;
     sums[voxel].count += 1;
   }
-  counters[ESOC_C_POINTS_IN] = n;
-  counters[ESOC_C_NONFINITE] = nonfinite;
-  counters[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  counters[ESOC_C_INPUT_CAP] = in_scope - kept;
-  counters[ESOC_C_KEPT] = kept;
+  ESOC_STORE_SCOPE_COUNTERS(counters, n, nonfinite, out_of_range, in_scope, kept);
   counters[ESOC_C_FLOOR] = floor_cut;
   counters[ESOC_C_KEY_RANGE] = off_grid;
   counters[ESOC_C_SCAN_VOXELS] = voxels;

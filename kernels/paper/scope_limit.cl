@@ -7,7 +7,7 @@
 ESOC_TASK __kernel void scope_limit(__global const float *restrict raw, uint n, float max_range_sq,
                                     __global float *restrict kept, __global uint *restrict counters) {
   uint nonfinite = 0, out_of_range = 0, in_scope = 0;
-  uint stride = esoc_scope_stride(raw, n, max_range_sq);
+  uint stride = esoc_scope_stride(raw, n, max_range_sq, ESOC_INPUT_CAP);
   uint seen = 0, out = 0;
   for (uint i = 0; i < n; ++i) {
     esoc_p3f p = esoc_load_p3f(raw, i);
@@ -19,9 +19,5 @@ ESOC_TASK __kernel void scope_limit(__global const float *restrict raw, uint n, 
     ++seen;
   }
   in_scope = seen;
-  counters[ESOC_C_POINTS_IN] = n;
-  counters[ESOC_C_NONFINITE] = nonfinite;
-  counters[ESOC_C_OUT_OF_RANGE] = out_of_range;
-  counters[ESOC_C_INPUT_CAP] = in_scope - out;
-  counters[ESOC_C_KEPT] = out;
+  ESOC_STORE_SCOPE_COUNTERS(counters, n, nonfinite, out_of_range, in_scope, out);
 }
