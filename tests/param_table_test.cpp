@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "param_table.hpp"
@@ -79,18 +78,31 @@ TEST(ParamTable, EvaluateTakesTheEngineFromTheMapsRecord) {
   EXPECT_EQ(exit_code("evaluate " + dir + "/m.pcd --min-points 2"), 0);
 }
 
+// The line of `text` that starts (after blanks) with `start`, or "".
+std::string line_starting(const std::string& text, const std::string& start) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(' ') != std::string::npos && line.substr(line.find_first_not_of(' ')).rfind(start, 0) == 0)
+      return line;
+  return "";
+}
+
 TEST(ParamTable, HelpListsEveryParameterWithItsDefault) {
   const std::string help = run("--help");
   for (const ParamField& f : param_fields()) {
     const Params& d = engine_defaults(f.group == ParamGroup::Hash ? Engine::Hash : Engine::Paper);
-    const std::regex line("--" + std::string(f.name) + " [^\n]*\\[" + std::regex_replace(f.get(d), std::regex("\\."), "\\.") +
-                          "(\\]|;)");
-    EXPECT_TRUE(std::regex_search(help, line)) << f.name;
+    const std::string line = line_starting(help, "--" + std::string(f.name) + " " + f.metavar);
+    EXPECT_NE(line, "") << f.name;
+    const std::string value = "[" + f.get(d);
+    const auto at = line.rfind(value);
+    ASSERT_NE(at, std::string::npos) << line;
+    EXPECT_TRUE(line[at + value.size()] == ']' || line[at + value.size()] == ';') << line;
   }
 }
 
 // The "parameters, by group" block of docs/cli.md lists the table's flags,
-// group by group, in the table's order, with their metavariables.
+// group by group, in the table's order, with their metavariables: lines
+// "  GROUP: [--name METAVAR] ..." and continuation lines.
 TEST(ParamTable, TheSynopsisInTheDocsListsEveryParameterByGroup) {
   const std::string doc = read_file(std::string(ESOC_SOURCE_DIR) + "/docs/cli.md");
   const auto start = doc.find("parameters, by group");
@@ -101,15 +113,13 @@ TEST(ParamTable, TheSynopsisInTheDocsListsEveryParameterByGroup) {
   std::istringstream in(block);
   std::getline(in, group);  // the heading
   for (std::string line; std::getline(in, line);) {
-    const std::smatch m = [&] {
-      std::smatch g;
-      std::regex_search(line, g, std::regex("^  ([a-z ]+):"));
-      return g;
-    }();
-    if (!m.empty()) group = m[1];
-    const std::regex flag("\\[--([a-z-]+) ([^\\]]+)\\]");
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), flag); it != std::sregex_iterator(); ++it)
-      listed[group].push_back((*it)[1].str() + " " + (*it)[2].str());
+    const auto colon = line.find(':');
+    if (colon != std::string::npos && line.rfind("  ", 0) == 0 && line[2] != ' ') group = line.substr(2, colon - 2);
+    for (auto open = line.find("[--"); open != std::string::npos; open = line.find("[--", open + 1)) {
+      const auto close = line.find(']', open);
+      ASSERT_NE(close, std::string::npos) << line;
+      listed[group].push_back(line.substr(open + 3, close - open - 3));
+    }
   }
   std::map<std::string, std::vector<std::string>> table;
   for (const ParamField& f : param_fields())
