@@ -16,6 +16,10 @@ include(cmake/Warnings.cmake)
 find_package(OpenCL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# The JSON report and quality files (and the tests that read them back):
+# nlohmann-json escapes strings and formats numbers exactly, which a
+# hand-written writer got right only by care.
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(kernels)
 add_subdirectory(host)

@@ -23,5 +23,5 @@ POCL_CACHE_DIR=$cache "$lam" map --engine hash --backend opencl --range 5 --gate
   --input "$work/seq" --out "$work/map.pcd" --report "$work/report.json" > /dev/null
 rm -rf "$cache"
 # One report line per scan.
-grep '"outcome": "integrated"' "$work/report.json" | grep -o '"latency_ms": [0-9.e+-]*' | grep -o '[0-9.e+-]*$' | sort -g |
+grep '"outcome":"integrated"' "$work/report.json" | grep -o '"latency_ms":[0-9.e+-]*' | grep -o '[0-9.e+-]*$' | sort -g |
   awk '{v[NR] = $1} END {printf "integrated scans %d: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n", NR, v[int(NR * 0.5 + 0.5)], v[int(NR * 0.95 + 0.5)], v[NR]}'

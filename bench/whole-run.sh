@@ -21,7 +21,7 @@ for engine in paper hash; do
     done)
     wall=$(echo "$runs" | awk '{print $1}' | median)
     rss=$(echo "$runs" | awk '{print $2}' | median)
-    scans=$(grep -o '"latency_ms": [0-9.e+-]*' "$work/report.json" | awk '{s += $2} END {printf "%.3f", s / 1000}')
+    scans=$(grep -o '"latency_ms":[0-9.e+-]*' "$work/report.json" | cut -d: -f2 | awk '{s += $1} END {printf "%.3f", s / 1000}')
     ratio=$(awk -v w="$wall" -v c="$cat_s" -v s="$scans" 'BEGIN {printf "%.2f", w / (c + s)}')
     echo "| $engine | $backend | $wall | $cat_s | $scans | $ratio | $((rss / 1024)) |"
   done

@@ -63,7 +63,7 @@ add_library(esoc_io STATIC
 add_library(esoc::io ALIAS esoc_io)
 target_include_directories(esoc_io PUBLIC io)
 find_package(PNG REQUIRED)
-target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG)
+target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
 
 # The simulated RS-16 in a furnished room.
 add_library(esoc_sim STATIC
@@ -105,5 +105,6 @@ add_executable(esoc-lam
   cli/cmd_simulate.cpp
   cli/main.cpp
   cli/usage.cpp)
-target_link_libraries(esoc-lam PRIVATE esoc::cli_support esoc::opencl esoc::io esoc::sim esoc::eval)
+target_link_libraries(esoc-lam PRIVATE esoc::cli_support esoc::opencl esoc::io esoc::sim esoc::eval
+                      nlohmann_json::nlohmann_json)
 install(TARGETS esoc-lam)

@@ -12,10 +12,10 @@ lam=build/host/esoc-lam
 work=build/accuracy-seeds
 mkdir -p "$work"
 
-score() {  # sequence range [map flags]: prints "error / coverage"
+score() {  # sequence range [map flags]: prints "error / coverage" (evaluate takes the rest from the map)
   local map="$work/map.pcd"
   $lam map --backend reference --input "$1" --range "$2" --out "$map" "${@:3}" > /dev/null
-  $lam evaluate "$map" --input "$1" --range "$2" --row x | tail -n 1 | awk -F'|' '{gsub(/ /, "", $3); gsub(/ /, "", $4); print $3 " / " $4}'
+  $lam evaluate "$map" --row x | tail -n 1 | awk -F'|' '{gsub(/ /, "", $3); gsub(/ /, "", $4); print $3 " / " $4}'
 }
 echo "| seed | paper, 2 m | hash, 2 m | paper, 5 m | hash, 5 m | hash, 5 m, map of 16,384 |"
 echo "|---|---|---|---|---|---|"

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "support.hpp"
 #include "text.hpp"
@@ -48,11 +51,18 @@ TEST(Cli, MapWritesTheSameMapOnBothBackendsAndAReport) {
   EXPECT_EQ(read_file(out + "/ref.pcd"), read_file(out + "/cl.pcd"));
   EXPECT_NE(cl.output.find("latency integrated"), std::string::npos) << cl.output;
   EXPECT_NE(cl.output.find("map: "), std::string::npos);
-  const std::string report = read_file(out + "/cl.json");
-  for (const char* key : {"\"outcome\": \"init\"", "\"outcome\": \"integrated\"", "\"outcome\": \"skipped\"",
-                          "\"device_ms\": {\"scope_limit\"", "\"voxel_filter_q4\"", "\"map_update\"", "\"totals\"",
-                          "\"p95_ms\"", "\"quadrant_capacity\""})
-    EXPECT_NE(report.find(key), std::string::npos) << key;
+  const auto report = nlohmann::json::parse(read_file(out + "/cl.json"));
+  std::set<std::string> outcomes, stages;
+  for (const auto& scan : report.at("scans")) {
+    outcomes.insert(scan.at("outcome").get<std::string>());
+    for (const auto& [stage, ms] : scan.at("device_ms").items()) stages.insert(stage);
+  }
+  EXPECT_EQ(outcomes, (std::set<std::string>{"init", "integrated", "skipped"}));
+  for (const char* stage : {"scope_limit", "voxel_filter_q4", "map_update", "map_transform"})
+    EXPECT_TRUE(stages.count(stage)) << stage;
+  EXPECT_EQ(report.at("totals").at("scans"), 90);
+  EXPECT_TRUE(report.at("totals").at("drops").contains("quadrant_capacity"));
+  EXPECT_TRUE(report.at("latency").at("integrated").contains("p95_ms"));
 }
 
 TEST(Cli, LidarFrameMapDiffersFromWorldFrameMap) {
@@ -185,8 +195,10 @@ TEST(Cli, EvaluateScoresAMapAndWritesJson) {
   EXPECT_NE(r.output.find("against " + seq + "/world.txt (ground-truth poses"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| clean | 0.00 % |"), std::string::npos) << r.output;
   const std::string json = read_file(dir + "/q.json");
-  EXPECT_NE(json.find("\"map_quality\": {\"points\": "), std::string::npos) << json;
-  EXPECT_NE(json.find("\"baseline_quality\""), std::string::npos) << json;
+  const auto q = nlohmann::json::parse(json);
+  EXPECT_GT(q.at("map_quality").at("points").get<int>(), 0) << json;
+  EXPECT_EQ(q.at("map_quality").at("error_share").get<double>(), 0.0) << json;
+  EXPECT_TRUE(q.at("baseline_quality").contains("coverage_share")) << json;
 }
 
 TEST(Cli, EvaluateRejectsAnEmptyMap) {

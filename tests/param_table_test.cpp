@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "param_table.hpp"
 #include "support.hpp"
 #include "text.hpp"
@@ -139,9 +141,10 @@ TEST(ParamTable, TheReportHoldsEveryParameter) {
     q.hash_min_points = 2;
     return q;
   }();
+  const auto params = nlohmann::json::parse(report).at("params");
   for (const ParamField& f : param_fields()) {
-    const std::string value = f.numeric ? f.get(p) : "\"" + f.get(p) + "\"";
-    EXPECT_NE(report.find("\"" + std::string(f.name) + "\": " + value), std::string::npos) << f.name;
+    const nlohmann::json value = f.numeric ? nlohmann::json::parse(f.get(p)) : nlohmann::json(f.get(p));
+    EXPECT_EQ(params.at(f.name), value) << f.name;
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "param_table.hpp"
 #include "pcd.hpp"
 #include "poses.hpp"
@@ -23,12 +25,6 @@ std::string run(const std::string& args, int* code = nullptr) {
   const int status = ::pclose(p);
   if (code) *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
 }
 
 TEST(RunRecord, ReadsBackWhatItWrote) {
@@ -113,8 +109,12 @@ TEST_F(MappedRun, EvaluateWithoutFlagsUsesTheMapsRangeAndMappedScans) {
           "/m.pcd --report " + dir_ + "/r.json",
       &code);
   ASSERT_EQ(code, 0);
-  const std::string report = read_file(dir_ + "/r.json");
-  const std::size_t mapped = count(report, "\"outcome\": \"init\"") + count(report, "\"outcome\": \"integrated\"");
+  std::size_t mapped = 0;
+  const auto report = nlohmann::json::parse(read_file(dir_ + "/r.json"));
+  for (const auto& scan : report.at("scans")) {
+    const std::string outcome = scan.at("outcome").get<std::string>();
+    if (outcome == "init" || outcome == "integrated") ++mapped;
+  }
   const std::string e = run("evaluate " + dir_ + "/m.pcd", &code);
   ASSERT_EQ(code, 0) << e;
   EXPECT_NE(e.find("within 5.00 m of " + std::to_string(mapped) + " mapped scans"), std::string::npos) << e;

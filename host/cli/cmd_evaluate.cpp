@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "atomic_file.hpp"
 #include "commands.hpp"
@@ -15,14 +17,14 @@ namespace esoc::cli {
 namespace fs = std::filesystem;
 namespace {
 
-std::string json(const eval::CloudQuality& q) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "{\"points\": %zu, \"error_share\": %.6f, \"mean_error_m\": %.6f, \"coverage_share\": %.6f, "
-                "\"bbox_min\": [%.4f, %.4f, %.4f], \"bbox_max\": [%.4f, %.4f, %.4f], \"mean_spacing_m\": %.6f}",
-                q.points, q.error_share, q.mean_error_m, q.coverage_share, q.min.x(), q.min.y(), q.min.z(), q.max.x(),
-                q.max.y(), q.max.z(), q.mean_spacing_m);
-  return buf;
+nlohmann::ordered_json json(const eval::CloudQuality& q) {
+  return {{"points", q.points},
+          {"error_share", q.error_share},
+          {"mean_error_m", q.mean_error_m},
+          {"coverage_share", q.coverage_share},
+          {"bbox_min", {q.min.x(), q.min.y(), q.min.z()}},
+          {"bbox_max", {q.max.x(), q.max.y(), q.max.z()}},
+          {"mean_spacing_m", q.mean_spacing_m}};
 }
 
 void print(const char* what, const eval::CloudQuality& q) {
@@ -95,13 +97,17 @@ int run_evaluate(const std::vector<std::string>& given) {
   if (!row.empty())
     std::printf("| %s | %.2f %% | %.1f %% | %zu | %.2f %% | %.1f %% | %zu |\n", row.c_str(), 100 * mq.error_share,
                 100 * mq.coverage_share, mq.points, 100 * bq.error_share, 100 * bq.coverage_share, bq.points);
-  if (!out.empty())
-    write_atomically(out, [&](std::ostream& o) {
-      o << "{\n  \"map\": \"" << map_path << "\",\n  \"truth\": \"" << truth_name << "\",\n  \"error_threshold_m\": "
-        << qo.error_threshold_m << ",\n  \"coverage_radius_m\": " << qo.coverage_radius_m
-        << ",\n  \"observed_points\": " << e.observed_points << ",\n  \"mapped_scans\": " << e.mapped_scans
-        << ",\n  \"map_quality\": " << json(mq) << ",\n  \"baseline_quality\": " << json(bq) << "\n}\n";
-    });
+  if (!out.empty()) {
+    const nlohmann::ordered_json doc = {{"map", map_path},
+                                        {"truth", truth_name},
+                                        {"error_threshold_m", qo.error_threshold_m},
+                                        {"coverage_radius_m", qo.coverage_radius_m},
+                                        {"observed_points", e.observed_points},
+                                        {"mapped_scans", e.mapped_scans},
+                                        {"map_quality", json(mq)},
+                                        {"baseline_quality", json(bq)}};
+    write_atomically(out, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
+  }
   return 0;
 }
 
