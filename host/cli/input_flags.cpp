@@ -58,8 +58,10 @@ std::vector<std::string> with_recorded_params(const std::vector<std::string>& to
   std::string engine = "paper";
   for (const auto& [name, value] : record.params)
     if (name == "engine") engine = value;
-  for (std::size_t i = 0; i + 1 < tokens.size(); ++i)
-    if (tokens[i] == "--engine") engine = tokens[i + 1];
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i] == "--engine" && i + 1 < tokens.size()) engine = tokens[i + 1];
+    if (tokens[i].rfind("--engine=", 0) == 0) engine = tokens[i].substr(9);
+  }
   const Engine in_force = engine == "hash" ? Engine::Hash : Engine::Paper;
   std::vector<std::string> out = tokens;
   for (const auto& [name, value] : record.params) {

@@ -129,6 +129,17 @@ void OpenClDevice::download(const cl::Buffer& buffer, std::size_t bytes, void* d
   unmapped.wait();
 }
 
+cl::Event OpenClDevice::upload_scan(const cl::Buffer& raw, const float* xyz, std::uint32_t n,
+                                    const std::vector<cl::Event>& deps) {
+  cl::Event written;
+  try {
+    if (n > 0) upload(raw, sizeof(float) * 3 * n, xyz, deps, &written);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
+  }
+  return written;
+}
+
 cl::Event OpenClDevice::task(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps) {
   return ndrange(kernel, stage, 1, 1, deps);
 }

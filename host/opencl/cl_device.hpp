@@ -45,6 +45,9 @@ class OpenClDevice {
   void upload(const cl::Buffer& buffer, std::size_t bytes, const void* data, const std::vector<cl::Event>& deps,
               cl::Event* done);
   void download(const cl::Buffer& buffer, std::size_t bytes, void* data, const std::vector<cl::Event>& deps = {});
+  // A raw scan of n points into `raw`, non-blocking (finish() waits for it
+  // before `xyz` may go); an empty event for an empty scan.
+  cl::Event upload_scan(const cl::Buffer& raw, const float* xyz, std::uint32_t n, const std::vector<cl::Event>& deps);
 
   // A single work-item launch (the kernels are written as tasks).
   cl::Event task(cl::Kernel& kernel, Stage stage, const std::vector<cl::Event>& deps);

@@ -109,13 +109,8 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
   if (slots > map_slots_) grow_map(slots);
   if (advance_scan_number(scan_number_)) free_scan_table();
   scan_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
-  cl::Event written, decided;
-  try {
-    // Non-blocking: finish() waits for it before `xyz` may go.
-    if (n > 0) device_.upload(raw_, sizeof(float) * 3 * n, xyz, cl_runtime::present({&done_}), &written);
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
-  }
+  const cl::Event written = device_.upload_scan(raw_, xyz, n, cl_runtime::present({&done_}));
+  cl::Event decided;
   if (n > 0) {
     // Data-parallel: one work-item per point (the padding ones return at once).
     points_kernel_.setArg(1, static_cast<cl_uint>(n));

@@ -93,13 +93,7 @@ void OpenClPaperBackend::warm_up() {
 
 void OpenClPaperBackend::scope_limit(const float* xyz, std::uint32_t n) {
   require_raw_fits(params_, n);
-  cl::Event written;
-  try {
-    // Non-blocking: finish() waits for it before `xyz` may go.
-    if (n > 0) device_.upload(raw_, sizeof(float) * 3 * n, xyz, cl_runtime::present({&scan_done_}), &written);
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("uploading a scan of " + std::to_string(n) + " points", e);
-  }
+  const cl::Event written = device_.upload_scan(raw_, xyz, n, cl_runtime::present({&scan_done_}));
   scope_.setArg(1, static_cast<cl_uint>(n));
   scan_done_ = device_.task(scope_, Stage::ScopeLimit, cl_runtime::present({&written, &scan_done_}));
 }
