@@ -1,6 +1,7 @@
 // The whole pipeline on a simulated sequence: the OpenCL map equals the
 // reference map bit for bit, scan for scan.
 #include "backend_factory.hpp"
+#include "opencl_hash_backend.hpp"
 #include "opencl_paper_backend.hpp"
 #include "pipeline.hpp"
 #include "program_file.hpp"
@@ -117,6 +118,26 @@ TEST(Pipeline, PrecompiledProgramGivesTheSameMap) {
   OpenClOptions binary;
   binary.binary = path;
   EXPECT_TRUE(same_bits(map_with({}, 60), map_with(binary, 60)));
+}
+
+TEST(Pipeline, PrecompiledHashProgramGivesTheSameMap) {
+  const std::string path = temp_dir("binary") + "/esoc_hash.bin";
+  const Params p = hash_engine_defaults(Params{});
+  write_program_file(path, OpenClHashBackend(p, {}).binary());
+  OpenClOptions binary;
+  binary.binary = path;
+  const sim::World world = sim::furnished_room(6);
+  std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
+  poses.resize(60);
+  auto map = [&](const OpenClOptions& options) {
+    std::mt19937_64 rng(6);
+    Pipeline pipeline(p, make_engine("opencl", p, options));
+    for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Rs16{}, rng), poses[i]);
+    return pipeline.map(Frame::World);
+  };
+  const auto a = map({}), b = map(binary);
+  EXPECT_GT(a.size(), 3 * 500u);
+  EXPECT_TRUE(same_bits(a, b));
 }
 
 TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {
