@@ -20,6 +20,17 @@ find_package(Threads REQUIRED)
 # nlohmann-json escapes strings and formats numbers exactly, which a
 # hand-written writer got right only by care.
 find_package(nlohmann_json 3 REQUIRED)
+# LZF for PCD's binary_compressed: liblzf (Debian liblzf-dev), the library
+# PCL's files are compressed with. No CMake package: an imported target here.
+find_path(LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf)
+find_library(LZF_LIBRARY lzf)
+if(NOT LZF_INCLUDE_DIR OR NOT LZF_LIBRARY)
+  message(FATAL_ERROR "esoc-lam: liblzf not found (Debian liblzf-dev; scripts/install-deps.sh installs it)")
+endif()
+add_library(esoc_lzf INTERFACE)
+target_include_directories(esoc_lzf INTERFACE "${LZF_INCLUDE_DIR}")
+target_link_libraries(esoc_lzf INTERFACE "${LZF_LIBRARY}")
+add_library(esoc::lzf ALIAS esoc_lzf)
 
 add_subdirectory(kernels)
 add_subdirectory(host)

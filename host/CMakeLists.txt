@@ -63,7 +63,7 @@ add_library(esoc_io STATIC
 add_library(esoc::io ALIAS esoc_io)
 target_include_directories(esoc_io PUBLIC io)
 find_package(PNG REQUIRED)
-target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG esoc::lzf nlohmann_json::nlohmann_json)
 
 # The simulated RS-16 in a furnished room.
 add_library(esoc_sim STATIC

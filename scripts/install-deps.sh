@@ -4,7 +4,8 @@
 set -euo pipefail
 
 packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd
-          libeigen3-dev libgtest-dev libnanoflann-dev libpng-dev nlohmann-json3-dev)
+          libeigen3-dev libgtest-dev libnanoflann-dev libpng-dev nlohmann-json3-dev
+          liblzf-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

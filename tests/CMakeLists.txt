@@ -1,7 +1,7 @@
 add_library(esoc_test_support STATIC support.cpp)
 target_include_directories(esoc_test_support PUBLIC .)
 target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json esoc::lzf)
 target_compile_definitions(esoc_test_support PUBLIC
   ESOC_TEST_DATA="${ESOC_TEST_DATA}"
   ESOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

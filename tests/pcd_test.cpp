@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include <lzf.h>
+
 #include "lzf.hpp"
 #include "pcd.hpp"
 #include "support.hpp"
+#include "text.hpp"
 
 namespace esoc::test {
 namespace {
@@ -126,6 +129,38 @@ TEST(Pcd, ReadsBinaryCompressedFieldMajor) {
   s.append(packed.begin(), packed.end());
   write_bytes(path, s);
   EXPECT_EQ(read_pcd(path), expected);
+}
+
+// A real scan turned into binary_compressed the way PCL writes it
+// (field-major records, liblzf's compressor) reads back to the same points.
+TEST(Pcd, APclStyleCompressedRealScanReadsAsItsBinaryOriginal) {
+  const std::string original = test_data("nebula_16beam/vlp16/1673400472138016708.pcd");
+  const std::string bytes = read_file(original);
+  const PcdHeader h = parse_pcd_header(bytes, original);
+  std::vector<std::size_t> sizes;
+  std::size_t record = 0;
+  for (const auto& f : h.fields) sizes.push_back(f.size * f.count), record += f.size * f.count;
+  std::vector<std::uint8_t> soa(record * h.points);
+  std::size_t at = 0, field_offset = 0;
+  for (const std::size_t size : sizes) {
+    for (std::size_t i = 0; i < h.points; ++i, at += size)
+      std::memcpy(&soa[at], bytes.data() + h.data_offset + i * record + field_offset, size);
+    field_offset += size;
+  }
+  std::vector<std::uint8_t> packed(soa.size() + soa.size() / 16 + 64);
+  const unsigned int n = ::lzf_compress(soa.data(), static_cast<unsigned int>(soa.size()), packed.data(),
+                                        static_cast<unsigned int>(packed.size()));
+  ASSERT_GT(n, 0u);
+  std::string s = bytes.substr(0, h.data_offset);
+  s.replace(s.find("DATA binary"), std::string("DATA binary").size(), "DATA binary_compressed");
+  append<std::uint32_t>(s, n);
+  append<std::uint32_t>(s, static_cast<std::uint32_t>(soa.size()));
+  s.append(packed.begin(), packed.begin() + n);
+  const std::string path = temp_dir("pcd") + "/vlp16_compressed.pcd";
+  write_bytes(path, s);
+  const auto expected = read_pcd(original);
+  EXPECT_EQ(expected.size(), 3 * h.points);
+  EXPECT_TRUE(same_bits(read_pcd(path), expected));
 }
 
 TEST(Pcd, ReadsDoublePrecisionCoordinates) {

@@ -11,7 +11,7 @@ as_root=()
 if ! dpkg --print-foreign-architectures | grep -qx armhf; then
   "${as_root[@]}" dpkg --add-architecture armhf
 fi
-packages=(g++-arm-linux-gnueabihf qemu-user ocl-icd-opencl-dev:armhf libpng-dev:armhf libstdc++6:armhf)
+packages=(g++-arm-linux-gnueabihf qemu-user ocl-icd-opencl-dev:armhf libpng-dev:armhf liblzf-dev:armhf libstdc++6:armhf)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,4 @@
-// LZF decompression, for PCD's binary_compressed (PCL compresses with liblzf).
+// LZF decompression for PCD's binary_compressed, through liblzf.
 #pragma once
 
 #include <cstddef>
