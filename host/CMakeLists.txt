@@ -4,6 +4,7 @@ add_library(esoc_core STATIC
   core/gate.cpp
   core/hash_engine.cpp
   core/hash_tables.cpp
+  core/map_engine.cpp
   core/paper_backend.cpp
   core/paper_engine.cpp
   core/param_table.cpp

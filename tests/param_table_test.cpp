@@ -46,9 +46,9 @@ TEST(ParamTable, EveryValueReadsBackExactly) {
 }
 
 const ParamField& field(const std::string& name) {
-  for (const ParamField& f : param_fields())
-    if (name == f.name) return f;
-  throw std::logic_error("no parameter " + name);
+  const ParamField* f = find_param(name);
+  if (!f) throw std::logic_error("no parameter " + name);
+  return *f;
 }
 
 TEST(ParamTable, BadValuesAreRefusedNamingWhatWasExpected) {

@@ -16,12 +16,6 @@ bool gives(const std::vector<std::string>& tokens, const std::string& name) {
   });
 }
 
-const ParamField* field(const std::string& name) {
-  for (const ParamField& f : param_fields())
-    if (name == f.name) return &f;
-  return nullptr;
-}
-
 }  // namespace
 
 InputFlags read_input_flags(Args& args, const RunRecord* record) {
@@ -65,7 +59,7 @@ std::vector<std::string> with_recorded_params(const std::vector<std::string>& to
   const Engine in_force = engine == "hash" ? Engine::Hash : Engine::Paper;
   std::vector<std::string> out = tokens;
   for (const auto& [name, value] : record.params) {
-    const ParamField* f = field(name);
+    const ParamField* f = find_param(name);
     if (!f) throw std::runtime_error("the map's run record names an unknown parameter '" + name + "'");
     if (gives(tokens, name) || !engine_uses(in_force, f->group)) continue;
     out.push_back("--" + name);

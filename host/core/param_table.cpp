@@ -84,6 +84,12 @@ const std::vector<ParamField>& param_fields() {
 #undef ESOC_NUMBER
 #undef ESOC_COUNT
 
+const ParamField* find_param(const std::string& name) {
+  for (const ParamField& f : param_fields())
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
 const char* group_name(ParamGroup g) {
   switch (g) {
     case ParamGroup::Engine: return "engine";

@@ -33,6 +33,9 @@ struct ParamField {
 // Every parameter, engine first, in the order --help lists them.
 const std::vector<ParamField>& param_fields();
 
+// The parameter named `name` (the flag without "--"), or nullptr.
+const ParamField* find_param(const std::string& name);
+
 const char* group_name(ParamGroup g);
 
 // Whether `engine` reads the parameters of `group`.

@@ -103,6 +103,17 @@ cl::Buffer OpenClDevice::buffer(std::size_t bytes, bool host_visible) {
   }
 }
 
+cl::Buffer OpenClDevice::counters() {
+  cl::Buffer block = buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
+  const Counters zero{};
+  try {
+    upload(block, sizeof(zero), zero.data(), {}, nullptr);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("clearing the counters", e);
+  }
+  return block;
+}
+
 void OpenClDevice::upload(const cl::Buffer& buffer, std::size_t bytes, const void* data,
                           const std::vector<cl::Event>& deps, cl::Event* done) {
   if (options_.buffers == BufferMode::Device) {

@@ -41,6 +41,8 @@ class OpenClDevice {
 
   // A buffer; `host_visible` ones are CL_MEM_ALLOC_HOST_PTR in zero-copy mode.
   cl::Buffer buffer(std::size_t bytes, bool host_visible = false);
+  // The counter block (esoc_counters.h), host-visible and zeroed.
+  cl::Buffer counters();
   // Host to buffer; non-blocking only when `done` is given to wait on.
   void upload(const cl::Buffer& buffer, std::size_t bytes, const void* data, const std::vector<cl::Event>& deps,
               cl::Event* done);

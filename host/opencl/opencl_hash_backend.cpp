@@ -24,13 +24,7 @@ void OpenClHashBackend::allocate() {
   points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
   scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
   voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
-  counters_ = device_.buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
-  const Counters zero{};
-  try {
-    device_.upload(counters_, sizeof(zero), zero.data(), {}, nullptr);
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("clearing the counters", e);
-  }
+  counters_ = device_.counters();
   // The empty map, written whole: its records are not a power of two in
   // size, which enqueueFillBuffer needs. The first scan frees the scan table.
   upload_map(rehash_map({}, map_slots_needed(params_, 0, 0)));
@@ -50,15 +44,19 @@ void OpenClHashBackend::upload_map(const std::vector<esoc_map_slot>& map) {
   }
 }
 
-void OpenClHashBackend::grow_map(std::uint32_t slots) {
+std::vector<esoc_map_slot> OpenClHashBackend::download_map() {
   finish(nullptr);
   std::vector<esoc_map_slot> map(map_slots_);
   try {
     device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
   } catch (const cl::Error& e) {
-    throw cl_runtime::error("reading the hash map table to grow it", e);
+    throw cl_runtime::error("reading the hash map table back", e);
   }
-  upload_map(rehash_map(map, slots));
+  return map;
+}
+
+void OpenClHashBackend::grow_map(std::uint32_t slots) {
+  upload_map(rehash_map(download_map(), slots));
 }
 
 void OpenClHashBackend::make_kernels() {
@@ -146,15 +144,6 @@ Counters OpenClHashBackend::finish(StageTimes* times) {
   return c;
 }
 
-std::vector<float> OpenClHashBackend::read_map() {
-  finish(nullptr);
-  std::vector<esoc_map_slot> map(map_slots_);
-  try {
-    device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("reading the hash map back", e);
-  }
-  return hash_map_points(map);
-}
+std::vector<float> OpenClHashBackend::read_map() { return hash_map_points(download_map()); }
 
 }  // namespace esoc

@@ -28,6 +28,7 @@ class OpenClHashBackend final : public HashBackend {
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
   void upload_map(const std::vector<esoc_map_slot>& map);  // a new map table of map.size() slots
   void grow_map(std::uint32_t slots);                      // the map rehashed into more slots, on the host
+  std::vector<esoc_map_slot> download_map();               // the whole map table, after the work so far
 
   Params params_;
   OpenClDevice device_;

@@ -39,13 +39,7 @@ void OpenClPaperBackend::allocate() {
   quadrants_ = device_.buffer(i * 12 * params_.quadrant_capacity);
   voxels_ = device_.buffer(i * 12 * params_.voxel_capacity);
   map_ = device_.buffer(f * 3 * params_.map_capacity, true);
-  counters_ = device_.buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
-  const Counters zero{};
-  try {
-    device_.upload(counters_, sizeof(zero), zero.data(), {}, nullptr);
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("clearing the counters", e);
-  }
+  counters_ = device_.counters();
 }
 
 void OpenClPaperBackend::set_fixed_args() {
