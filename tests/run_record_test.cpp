@@ -68,6 +68,16 @@ TEST(RunRecord, ABadRecordIsAnErrorNamingTheMapAndKey) {
   }
   EXPECT_THROW(record_comments(RunRecord{"/a\nb", "/p", "kitti", 0.05, "world", {}, {}, "", ""}),
                std::invalid_argument);
+  auto unknown = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", ""});
+  unknown.push_back("esoc-lam param warp-drive 9");
+  try {
+    parse_record(unknown, "m.pcd");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("m.pcd: header comment 'esoc-lam param': 'warp-drive' is not a parameter"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 class MappedRun : public ::testing::Test {

@@ -59,8 +59,7 @@ std::vector<std::string> with_recorded_params(const std::vector<std::string>& to
   const Engine in_force = engine == "hash" ? Engine::Hash : Engine::Paper;
   std::vector<std::string> out = tokens;
   for (const auto& [name, value] : record.params) {
-    const ParamField* f = find_param(name);
-    if (!f) throw std::runtime_error("the map's run record names an unknown parameter '" + name + "'");
+    const ParamField* f = find_param(name);  // parse_record refused unknown names
     if (gives(tokens, name) || !engine_uses(in_force, f->group)) continue;
     out.push_back("--" + name);
     out.push_back(value);

@@ -86,6 +86,8 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
     } else if (key == "param") {
       const auto sep = value.find(' ');
       if (sep == std::string::npos) throw bad(path, key, "expected NAME VALUE, found '" + value + "'");
+      if (!find_param(value.substr(0, sep)))
+        throw bad(path, key, "'" + value.substr(0, sep) + "' is not a parameter of this esoc-lam");
       r.params.emplace_back(value.substr(0, sep), value.substr(sep + 1));
     } else if (key == "outcomes") {
       have_outcomes = true;
