@@ -2,7 +2,7 @@
 # PoCL on a cold kernel cache with scans of changing size: 50 simulated scans,
 # each cut to a different point count (with the gate off, so that every one
 # not at a visited place is mapped), mapped by the hash engine on OpenCL with a new empty
-# POCL_CACHE_DIR. Prints p50/p95/max of the integrated scans' latencies from
+# POCL_CACHE_DIR (and program cache). Prints p50/p95/max of the integrated scans' latencies from
 # the report. Usage: bench/fresh-cache.sh [ESOC_LAM]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +19,7 @@ for i in $(seq 0 49); do
   sed -n "$((i * 8 + 1))p" "$work/sim/poses.txt" >> "$work/seq/poses.txt"
 done
 cache=$(mktemp -d)
-POCL_CACHE_DIR=$cache "$lam" map --engine hash --backend opencl --range 5 --gate-translation 0 --gate-rotation 0 \
+POCL_CACHE_DIR=$cache ESOC_PROGRAM_CACHE=$cache/esoc-lam "$lam" map --engine hash --backend opencl --range 5 --gate-translation 0 --gate-rotation 0 \
   --input "$work/seq" --out "$work/map.pcd" --report "$work/report.json" > /dev/null
 rm -rf "$cache"
 # One report line per scan.

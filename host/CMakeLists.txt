@@ -34,6 +34,7 @@ add_library(esoc_opencl STATIC
   opencl/cl_runtime.cpp
   opencl/opencl_hash_backend.cpp
   opencl/opencl_paper_backend.cpp
+  opencl/program_cache.cpp
   opencl/program_file.cpp)
 add_library(esoc::opencl ALIAS esoc_opencl)
 target_include_directories(esoc_opencl PUBLIC opencl)

@@ -6,6 +6,8 @@
 #include "pipeline.hpp"
 #include "program_file.hpp"
 #include "text.hpp"
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include "rs16.hpp"
 #include "summary.hpp"
@@ -93,8 +95,7 @@ TEST(Pipeline, InOrderAndOutOfOrderQueuesGiveTheSameMap) {
 
 // The SoC configurations (precompiled program, zero-copy buffers) against the
 // default one, on the same simulated drive.
-std::vector<float> map_with(const OpenClOptions& options, std::size_t scans) {
-  const Params p;
+std::vector<float> map_with(const OpenClOptions& options, std::size_t scans, const Params& p = Params{}) {
   const sim::World world = sim::furnished_room(6);
   std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   poses.resize(scans);
@@ -126,18 +127,73 @@ TEST(Pipeline, PrecompiledHashProgramGivesTheSameMap) {
   write_program_file(path, OpenClHashBackend(p, {}).binary());
   OpenClOptions binary;
   binary.binary = path;
-  const sim::World world = sim::furnished_room(6);
-  std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
-  poses.resize(60);
-  auto map = [&](const OpenClOptions& options) {
-    std::mt19937_64 rng(6);
-    Pipeline pipeline(p, make_engine("opencl", p, options));
-    for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Rs16{}, rng), poses[i]);
-    return pipeline.map(Frame::World);
-  };
-  const auto a = map({}), b = map(binary);
+  const auto a = map_with({}, 60, p), b = map_with(binary, 60, p);
   EXPECT_GT(a.size(), 3 * 500u);
   EXPECT_TRUE(same_bits(a, b));
+}
+
+// ESOC_PROGRAM_CACHE for one test.
+struct CacheDir {
+  explicit CacheDir(const std::string& dir) { setenv("ESOC_PROGRAM_CACHE", dir.c_str(), 1); }
+  ~CacheDir() { unsetenv("ESOC_PROGRAM_CACHE"); }
+};
+
+std::vector<std::string> files_in(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path().string());
+  return files;
+}
+
+TEST(ProgramCache, AProgramFromTheCacheMapsEqualToOneBuiltFromSource) {
+  const Params p = hash_engine_defaults(Params{});
+  std::vector<float> from_source;
+  {
+    const CacheDir off("off");
+    from_source = map_with({}, 60, p);
+  }
+  const std::string dir = temp_dir("program_cache");
+  const CacheDir on(dir);
+  const auto first = map_with({}, 60, p);  // builds and stores
+  ASSERT_EQ(files_in(dir).size(), 1u);
+  EXPECT_NO_THROW(read_program_file(files_in(dir).front()));
+  const auto second = map_with({}, 60, p);  // loads
+  EXPECT_GT(from_source.size(), 3 * 500u);
+  EXPECT_TRUE(same_bits(from_source, first));
+  EXPECT_TRUE(same_bits(from_source, second));
+}
+
+TEST(ProgramCache, EachBuildOptionSetHasItsOwnEntry) {
+  const std::string dir = temp_dir("program_cache");
+  const CacheDir on(dir);
+  Params small = hash_engine_defaults(Params{});
+  small.input_capacity = 40000;
+  OpenClHashBackend(hash_engine_defaults(Params{}), {});
+  OpenClHashBackend(small, {});  // would fail its capacity check if it got the other's binary
+  OpenClPaperBackend(Params{}, {});
+  EXPECT_EQ(files_in(dir).size(), 3u);
+}
+
+TEST(ProgramCache, ACorruptEntryIsRebuiltNotAnError) {
+  const std::string dir = temp_dir("program_cache");
+  const CacheDir on(dir);
+  OpenClPaperBackend(Params{}, {});
+  ASSERT_EQ(files_in(dir).size(), 1u);
+  const std::string entry = files_in(dir).front();
+  const std::string bytes = read_file(entry);
+  std::ofstream(entry, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_THROW(read_program_file(entry), std::runtime_error);
+  EXPECT_TRUE(same_bits(map_with({}, 30), map_with(OpenClOptions{}, 30)));
+  EXPECT_NO_THROW(read_program_file(entry));  // stored again by the rebuild
+}
+
+TEST(ProgramCache, OffStoresNothing) {
+  const std::string dir = temp_dir("program_cache");
+  const CacheDir off("off");
+  setenv("XDG_CACHE_HOME", dir.c_str(), 1);  // where it would go if it were on
+  OpenClPaperBackend(Params{}, {});
+  unsetenv("XDG_CACHE_HOME");
+  EXPECT_TRUE(files_in(dir).empty());
+  EXPECT_FALSE(std::filesystem::exists("off"));  // not taken for a directory name
 }
 
 TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {

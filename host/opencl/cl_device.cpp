@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cl_runtime.hpp"
+#include "program_cache.hpp"
 #include "program_file.hpp"
 
 namespace esoc {
@@ -53,10 +54,8 @@ OpenClDevice::OpenClDevice(const OpenClOptions& options) : options_(options) {
 
 cl::Program OpenClDevice::program(const char* source, const Params& params, bool paper_capacities) {
   program_source_ = options_.binary.empty() ? "the embedded program" : options_.binary;
-  const cl::Program program = options_.binary.empty()
-                                  ? cl_runtime::build_program(context_, device_, source,
-                                                              build_options(params, options_.onchip))
-                                  : load_binary(context_, device_, options_.binary);
+  const cl::Program program = options_.binary.empty() ? build_or_load_cached(source, params)
+                                                       : load_binary(context_, device_, options_.binary);
   cl_uint caps[4] = {0, 0, 0, 0};
   try {
     cl::Kernel info(program, "build_info");
@@ -83,6 +82,16 @@ cl::Program OpenClDevice::program(const char* source, const Params& params, bool
                                std::to_string(caps[k]) + " but " + expected[k].flag + " is " +
                                std::to_string(expected[k].wanted) + "; rebuild it or pass " + expected[k].flag + " " +
                                std::to_string(caps[k]));
+  return program;
+}
+
+cl::Program OpenClDevice::build_or_load_cached(const char* source, const Params& params) {
+  const std::string options = build_options(params, options_.onchip);
+  const ProgramCache cache(device_, source, options);
+  cl::Program program = cache.load(context_, device_);
+  if (program()) return program;
+  program = cl_runtime::build_program(context_, device_, source, options);
+  cache.store(program);
   return program;
 }
 

@@ -1,8 +1,9 @@
 // One OpenCL device as both engines' backends use it: a context, one
 // profiled command queue (out of order where the device allows), programs
-// built from the embedded source or loaded from a binary, buffers in device
-// or zero-copy memory, launches with their events, and the wait at the end
-// of a scan that reads the counters and the stages' device times.
+// built from the embedded source (or taken from the program cache) or loaded
+// from a binary, buffers in device or zero-copy memory, launches with their
+// events, and the wait at the end of a scan that reads the counters and the
+// stages' device times.
 #pragma once
 
 #include <string>
@@ -67,6 +68,9 @@ class OpenClDevice {
   const std::string& program_source_name() const { return program_source_; }
 
  private:
+  // From the program cache (program_cache.hpp) when it holds this build.
+  cl::Program build_or_load_cached(const char* source, const Params& params);
+
   OpenClOptions options_;
   std::string description_, device_name_, program_source_;
   cl::Context context_;

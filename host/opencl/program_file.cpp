@@ -13,13 +13,13 @@ namespace {
 constexpr char kMagic[8] = {'E', 'S', 'O', 'C', 'B', 'I', 'N', '1'};
 constexpr std::size_t kHeader = sizeof(kMagic) + 2 * sizeof(std::uint64_t);
 
+}  // namespace
+
 std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
   for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
   return h;
 }
-
-}  // namespace
 
 void write_program_file(const std::string& path, const std::vector<unsigned char>& binary) {
   const std::uint64_t size = binary.size(), hash = fnv1a(binary.data(), binary.size());

@@ -4,10 +4,15 @@
 // without the envelope (an .aocx from aoc) are passed to the runtime as they are.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace esoc {
+
+// 64-bit FNV-1a: the envelope's checksum and the program cache's key.
+std::uint64_t fnv1a(const unsigned char* p, std::size_t n);
 
 void write_program_file(const std::string& path, const std::vector<unsigned char>& binary);
 
