@@ -192,7 +192,7 @@ TEST(ProgramCache, OffStoresNothing) {
   setenv("XDG_CACHE_HOME", dir.c_str(), 1);  // where it would go if it were on
   OpenClPaperBackend(Params{}, {});
   unsetenv("XDG_CACHE_HOME");
-  EXPECT_TRUE(files_in(dir).empty());
+  EXPECT_FALSE(std::filesystem::exists(dir + "/esoc-lam"));  // PoCL keeps its own cache there too
   EXPECT_FALSE(std::filesystem::exists("off"));  // not taken for a directory name
 }
 
