@@ -5,6 +5,7 @@ add_library(esoc_core STATIC
   core/hash_engine.cpp
   core/hash_tables.cpp
   core/map_engine.cpp
+  core/motion_prior.cpp
   core/paper_backend.cpp
   core/paper_engine.cpp
   core/param_table.cpp
@@ -14,6 +15,7 @@ add_library(esoc_core STATIC
   core/reference_backend.cpp
   core/reference_classify.cpp
   core/reference_stages.cpp
+  core/registration.cpp
   core/summary.cpp)
 add_library(esoc::core ALIAS esoc_core)
 target_include_directories(esoc_core PUBLIC core)

@@ -7,7 +7,8 @@ set(ESOC_COMMON_KERNEL_SOURCES
   common/esoc_counters.h
   common/esoc_hash.h
   common/esoc_kernel.h
-  common/esoc_point.h)
+  common/esoc_point.h
+  common/esoc_register.h)
 set(ESOC_PAPER_KERNEL_SOURCES
   paper/paper.cl
   paper/scope_limit.cl
@@ -23,6 +24,8 @@ set(ESOC_HASH_KERNEL_SOURCES
   hash/hash_points.cl
   hash/hash_scan.cl
   hash/hash_merge.cl
+  hash/hash_refit.cl
+  hash/register.cl
   ${ESOC_COMMON_KERNEL_SOURCES})
 list(TRANSFORM ESOC_PAPER_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 list(TRANSFORM ESOC_HASH_KERNEL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")

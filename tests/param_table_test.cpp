@@ -92,7 +92,7 @@ std::string line_starting(const std::string& text, const std::string& start) {
 TEST(ParamTable, HelpListsEveryParameterWithItsDefault) {
   const std::string help = run("--help");
   for (const ParamField& f : param_fields()) {
-    const Params& d = engine_defaults(f.group == ParamGroup::Hash ? Engine::Hash : Engine::Paper);
+    const Params& d = engine_defaults(engine_uses(Engine::Paper, f.group) ? Engine::Paper : Engine::Hash);
     const std::string line = line_starting(help, "--" + std::string(f.name) + " " + f.metavar);
     EXPECT_NE(line, "") << f.name;
     const std::string value = "[" + f.get(d);

@@ -44,7 +44,7 @@ std::string params_usage() {
   for (const ParamField& f : param_fields()) {
     if (f.group != group || out.empty()) out += std::string("  ") + group_name(f.group) + " parameters:\n";
     group = f.group;
-    std::string defaults = f.get(f.group == ParamGroup::Hash ? hash : paper);
+    std::string defaults = f.get(engine_uses(Engine::Paper, f.group) ? paper : hash);
     if (f.group == ParamGroup::Scan && f.get(hash) != f.get(paper)) defaults += "; hash engine " + f.get(hash);
     std::string flag = std::string("--") + f.name + " " + f.metavar;
     char line[512];

@@ -8,7 +8,8 @@ const char* stage_name(Stage s) {
   static const char* const names[kStageCount] = {"scope_limit",    "quadrant_scatter", "voxel_filter_q1",
                                                  "voxel_filter_q2", "voxel_filter_q3", "voxel_filter_q4",
                                                  "map_init",        "map_transform",   "map_update",
-                                                 "hash_scan",       "hash_merge"};
+                                                 "hash_scan",       "hash_merge",      "hash_refit",
+                                                 "register"};
   return names[static_cast<int>(s)];
 }
 

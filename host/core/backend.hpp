@@ -21,8 +21,10 @@ enum class Stage {
   ScopeLimit, QuadrantScatter, VoxelQ1, VoxelQ2, VoxelQ3, VoxelQ4, MapInit, MapTransform, MapUpdate,
   HashScan,   // the hash engine: every point decided, the scan's voxels summed
   HashMerge,  // the hash engine: the scan's voxels into the map
+  HashRefit,  // the hash engine: the planes around the new voxels fitted again
+  Register,   // the hash engine: registration's normal equations, every iteration
 };
-constexpr int kStageCount = 11;
+constexpr int kStageCount = 13;
 const char* stage_name(Stage s);
 
 // Milliseconds per stage since the last finish(); negative where it did not run.

@@ -4,11 +4,13 @@
 // reference implement them.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "backend.hpp"
 #include "esoc_hash.h"
+#include "esoc_register.h"
 
 namespace esoc {
 
@@ -17,8 +19,12 @@ struct HashTables {
   std::vector<esoc_scan_slot> scan;  // hash_scan_slots, free unless marked with scan_number
   std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
   std::vector<esoc_map_slot> map;    // hash_map_slots
+  std::vector<std::uint32_t> appended;  // the map slots the last merge filled, in order
   std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
 };
+
+// One registration iteration's normal equations, summed (esoc_register.h).
+using RegistrationSystem = std::array<std::int64_t, ESOC_REG_TERMS>;
 
 // The tables of an empty map: the map table starts small and grows by need;
 // the scan table is left for the first scan to free (advance_scan_number)
@@ -41,6 +47,9 @@ std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std
 bool advance_scan_number(std::uint32_t& number);
 // A free scan-table slot (key ESOC_EMPTY_KEY, scan 0).
 esoc_scan_slot free_scan_slot();
+// Forgets which scan fitted each plane (when the scan numbers start over, a
+// new scan must not take an old mark for its own).
+void clear_fit_marks(std::vector<esoc_map_slot>& map);
 
 // The occupied map slots' points in key order (packed xyz): a deterministic
 // export, whatever the table layout.
@@ -49,7 +58,16 @@ std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map);
 class HashBackend : public Backend {
  public:
   virtual void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) = 0;
+  // The merge, then the planes around the appended voxels fitted again.
   virtual void hash_merge() = 0;
+  // Registration (docs/registration.md): the scan points to align (packed
+  // xyz, LiDAR frame, at most registration_points), then one iteration's
+  // normal equations at `pose` against the map as the last merge left it,
+  // correspondences within one voxel side and a residual of at most
+  // sqrt(max_residual_sq), weighted for the kernel width sqrt(kernel_sq).
+  virtual void set_registration_points(const std::vector<float>& xyz) = 0;
+  virtual RegistrationSystem registration_system(const esoc_rigid& pose, float max_residual_sq,
+                                                 float kernel_sq) = 0;
   // The map, world frame, in key order (hash_map_points).
   virtual std::vector<float> read_map() = 0;
 };

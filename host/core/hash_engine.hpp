@@ -9,17 +9,22 @@ namespace esoc {
 
 class HashEngine final : public MapEngine {
  public:
-  explicit HashEngine(std::unique_ptr<HashBackend> backend);
+  HashEngine(const Params& params, std::unique_ptr<HashBackend> backend);
 
   std::string describe() const override { return backend_->describe(); }
   void run(Outcome outcome, const std::vector<float>& xyz, const ScanPose& at) override;
   Counters finish(StageTimes* times) override { return backend_->finish(times); }
   std::vector<float> map(Frame frame, const Pose3& map_pose) override;
+  bool registers() const override { return params_.registration != Registration::Off; }
+  RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior) override;
 
   HashBackend& backend() { return *backend_; }
 
  private:
+  Params params_;
   std::unique_ptr<HashBackend> backend_;
+  Registrar registrar_;
+  bool map_empty_ = true;
 };
 
 }  // namespace esoc

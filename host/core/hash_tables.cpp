@@ -58,6 +58,10 @@ std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std
 
 esoc_scan_slot free_scan_slot() { return esoc_scan_slot{ESOC_EMPTY_KEY, 0, 0}; }
 
+void clear_fit_marks(std::vector<esoc_map_slot>& map) {
+  for (esoc_map_slot& s : map) s.fitted_in = 0;
+}
+
 bool advance_scan_number(std::uint32_t& number) {
   number = number == UINT32_MAX ? 1 : number + 1;
   return number == 1;

@@ -13,4 +13,10 @@ std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& 
   return out;
 }
 
+RegistrationResult MapEngine::align(const std::vector<float>&, const Pose3& prior) {
+  RegistrationResult r;
+  r.pose = prior;
+  return r;
+}
+
 }  // namespace esoc

@@ -10,6 +10,7 @@
 #include "backend.hpp"
 #include "gate.hpp"
 #include "pose.hpp"
+#include "registration.hpp"
 
 namespace esoc {
 
@@ -33,6 +34,10 @@ class MapEngine {
   virtual Counters finish(StageTimes* times) = 0;
   // The map (packed xyz) in `frame`; `map_pose` is the last triggered scan's.
   virtual std::vector<float> map(Frame frame, const Pose3& map_pose) = 0;
+  // Whether align() registers scans to the map (the hash engine with
+  // registration on); otherwise it returns the prior as it is.
+  virtual bool registers() const { return false; }
+  virtual RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior);
 };
 
 // Points of a map (packed xyz) under a rigid transform, in double.

@@ -77,6 +77,24 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side"),
       ESOC_COUNT("min-points", Hash, "N", hash_min_points,
                  "a new voxel of fewer points next to one of at least N is taken for range outliers"),
+      {"registration", ParamGroup::Registration, "off|planar|6dof",
+       "align each scan to the map: not at all, x/y/yaw (ground robots), or the full pose", false,
+       [](const Params& p) {
+         return std::string(p.registration == Registration::Off      ? "off"
+                            : p.registration == Registration::Planar ? "planar"
+                                                                     : "6dof");
+       },
+       [](Params& p, const std::string& t) {
+         if (t != "off" && t != "planar" && t != "6dof")
+           throw std::invalid_argument("expected off, planar or 6dof, found '" + t + "'");
+         p.registration = t == "off" ? Registration::Off : t == "planar" ? Registration::Planar : Registration::SixDof;
+       }},
+      ESOC_COUNT("registration-points", Registration, "N", registration_points,
+                 "scan points registration aligns (every k-th in scope)"),
+      ESOC_COUNT("registration-iterations", Registration, "N", registration_iterations,
+                 "most Gauss-Newton iterations per scan"),
+      ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
+                  "largest correspondence distance (where the adaptive one starts)"),
   };
   return fields;
 }
@@ -97,13 +115,14 @@ const char* group_name(ParamGroup g) {
     case ParamGroup::Scan: return "scan";
     case ParamGroup::Paper: return "paper engine";
     case ParamGroup::Hash: return "hash engine";
+    case ParamGroup::Registration: return "registration";
   }
   return "?";
 }
 
 bool engine_uses(Engine engine, ParamGroup group) {
   if (group == ParamGroup::Paper) return engine == Engine::Paper;
-  if (group == ParamGroup::Hash) return engine == Engine::Hash;
+  if (group == ParamGroup::Hash || group == ParamGroup::Registration) return engine == Engine::Hash;
   return true;
 }
 

@@ -17,6 +17,7 @@ enum class ParamGroup {
   Scan,    // scope limiter, fixed point, floor, capacities: both engines
   Paper,   // the paper engine's stages only
   Hash,    // the hash engine only
+  Registration,  // the hash engine's scan-to-map registration
 };
 
 struct ParamField {

@@ -48,6 +48,18 @@ void Params::validate() const {
   require(std::isfinite(hash_leaf_m) && hash_leaf_m >= 0.001 && hash_leaf_m <= 1000, "leaf",
           "a voxel side from 0.001 to 1000 m");
   require(hash_min_points >= 1, "min-points", "at least 1 point per voxel");
+  require(registration == Registration::Off || engine == Engine::Hash, "registration",
+          "off with the paper engine (registration is the hash engine's)");
+  // Each point's terms of the normal equations are at most the squared lever
+  // arm (the range) in units of 2^-24: 2^15 points of 200 m sum below 2^63.
+  require(registration_points >= 1 && registration_points <= (1u << 15), "registration-points",
+          "from 1 to 32768 points");
+  require(registration == Registration::Off || max_range_m <= 200, "range", "at most 200 m with registration");
+  require(registration_iterations >= 1 && registration_iterations <= 100, "registration-iterations",
+          "from 1 to 100 iterations");
+  require(std::isfinite(registration_distance_m) && registration_distance_m > 0 &&
+              registration_distance_m <= 2 * hash_leaf_m,
+          "registration-distance", "a positive distance of at most two voxel sides (--leaf)");
 }
 
 float Params::max_range_sq() const { return static_cast<float>(max_range_m * max_range_m); }
@@ -59,6 +71,7 @@ std::int32_t Params::neighbour_fixed() const {
 }
 float Params::match_tolerance() const { return static_cast<float>(match_m); }
 float Params::hash_inv_leaf() const { return static_cast<float>(1.0 / hash_leaf_m); }
+float Params::registration_search_sq() const { return static_cast<float>(hash_leaf_m * hash_leaf_m); }
 
 namespace {
 
@@ -77,6 +90,7 @@ Params hash_engine_defaults(Params p) {
   p.engine = Engine::Hash;
   p.input_capacity = p.raw_capacity;
   p.map_capacity = 1u << 21;
+  p.registration = Registration::SixDof;
   return p;
 }
 

@@ -11,6 +11,13 @@ enum class Engine {
   Hash,   // beyond the paper: a voxel hash in the world frame, linear in the points
 };
 
+// Scan-to-map registration (hash engine; docs/registration.md).
+enum class Registration {
+  Off,     // the odometry poses as they are
+  Planar,  // x, y and yaw aligned; z, roll and pitch as the prior's
+  SixDof,  // the full pose aligned
+};
+
 struct Params {
   Engine engine = Engine::Paper;
   double max_range_m = 2.0;          // scope limiter R (4.2.1)
@@ -34,6 +41,13 @@ struct Params {
   // and the first view stays); sparse voxels with no denser neighbour, far
   // surfaces seen thinly, enter it (docs/hash-engine.md, step 7).
   std::uint32_t hash_min_points = 3;
+  // Registration (the hash engine's default is 6-DoF): at most this many
+  // scan points (every k-th in scope), iterations, and the correspondence
+  // distance it starts from and never exceeds.
+  Registration registration = Registration::Off;
+  std::uint32_t registration_points = 2048;
+  std::uint32_t registration_iterations = 10;
+  double registration_distance_m = 0.10;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;
@@ -46,6 +60,7 @@ struct Params {
   std::int32_t neighbour_fixed() const;
   float match_tolerance() const;
   float hash_inv_leaf() const;
+  float registration_search_sq() const;  // correspondences within one voxel side
   // Hash engine tables, powers of two: the scan table above the input
   // capacity (n points make at most n voxels), the map table at least twice
   // the map capacity (load at most 1/2), so that linear probing always ends.
@@ -53,8 +68,8 @@ struct Params {
   std::uint32_t hash_map_slots() const;
 };
 
-// The hash engine's capacities when none are given: no decimation of a raw
-// scan, and a map of 2^21 voxels (80 MB of tables).
+// The hash engine's capacities when none are given (no decimation of a raw
+// scan, and a map of 2^21 voxels: 112 MB of tables), and 6-DoF registration.
 Params hash_engine_defaults(Params p);
 
 }  // namespace esoc

@@ -10,29 +10,44 @@ Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
   params_.validate();
 }
 
-ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose) {
+ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, const std::optional<Pose3>& odometry) {
   // Checked before the gate: a scan too large for the device is an error
   // wherever it is in the sequence, not only where the gate maps it.
   require_raw_fits(params_, xyz.size() / 3);
+  if (!odometry && !engine_->registers())
+    throw std::invalid_argument("no odometry pose, and no registration to map the scan without one");
   ScanRecord r;
   r.index = index;
   r.points_in = static_cast<std::uint32_t>(xyz.size() / 3);
   r.device_ms.fill(-1.0);
-  const ScanPose at{pose, map_pose_, planar(pose), gate_.map_frame()};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  // The gate decides on the registered pose (every scan is registered).
+  if (engine_->registers()) {
+    r.registration = engine_->align(xyz, prior_.predict(odometry));
+    r.pose = r.registration.pose;
+    prior_.update(r.pose, odometry);
+  } else {
+    r.pose = *odometry;
+  }
+  const ScanPose at{r.pose, map_pose_, planar(r.pose), gate_.map_frame()};
   r.outcome = gate_.decide(at.planar);
   if (r.outcome == Outcome::Skipped) {
+    if (r.registration.ran) {
+      engine_->finish(&r.device_ms);  // registration's times
+      r.latency_ms = elapsed_ms();
+    }
     r.map_size = map_size_;
     return r;
   }
-  const auto t0 = std::chrono::steady_clock::now();
   engine_->run(r.outcome, xyz, at);
   const Counters c = engine_->finish(&r.device_ms);
   // On a revisit only the map moved; the scan stages' slots are last scan's.
   if (r.outcome == Outcome::Revisit) r.counters[ESOC_C_MAP_SIZE] = c[ESOC_C_MAP_SIZE];
   else r.counters = c;
-  r.latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.latency_ms = elapsed_ms();
   map_size_ = r.map_size = r.counters[ESOC_C_MAP_SIZE];
-  map_pose_ = pose;
+  map_pose_ = r.pose;
   started_ = true;
   return r;
 }

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "gate.hpp"
 #include "map_engine.hpp"
+#include "motion_prior.hpp"
 #include "pose.hpp"
 
 namespace esoc {
@@ -16,16 +18,20 @@ struct ScanRecord {
   std::uint32_t points_in = 0;
   Counters counters{};     // meaningful for the stages that ran (see outcome)
   StageTimes device_ms{};  // per stage; negative where it did not run
-  double latency_ms = 0;   // host wall time: upload, stages, counter read-back
+  double latency_ms = 0;   // host wall time: registration, upload, stages, counter read-back
   std::uint32_t map_size = 0;
+  Pose3 pose = Pose3::Identity();  // the pose the scan was mapped at (registered, or the odometry's)
+  RegistrationResult registration;  // ran: false without registration
 };
 
 class Pipeline {
  public:
   Pipeline(const Params& params, std::unique_ptr<MapEngine> engine);
 
-  // Processes one scan (packed xyz, LiDAR frame) taken at `pose`.
-  ScanRecord process(std::size_t index, const std::vector<float>& xyz, const Pose3& pose);
+  // Processes one scan (packed xyz, LiDAR frame) with its odometry pose:
+  // registered to the map from the motion prior when the engine registers
+  // (then the odometry may be missing), taken as it is otherwise.
+  ScanRecord process(std::size_t index, const std::vector<float>& xyz, const std::optional<Pose3>& odometry);
 
   // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
   // the world frame through that scan's full pose (semantics step 8).
@@ -38,6 +44,7 @@ class Pipeline {
   Params params_;
   std::unique_ptr<MapEngine> engine_;
   Gate gate_;
+  MotionPrior prior_;
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;

@@ -11,7 +11,8 @@ template <class F>
 void StageClock::timed(Stage s, F&& work) {
   const auto t0 = std::chrono::steady_clock::now();
   work();
-  times_[static_cast<int>(s)] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  double& t = times_[static_cast<int>(s)];  // summed: a stage may run several times a scan
+  t = (t < 0 ? 0 : t) + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void StageClock::take(StageTimes* out) {
@@ -75,7 +76,10 @@ ReferenceHashBackend::ReferenceHashBackend(const Params& params)
 
 void ReferenceHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) {
   require_raw_fits(params_, n);
-  if (advance_scan_number(tables_.scan_number)) tables_.scan.assign(params_.hash_scan_slots(), free_scan_slot());
+  if (advance_scan_number(tables_.scan_number)) {
+    tables_.scan.assign(params_.hash_scan_slots(), free_scan_slot());
+    clear_fit_marks(tables_.map);
+  }
   const std::size_t voxels_at_most = std::min(n, params_.input_capacity);
   if (tables_.sums.size() < voxels_at_most) tables_.sums.resize(voxels_at_most);
   const std::uint32_t slots = map_slots_needed(params_, counters_[ESOC_C_MAP_SIZE], n);
@@ -85,6 +89,16 @@ void ReferenceHashBackend::hash_scan(const float* xyz, std::uint32_t n, const es
 
 void ReferenceHashBackend::hash_merge() {
   clock_.timed(Stage::HashMerge, [&] { reference::hash_merge(params_, counters_, tables_); });
+  clock_.timed(Stage::HashRefit, [&] { reference::hash_refit(counters_, tables_); });
+}
+
+RegistrationSystem ReferenceHashBackend::registration_system(const esoc_rigid& pose, float max_residual_sq,
+                                                             float kernel_sq) {
+  RegistrationSystem s{};
+  clock_.timed(Stage::Register, [&] {
+    s = reference::registration_system(params_, registration_points_, pose, tables_, max_residual_sq, kernel_sq);
+  });
+  return s;
 }
 
 Counters ReferenceHashBackend::finish(StageTimes* times) {

@@ -260,6 +260,7 @@ void hash_merge(const Params& p, Counters& c, HashTables& t) {
   const std::uint32_t voxels = c[ESOC_C_SCAN_VOXELS];
   const float inv_scale = p.inv_scale();
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0, sparse = 0;
+  t.appended.clear();
   for (std::uint32_t v = 0; v < voxels; ++v) {
 #if defined(__GNUC__)
     // The map is far larger than the caches: fetch a later voxel's slot early.
@@ -285,15 +286,38 @@ void hash_merge(const Params& p, Counters& c, HashTables& t) {
     slot.key = key;
     ++size;
     ++appended;
+    t.appended.push_back(static_cast<std::uint32_t>(&slot - t.map.data()));
     slot.x = m.x;
     slot.y = m.y;
     slot.z = m.z;
+    slot.nx = slot.ny = slot.nz = 0;
+    slot.planar = 0;
+    slot.fitted_in = 0;
   }
   c[ESOC_C_MAP_SIZE] = size;
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;
   c[ESOC_C_MAP_DROP] = dropped;
   c[ESOC_C_SPARSE] = sparse;
+}
+
+void hash_refit(const Counters& c, HashTables& t) {
+  const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
+  for (std::uint32_t a = 0; a < c[ESOC_C_MAP_APPENDED]; ++a)
+    esoc_refit_around(t.map.data(), mask, t.appended[a], t.scan_number);
+}
+
+RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,
+                                       const HashTables& t, float max_residual_sq, float kernel_sq) {
+  const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
+  const float inv_leaf = p.hash_inv_leaf(), search_sq = p.registration_search_sq();
+  RegistrationSystem sum{}, row{};
+  for (std::size_t i = 0; i < xyz.size() / 3; ++i) {
+    esoc_reg_row({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, pose, t.map.data(), mask, inv_leaf, search_sq,
+                 max_residual_sq, kernel_sq, row.data());
+    for (int k = 0; k < ESOC_REG_TERMS; ++k) sum[k] += row[k];
+  }
+  return sum;
 }
 
 }  // namespace esoc::reference

@@ -39,5 +39,10 @@ void classify_chunk(const float* raw, std::uint32_t m, float max_range_sq, const
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& world_from_lidar, Counters& c,
                HashTables& t);
 void hash_merge(const Params& p, Counters& c, HashTables& t);
+void hash_refit(const Counters& c, HashTables& t);
+
+// Registration's system at `pose` for the points `xyz` (register.cl).
+RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,
+                                       const HashTables& t, float max_residual_sq, float kernel_sq);
 
 }  // namespace esoc::reference

@@ -26,13 +26,50 @@ Json per_quadrant(const Counters& c, int first) {
   return Json::array({c[first], c[first + 1], c[first + 2], c[first + 3]});
 }
 
+Json registration(const RegistrationResult& g) {
+  return {{"iterations", g.iterations},
+          {"correspondences", g.correspondences},
+          {"held_directions", g.held},
+          {"residual_m", number(g.residual_m)},
+          {"max_distance_m", number(g.max_distance_m)},
+          {"correction_m", number(g.correction_m)},
+          {"correction_deg", number(g.correction_deg)},
+          {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)}};
+}
+
+// Over the scans registration ran on: sums, means and fall-backs by reason.
+Json registration_totals(const std::vector<ScanRecord>& records) {
+  std::size_t scans = 0, iterations = 0, correspondences = 0;
+  double correction_m = 0, correction_deg = 0, residual = 0;
+  Json fallbacks = Json::object();
+  for (const ScanRecord& r : records) {
+    const RegistrationResult& g = r.registration;
+    if (!g.ran) continue;
+    ++scans;
+    iterations += g.iterations;
+    correspondences += g.correspondences;
+    correction_m += g.correction_m;
+    correction_deg += g.correction_deg;
+    residual += g.residual_m;
+    if (g.fallback) fallbacks[g.fallback] = fallbacks.value(g.fallback, 0) + 1;
+  }
+  const double n = scans > 0 ? static_cast<double>(scans) : 1.0;
+  return {{"scans", scans},
+          {"iterations", iterations},
+          {"correspondences", correspondences},
+          {"correction_m", number(correction_m)},
+          {"correction_deg", number(correction_deg)},
+          {"mean_residual_m", number(residual / n)},
+          {"fallbacks", fallbacks}};
+}
+
 Json record(const ScanRecord& r) {
   const Counters& c = r.counters;
   Json drops = Json::object(), device = Json::object();
   for (const auto& [name, n] : drop_counts(c)) drops[name] = n;
   for (int s = 0; s < kStageCount; ++s)
     if (r.device_ms[s] >= 0) device[stage_name(static_cast<Stage>(s))] = number(r.device_ms[s]);
-  return {{"index", r.index},
+  Json out = {{"index", r.index},
           {"outcome", outcome_name(r.outcome)},
           {"points_in", r.points_in},
           {"kept", c[ESOC_C_KEPT]},
@@ -47,6 +84,8 @@ Json record(const ScanRecord& r) {
           {"map_size", r.map_size},
           {"latency_ms", number(r.latency_ms)},
           {"device_ms", device}};
+  if (r.registration.ran) out["registration"] = registration(r.registration);
+  return out;
 }
 
 Json params(const Params& p) {
@@ -63,6 +102,7 @@ void write_report(const std::string& path, const RunInfo& info, const std::vecto
   Json totals = {{"scans", records.size()}, {"points_in", s.points_in}, {"map_size", s.map_size}};
   for (const auto& [o, n] : s.outcomes) totals["outcomes"][o] = n;
   for (const auto& [name, n] : s.drops) totals["drops"][name] = n;
+  if (info.params.registration != Registration::Off) totals["registration"] = registration_totals(records);
   Json latencies = Json::object();
   for (const auto& [o, l] : s.latency) latencies[o] = latency(l);
   write_atomically(path, [&](std::ostream& out) {

@@ -35,7 +35,7 @@ std::unique_ptr<HashBackend> make_hash_backend(const std::string& name, const Pa
 
 std::unique_ptr<MapEngine> make_engine(const std::string& backend, const Params& params,
                                        const OpenClOptions& options) {
-  if (params.engine == Engine::Hash) return std::make_unique<HashEngine>(make_hash_backend(backend, params, options));
+  if (params.engine == Engine::Hash) return std::make_unique<HashEngine>(params, make_hash_backend(backend, params, options));
   return std::make_unique<PaperEngine>(params, make_paper_backend(backend, params, options));
 }
 

@@ -24,6 +24,10 @@ void OpenClHashBackend::allocate() {
   points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
   scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
   voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
+  appended_ = device_.buffer(sizeof(cl_uint) * params_.input_capacity);
+  registration_points_ = device_.buffer(sizeof(float) * 3 * params_.registration_points, true);
+  rows_ = device_.buffer(sizeof(cl_long) * ESOC_REG_TERMS * params_.registration_points);
+  system_ = device_.buffer(sizeof(RegistrationSystem), true);
   counters_ = device_.counters();
   // The empty map, written whole: its records are not a power of two in
   // size, which enqueueFillBuffer needs. The first scan frees the scan table.
@@ -38,10 +42,17 @@ void OpenClHashBackend::upload_map(const std::vector<esoc_map_slot>& map) {
   } catch (const cl::Error& e) {
     throw cl_runtime::error("writing the hash map table", e);
   }
-  if (merge_kernel_()) {
-    merge_kernel_.setArg(6, static_cast<cl_uint>(map_slots_ - 1));
-    merge_kernel_.setArg(8, map_table_);
-  }
+  if (merge_kernel_()) set_map_args();
+}
+
+void OpenClHashBackend::set_map_args() {
+  const auto mask = static_cast<cl_uint>(map_slots_ - 1);
+  merge_kernel_.setArg(6, mask);
+  merge_kernel_.setArg(8, map_table_);
+  refit_kernel_.setArg(1, mask);
+  refit_kernel_.setArg(3, map_table_);
+  rows_kernel_.setArg(5, map_table_);
+  rows_kernel_.setArg(6, mask);
 }
 
 std::vector<esoc_map_slot> OpenClHashBackend::download_map() {
@@ -80,10 +91,21 @@ void OpenClHashBackend::make_kernels() {
   merge_kernel_.setArg(2, scan_mask);
   merge_kernel_.setArg(4, params_.inv_scale());
   merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash_min_points));
-  merge_kernel_.setArg(6, static_cast<cl_uint>(map_slots_ - 1));
   merge_kernel_.setArg(7, static_cast<cl_uint>(params_.map_capacity));
-  merge_kernel_.setArg(8, map_table_);
-  merge_kernel_.setArg(9, counters_);
+  merge_kernel_.setArg(9, appended_);
+  merge_kernel_.setArg(10, counters_);
+  refit_kernel_ = device_.kernel(program_, "hash_refit");
+  refit_kernel_.setArg(0, appended_);
+  refit_kernel_.setArg(4, counters_);
+  rows_kernel_ = device_.kernel(program_, "register_rows");
+  rows_kernel_.setArg(0, registration_points_);
+  rows_kernel_.setArg(7, params_.hash_inv_leaf());
+  rows_kernel_.setArg(8, params_.registration_search_sq());
+  rows_kernel_.setArg(11, rows_);
+  sum_kernel_ = device_.kernel(program_, "register_sum");
+  sum_kernel_.setArg(0, rows_);
+  sum_kernel_.setArg(2, system_);
+  set_map_args();
 }
 
 // Every kernel once, hash_points at every launch size it will ever use, on
@@ -98,6 +120,14 @@ void OpenClHashBackend::warm_up() {
     done_ = device_.ndrange(points_kernel_, Stage::HashScan, global, kLocalSize, cl_runtime::present({&done_}));
   hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   hash_merge();
+  rows_kernel_.setArg(1, cl_uint{0});
+  set_rigid_args(rows_kernel_, 2, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+  rows_kernel_.setArg(9, 0.0f);
+  rows_kernel_.setArg(10, 1.0f);
+  for (const std::size_t global : ndrange_sizes(params_.registration_points))
+    done_ = device_.ndrange(rows_kernel_, Stage::Register, global, kLocalSize, cl_runtime::present({&done_}));
+  sum_kernel_.setArg(1, cl_uint{0});
+  done_ = device_.task(sum_kernel_, Stage::Register, cl_runtime::present({&done_}));
   finish(nullptr);
 }
 
@@ -105,7 +135,14 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
   require_raw_fits(params_, n);
   const std::uint32_t slots = map_slots_needed(params_, map_size_, n);
   if (slots > map_slots_) grow_map(slots);
-  if (advance_scan_number(scan_number_)) free_scan_table();
+  if (advance_scan_number(scan_number_)) {
+    free_scan_table();
+    if (map_size_ > 0) {  // the plane-fit marks of the scans before the numbers started over
+      std::vector<esoc_map_slot> map = download_map();
+      clear_fit_marks(map);
+      upload_map(map);
+    }
+  }
   scan_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
   const cl::Event written = device_.upload_scan(raw_, xyz, n, cl_runtime::present({&done_}));
   cl::Event decided;
@@ -135,6 +172,42 @@ void OpenClHashBackend::free_scan_table() {
 void OpenClHashBackend::hash_merge() {
   merge_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
   done_ = device_.task(merge_kernel_, Stage::HashMerge, cl_runtime::present({&done_}));
+  refit_kernel_.setArg(2, static_cast<cl_uint>(scan_number_));
+  done_ = device_.task(refit_kernel_, Stage::HashRefit, cl_runtime::present({&done_}));
+}
+
+void OpenClHashBackend::set_registration_points(const std::vector<float>& xyz) {
+  registration_n_ = static_cast<std::uint32_t>(xyz.size() / 3);
+  if (registration_n_ > params_.registration_points)
+    throw std::logic_error("more registration points than --registration-points");
+  if (registration_n_ == 0) return;
+  staged_points_ = xyz;  // the write may still read them after this returns
+  cl::Event written;
+  device_.upload(registration_points_, sizeof(float) * xyz.size(), staged_points_.data(),
+                 cl_runtime::present({&done_}), &written);
+  done_ = written;
+}
+
+RegistrationSystem OpenClHashBackend::registration_system(const esoc_rigid& pose, float max_residual_sq,
+                                                          float kernel_sq) {
+  RegistrationSystem system{};
+  try {
+    cl::Event rows;
+    if (registration_n_ > 0) {
+      rows_kernel_.setArg(1, static_cast<cl_uint>(registration_n_));
+      set_rigid_args(rows_kernel_, 2, pose);
+      rows_kernel_.setArg(9, max_residual_sq);
+      rows_kernel_.setArg(10, kernel_sq);
+      rows = device_.ndrange(rows_kernel_, Stage::Register, ndrange_size(registration_n_, params_.registration_points),
+                             kLocalSize, cl_runtime::present({&done_}));
+    }
+    sum_kernel_.setArg(1, static_cast<cl_uint>(registration_n_));
+    done_ = device_.task(sum_kernel_, Stage::Register, cl_runtime::present({&rows, &done_}));
+    device_.download(system_, sizeof(system), system.data(), {done_});
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("registration's normal equations", e);
+  }
+  return system;
 }
 
 Counters OpenClHashBackend::finish(StageTimes* times) {

@@ -1,6 +1,7 @@
 // The hash engine's stages as the kernels of kernels/hash/ on one device:
-// hash_points data-parallel (one work-item per point, a fixed launch
-// geometry), the insertion and the merge as single work-item tasks.
+// hash_points and register_rows data-parallel (one work-item per point, a
+// fixed launch geometry), the insertion, the merge, the plane fits and the
+// registration sum as single work-item tasks.
 #pragma once
 
 #include "cl_device.hpp"
@@ -15,6 +16,9 @@ class OpenClHashBackend final : public HashBackend {
   std::string describe() const override { return device_.description(); }
   void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
   void hash_merge() override;
+  void set_registration_points(const std::vector<float>& xyz) override;
+  RegistrationSystem registration_system(const esoc_rigid& pose, float max_residual_sq,
+                                         float kernel_sq) override;
   std::vector<float> read_map() override;
   Counters finish(StageTimes* times) override;
 
@@ -27,14 +31,18 @@ class OpenClHashBackend final : public HashBackend {
   void warm_up();
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
   void upload_map(const std::vector<esoc_map_slot>& map);  // a new map table of map.size() slots
+  void set_map_args();
   void grow_map(std::uint32_t slots);                      // the map rehashed into more slots, on the host
   std::vector<esoc_map_slot> download_map();               // the whole map table, after the work so far
 
   Params params_;
   OpenClDevice device_;
   cl::Program program_;
-  cl::Kernel points_kernel_, scan_kernel_, merge_kernel_;
-  cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, counters_;
+  cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
+  cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, counters_;
+  cl::Buffer registration_points_, rows_, system_;
+  std::uint32_t registration_n_ = 0;  // points in registration_points_
+  std::vector<float> staged_points_;  // their host copy, until the write is done
   std::uint32_t scan_number_ = 0;  // the current scan's, marking its scan-table slots
   std::uint32_t map_slots_ = 0;    // the map table's size now (it grows by need)
   std::uint32_t map_size_ = 0;     // voxels in the map after the last finish

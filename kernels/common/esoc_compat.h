@@ -10,6 +10,8 @@
  * bit-exact across backends): OpenCL C contracts a * b + c into an FMA by
  * default, and the C++ reference is built with -ffp-contract=off. */
 #pragma OPENCL FP_CONTRACT OFF
+typedef short esoc_i16;
+typedef ushort esoc_u16;
 typedef int esoc_i32;
 typedef uint esoc_u32;
 typedef long esoc_i64; /* 64-bit in every OpenCL C dialect */
@@ -18,10 +20,13 @@ typedef ulong esoc_u64;
 #define ESOC_FN static inline
 #define ESOC_GLOBAL __global /* the address space of a table the host allocates */
 #define esoc_fabsf(v) fabs(v)
+#define esoc_sqrtf(v) sqrt(v)
 #define esoc_isfinite(v) isfinite(v)
 #else
 #include <cmath>
 #include <cstdint>
+typedef std::int16_t esoc_i16;
+typedef std::uint16_t esoc_u16;
 typedef std::int32_t esoc_i32;
 typedef std::uint32_t esoc_u32;
 typedef std::int64_t esoc_i64;
@@ -30,6 +35,7 @@ typedef std::uint64_t esoc_u64;
 #define ESOC_FN static inline
 #define ESOC_GLOBAL
 #define esoc_fabsf(v) std::fabs(v)
+#define esoc_sqrtf(v) std::sqrt(v)
 #define esoc_isfinite(v) std::isfinite(v)
 #ifdef __FAST_MATH__
 #error "esoc-lam's bit-exact float semantics need IEEE arithmetic: do not build with -ffast-math"

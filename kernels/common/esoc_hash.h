@@ -21,8 +21,11 @@
  * slot belongs to the scan whose number it holds; a slot of any other scan
  * is free, so the table is never cleared (the host numbers the scans from 1,
  * and frees every slot when the 32-bit number starts over).
- * The map table holds one voxel's point per slot. Same layout in OpenCL C and
- * C++ (8-byte alignment: 16, 32 and 24 bytes). */
+ * The map table holds one voxel's point per slot, and the plane through its
+ * neighbourhood that registration aligns scans to (esoc_register.h): the
+ * normal in units of 1/32767, whether the neighbourhood is a plane, and the
+ * scan that last fitted it. Same layout in OpenCL C and C++ (8-byte
+ * alignment: 16, 32 and 32 bytes). */
 typedef struct {
   esoc_u64 key;
   esoc_u32 voxel, scan;
@@ -35,7 +38,10 @@ typedef struct {
 
 typedef struct {
   esoc_u64 key;
-  float x, y, z, unused;
+  float x, y, z;
+  esoc_i16 nx, ny, nz;
+  esoc_u16 planar;     /* 1: the normal holds a plane; 0: too few neighbours, or not flat */
+  esoc_u32 fitted_in;  /* the scan number that fitted it; 0: never */
 } esoc_map_slot;
 
 ESOC_FN int esoc_in_world(esoc_p3f p) {

@@ -4,15 +4,16 @@
  * of a place carries the least drift). A new voxel of fewer than `min_points`
  * points next to a voxel of at least that many is taken for range outliers of
  * that surface and dropped (counted as sparse); an isolated sparse one, a far
- * surface seen thinly, is kept (docs/hash-engine.md, step 7). Cost linear in
- * the scan's voxels, whatever the map's size. */
+ * surface seen thinly, is kept (docs/hash-engine.md, step 7). The slots of
+ * the appended voxels go to `appended`, whose planes hash_refit fits. Cost
+ * linear in the scan's voxels, whatever the map's size. */
 #include "common/esoc_hash.h"
 #include "common/esoc_kernel.h"
 
 ESOC_TASK __kernel void hash_merge(__global const esoc_scan_slot *restrict table, __global const esoc_voxel_sum *restrict sums,
                                    uint max_mask, uint scan, float inv_scale, uint min_points, uint map_mask,
                                    uint map_capacity, __global esoc_map_slot *restrict map,
-                                   __global uint *restrict counters) {
+                                   __global uint *restrict appended_slots, __global uint *restrict counters) {
   uint voxels = counters[ESOC_C_SCAN_VOXELS];
   uint scan_mask = esoc_scan_mask(counters[ESOC_C_POINTS_IN], ESOC_INPUT_CAP, max_mask);
   uint size = counters[ESOC_C_MAP_SIZE];
@@ -36,10 +37,13 @@ ESOC_TASK __kernel void hash_merge(__global const esoc_scan_slot *restrict table
     esoc_p3f m = esoc_to_metres(esoc_centroid(s->sx, s->sy, s->sz, s->count), inv_scale);
     map[at].key = key;
     ++size;
-    ++appended;
+    appended_slots[appended++] = at;
     map[at].x = m.x;
     map[at].y = m.y;
     map[at].z = m.z;
+    map[at].nx = map[at].ny = map[at].nz = 0;
+    map[at].planar = 0;
+    map[at].fitted_in = 0;
   }
   counters[ESOC_C_MAP_SIZE] = size;
   counters[ESOC_C_MAP_MATCHED] = matched;

@@ -1,0 +1,23 @@
+// Where the next scan should be, before registration looks: the last
+// registered pose moved by the odometry's motion since the last scan, or,
+// without odometry, by the last scan-to-scan motion again (constant
+// velocity). The first scan starts at its odometry pose, or at the origin.
+#pragma once
+
+#include <optional>
+
+#include "pose.hpp"
+
+namespace esoc {
+
+class MotionPrior {
+ public:
+  Pose3 predict(const std::optional<Pose3>& odometry) const;
+  // The pose the scan was registered at, and its odometry if any.
+  void update(const Pose3& registered, const std::optional<Pose3>& odometry);
+
+ private:
+  std::optional<Pose3> last_, before_last_, last_odometry_;
+};
+
+}  // namespace esoc

@@ -1,0 +1,171 @@
+#include "registration.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace esoc {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// Fewer correspondences than this (or than this share of the points) leave
+// the prior as it is: too little of the scan sees the map.
+constexpr std::uint32_t kMinCorrespondences = 50;
+constexpr double kMinCorrespondenceShare = 0.05;
+// The scaled system's least eigenvalue, per unit of weight, below which a
+// direction counts as unconstrained (a corridor's length: about 0.001 in the
+// corridor test; open rooms and BALM's office are above 0.05).
+constexpr double kDegenerateEigenvalue = 0.01;
+// Converged once a step moves less than this.
+constexpr double kStepTranslation = 1e-4;  // m
+constexpr double kStepRotation = 1e-5;     // rad
+// A result this far from the prior is taken for a false alignment, not a
+// correction: odometry between two scans is not that wrong.
+constexpr double kJumpDistances = 3.0;  // registration distances
+constexpr double kJumpDeg = 10.0;
+
+double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k]) / ESOC_REG_ONE; }
+
+}  // namespace
+
+std::vector<float> registration_points(const Params& params, const std::vector<float>& xyz) {
+  const std::size_t n = xyz.size() / 3;
+  const float range_sq = params.max_range_sq(), scale = params.scale_f();
+  const std::int32_t floor = params.floor_fixed();
+  auto usable = [&](std::size_t i) {
+    const esoc_p3f p{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+    return esoc_hash_local_status(p, range_sq, scale, floor) == ESOC_POINT_VOXEL;
+  };
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += usable(i);
+  const std::size_t stride = (count + params.registration_points - 1) / params.registration_points;
+  std::vector<float> out;
+  out.reserve(3 * std::min<std::size_t>(count, params.registration_points));
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (usable(i) && seen++ % stride == 0) out.insert(out.end(), &xyz[3 * i], &xyz[3 * i + 3]);
+  return out;
+}
+
+RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m) {
+  Eigen::Matrix<double, 6, 6> h;
+  Vec6 g;
+  int k = 0;
+  for (int a = 0; a < 6; ++a) {
+    for (int b = a; b < 6; ++b) h(a, b) = h(b, a) = term(system, k++);
+    g(a) = term(system, ESOC_REG_G + a);
+  }
+  const std::vector<int> dofs = mode == Registration::Planar ? std::vector<int>{0, 1, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
+  const int m = static_cast<int>(dofs.size());
+  Eigen::MatrixXd hs(m, m);
+  Eigen::VectorXd gs(m);
+  double weight = 0;  // the translation part's trace: the weight of the normals it sees
+  for (int i = 0; i < m; ++i) {
+    gs(i) = g(dofs[i]);
+    if (dofs[i] < 3) weight += h(dofs[i], dofs[i]);
+    for (int j = 0; j < m; ++j) hs(i, j) = h(dofs[i], dofs[j]);
+  }
+  RegistrationStep step;
+  if (!(weight > 0) || !(lever_arm_m > 0)) {
+    step.degenerate = true;
+    step.held = static_cast<std::uint32_t>(m);
+    return step;
+  }
+  // In units where a rotation is the displacement it makes at the lever
+  // arm, per unit of weight: A u = -b with delta = S u. Directions of A whose
+  // eigenvalue is below the bound are held at the prior (no update along
+  // them); the others are solved.
+  Eigen::VectorXd s(m);
+  for (int i = 0; i < m; ++i) s(i) = dofs[i] < 3 ? 1.0 : 1.0 / lever_arm_m;
+  const Eigen::MatrixXd a = s.asDiagonal() * hs * s.asDiagonal() / weight;
+  const Eigen::VectorXd b = s.asDiagonal() * gs / weight;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
+  for (int i = 0; i < m; ++i) {
+    const double lambda = eig.eigenvalues()(i);
+    if (lambda < kDegenerateEigenvalue) {
+      ++step.held;
+      continue;
+    }
+    const Eigen::VectorXd v = eig.eigenvectors().col(i);
+    u -= v * (v.dot(b) / lambda);
+  }
+  step.degenerate = step.held == static_cast<std::uint32_t>(m);
+  const Eigen::VectorXd d = s.asDiagonal() * u;
+  for (int i = 0; i < m; ++i) step.delta(dofs[i]) = d(i);
+  return step;
+}
+
+Pose3 apply_step(const Pose3& pose, const Vec6& delta) {
+  const Eigen::Vector3d w = delta.tail<3>();
+  const double angle = w.norm();
+  const Eigen::Matrix3d rot =
+      angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  Pose3 out = Pose3::Identity();
+  out.linear() = rot * pose.linear();
+  out.translation() = pose.translation() + delta.head<3>();
+  return out;
+}
+
+Registrar::Registrar(const Params& params) : params_(params) {}
+
+double Registrar::max_distance() const {
+  const double most = params_.registration_distance_m;
+  if (deviations_ == 0) return most;
+  const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
+  return std::clamp(3.0 * sigma, most / 3.0, most);
+}
+
+RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, std::uint32_t points,
+                                    double lever_arm_m) {
+  RegistrationResult res;
+  res.ran = true;
+  res.pose = prior;
+  const double tau = max_distance(), kernel = tau / 3.0;
+  res.max_distance_m = tau;
+  const auto max_residual_sq = static_cast<float>(tau * tau), kernel_sq = static_cast<float>(kernel * kernel);
+  const auto needed =
+      std::max(kMinCorrespondences, static_cast<std::uint32_t>(std::ceil(kMinCorrespondenceShare * points)));
+  Pose3 pose = prior;
+  for (std::uint32_t it = 0; it < params_.registration_iterations; ++it) {
+    const RegistrationSystem s = backend.registration_system(rigid_of(pose), max_residual_sq, kernel_sq);
+    res.iterations = it + 1;
+    res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
+    const double weight = term(s, 0) + term(s, 3) + term(s, 5);  // H's translation diagonal
+    res.residual_m = weight > 0 ? std::sqrt(term(s, ESOC_REG_E) / weight) : 0.0;
+    if (res.correspondences < needed) {
+      res.fallback = "few correspondences";
+      break;
+    }
+    const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m);
+    res.held = step.held;
+    if (step.degenerate) {
+      res.fallback = "degenerate";
+      break;
+    }
+    pose = apply_step(pose, step.delta);
+    if (step.delta.head<3>().norm() < kStepTranslation && step.delta.tail<3>().norm() < kStepRotation) break;
+  }
+  const Pose3 correction = prior.inverse() * pose;
+  res.correction_m = correction.translation().norm();
+  res.correction_deg = Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI;
+  if (!res.fallback &&
+      (res.correction_m > kJumpDistances * params_.registration_distance_m || res.correction_deg > kJumpDeg))
+    res.fallback = "jump";
+  if (res.fallback) {
+    res.correction_m = res.correction_deg = 0;
+    return res;
+  }
+  res.pose = pose;
+  // The motion error this scan's prior had, as the largest displacement of a
+  // point at the lever arm (KISS-ICP's model deviation).
+  const double deviation = res.correction_m + lever_arm_m * res.correction_deg * M_PI / 180.0;
+  deviation_sq_sum_ += deviation * deviation;
+  ++deviations_;
+  return res;
+}
+
+}  // namespace esoc

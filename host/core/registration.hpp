@@ -1,0 +1,71 @@
+// Scan-to-map registration (docs/registration.md): Gauss-Newton on the
+// point-to-plane residuals of the backend's fixed-point normal equations,
+// from a prior pose, with a Geman-McClure kernel, a correspondence distance
+// that adapts to the motion error seen so far, a bounded number of
+// iterations, and a fall-back to the prior (said, never a jump) when the map
+// is empty, the correspondences are too few or the geometry does not fix
+// the pose.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hash_backend.hpp"
+#include "params.hpp"
+#include "pose.hpp"
+
+namespace esoc {
+
+struct RegistrationResult {
+  bool ran = false;              // registration was on for this scan
+  Pose3 pose = Pose3::Identity();  // registered, or the prior when it fell back
+  const char* fallback = nullptr;  // why the prior was kept; nullptr when aligned
+  std::uint32_t iterations = 0;
+  std::uint32_t correspondences = 0;  // at the last iteration
+  std::uint32_t held = 0;             // directions the geometry left to the prior, last iteration
+  double residual_m = 0;              // weighted RMS point-to-plane residual, last iteration
+  double max_distance_m = 0;          // the correspondence distance used
+  double correction_m = 0, correction_deg = 0;  // of the result against the prior
+};
+
+// The points registration aligns (packed xyz, LiDAR frame): the scan's
+// points in scope and above the floor, every k-th so that at most
+// params.registration_points remain.
+std::vector<float> registration_points(const Params& params, const std::vector<float>& xyz);
+
+// One Gauss-Newton step: the update (translation, then rotation about the
+// sensor's position, world frame) that the summed system asks for, in the
+// mode's degrees of freedom. Directions the geometry leaves unconstrained
+// (an eigenvalue of the system, scaled per unit of weight with rotations as
+// displacements at `lever_arm_m`, below a bound: a corridor's length, the
+// height over a cut floor) are `held` at the prior, not solved; `degenerate`
+// when every direction is.
+struct RegistrationStep {
+  bool degenerate = false;
+  std::uint32_t held = 0;
+  Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
+};
+RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m);
+
+// The pose moved by a step: R' = exp(w) R, t' = t + v.
+Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);
+
+class Registrar {
+ public:
+  explicit Registrar(const Params& params);
+
+  // Aligns the `points` last given to the backend (set_registration_points),
+  // whose RMS range is `lever_arm_m`, to its map, from `prior`.
+  RegistrationResult align(HashBackend& backend, const Pose3& prior, std::uint32_t points, double lever_arm_m);
+  // The distance correspondences may be apart now.
+  double max_distance() const;
+
+ private:
+  Params params_;
+  double deviation_sq_sum_ = 0;  // squared motion errors seen (the prior against the result)
+  std::uint32_t deviations_ = 0;
+};
+
+}  // namespace esoc
