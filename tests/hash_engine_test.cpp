@@ -132,6 +132,7 @@ TEST(HashEngine, AScaleThatWouldOverflowWorldCoordinatesIsRefused) {
     EXPECT_NE(std::string(e.what()).find("parameter scale"), std::string::npos) << e.what();
   }
   p.engine = Engine::Paper;  // the paper's map is sensor-local: range * scale bounds it
+  p.registration = Registration::Off;
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -243,6 +244,7 @@ TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {
   Params p = hash_params();
   p.hash_leaf_m = 0.001;
   p.max_range_m = 1100;
+  p.registration = Registration::Off;  // its lever arms are bounded to 200 m
   p.floor_z_m = -1100;
   p.hash_min_points = 3;
   const std::vector<Step> steps = {{{0.0005f, 0.0005f, -1048.5755f, 0.0005f, -0.0005f, 1048.5755f,

@@ -15,10 +15,13 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 // the prior as it is: too little of the scan sees the map.
 constexpr std::uint32_t kMinCorrespondences = 50;
 constexpr double kMinCorrespondenceShare = 0.05;
-// The scaled system's least eigenvalue, per unit of weight, below which a
-// direction counts as unconstrained (a corridor's length: about 0.001 in the
-// corridor test; open rooms and BALM's office are above 0.05).
-constexpr double kDegenerateEigenvalue = 0.01;
+// An eigenvalue of the scaled system, per unit of weight, below which its
+// direction counts as unconstrained and is held at the prior. Of 0.01, 0.02,
+// 0.05 and 0.1, 0.05 did best on the simulated loop at 2 m, whose scans
+// often see one wall and a table (registration on exact odometry: 18.4,
+// 0.00, 0.00, 0.00 % of the map off the surface; planar 27.6, 0.05, 0.00,
+// 0.00 %).
+constexpr double kDegenerateEigenvalue = 0.05;
 // Converged once a step moves less than this.
 constexpr double kStepTranslation = 1e-4;  // m
 constexpr double kStepRotation = 1e-5;     // rad
