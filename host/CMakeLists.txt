@@ -86,6 +86,7 @@ add_library(esoc_eval STATIC
   eval/nearest.cpp
   eval/quality.cpp
   eval/reference.cpp
+  eval/trajectory_error.cpp
   eval/voxel_grid.cpp)
 add_library(esoc::eval ALIAS esoc_eval)
 target_include_directories(esoc_eval PUBLIC eval)

@@ -10,7 +10,10 @@
 #include "folder_source.hpp"
 #include "input_flags.hpp"
 #include "params_flags.hpp"
+#include "map_engine.hpp"
+#include "poses.hpp"
 #include "sequence.hpp"
+#include "trajectory_error.hpp"
 #include "world_file.hpp"
 
 namespace esoc::cli {
@@ -32,6 +35,42 @@ void print(const char* what, const eval::CloudQuality& q) {
               "bbox [%.2f %.2f %.2f]..[%.2f %.2f %.2f]\n",
               what, q.points, 100 * q.error_share, q.mean_error_m, 100 * q.coverage_share, q.mean_spacing_m, q.min.x(),
               q.min.y(), q.min.z(), q.max.x(), q.max.y(), q.max.z());
+}
+
+nlohmann::ordered_json json(const eval::TrajectoryError& t) {
+  nlohmann::ordered_json relative = nlohmann::ordered_json::array();
+  for (const auto& r : t.relative)
+    relative.push_back({{"length_m", r.length_m},
+                        {"pairs", r.pairs},
+                        {"translation_pct", r.translation_pct},
+                        {"rotation_deg_per_m", r.rotation_deg_per_m}});
+  return {{"poses", t.poses},
+          {"path_m", t.path_m},
+          {"ate_aligned_m", t.ate_aligned_m},
+          {"ate_first_m", t.ate_first_m},
+          {"relative", relative}};
+}
+
+void print(const eval::TrajectoryError& t, const std::string& path) {
+  std::printf("trajectory %s: %zu poses over %.1f m  ATE %.3f m aligned, %.3f m from the first pose", path.c_str(),
+              t.poses, t.path_m, t.ate_aligned_m, t.ate_first_m);
+  for (const auto& r : t.relative)
+    if (r.pairs > 0)
+      std::printf("  RPE/%g m %.2f %% %.3f deg/m", r.length_m, r.translation_pct, r.rotation_deg_per_m);
+  std::printf("\n");
+}
+
+// The run's trajectory (one pose per scan run) against the truth, when the
+// map recorded one.
+std::optional<eval::TrajectoryError> score_trajectory(const RunRecord* record, const std::vector<Pose3>& truth) {
+  if (!record || record->trajectory.empty()) return std::nullopt;
+  const PoseFile file = read_poses(record->trajectory, parse_pose_format(record->trajectory_format));
+  if (file.poses.size() != truth.size())
+    throw std::runtime_error(record->trajectory + ": " + std::to_string(file.poses.size()) + " poses for the " +
+                             std::to_string(truth.size()) + " scans of the run record");
+  std::vector<Pose3> estimate;
+  for (const PoseEntry& e : file.poses) estimate.push_back(e.pose);
+  return eval::trajectory_error(estimate, truth);
 }
 
 }  // namespace
@@ -61,11 +100,13 @@ int run_evaluate(const std::vector<std::string>& given) {
   if (gt_path.empty() && fs::exists(fs::path(input) / "gt_poses.txt")) gt_path = (fs::path(input) / "gt_poses.txt").string();
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
-  const Sequence seq = Sequence::open(input, in.sequence);
+  SequenceOptions so = in.sequence;
+  so.poses_optional = !gt_path.empty();  // a map made by registration alone
+  const Sequence seq = Sequence::open(input, so);
   SequenceOptions gso = in.sequence;
   if (!gt_path.empty()) gso.poses = gt_path, gso.format = PoseFormat::Auto;
-  std::vector<Pose3> odometry = seq.poses();
-  std::vector<Pose3> truth = gt_path.empty() ? odometry : Sequence::open(input, gso).poses();
+  std::vector<Pose3> truth = gt_path.empty() ? seq.poses() : Sequence::open(input, gso).poses();
+  std::vector<Pose3> odometry = seq.has_poses() ? seq.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans
   // made fewer), unless a gate flag asks what another gate would have mapped.
   std::size_t scans = seq.size();
@@ -85,7 +126,10 @@ int run_evaluate(const std::vector<std::string>& given) {
   std::optional<sim::World> world;
   if (!world_path.empty()) world = read_world(world_path);
   FolderSource source(seq, scans);
-  const eval::Evaluation e = eval::evaluate(map, source, odometry, truth, mapped, world, params, qo);
+  // A map made by registration alone is in the first scan's frame.
+  const std::vector<float> placed = seq.has_poses() ? map : transform_points(map, truth.front());
+  const eval::Evaluation e = eval::evaluate(placed, source, odometry, truth, mapped, world, params, qo);
+  const std::optional<eval::TrajectoryError> traj = gt_path.empty() ? std::nullopt : score_trajectory(record, truth);
   const eval::CloudQuality &mq = e.map, &bq = e.baseline;
 
   const std::string truth_name = world_path.empty() ? "reference cloud" : world_path;
@@ -94,11 +138,12 @@ int run_evaluate(const std::vector<std::string>& given) {
               params.max_range_m, e.mapped_scans);
   print("map", mq);
   print("baseline", bq);
+  if (traj) print(*traj, record->trajectory);
   if (!row.empty())
     std::printf("| %s | %.2f %% | %.1f %% | %zu | %.2f %% | %.1f %% | %zu |\n", row.c_str(), 100 * mq.error_share,
                 100 * mq.coverage_share, mq.points, 100 * bq.error_share, 100 * bq.coverage_share, bq.points);
   if (!out.empty()) {
-    const nlohmann::ordered_json doc = {{"map", map_path},
+    nlohmann::ordered_json doc = {{"map", map_path},
                                         {"truth", truth_name},
                                         {"error_threshold_m", qo.error_threshold_m},
                                         {"coverage_radius_m", qo.coverage_radius_m},
@@ -106,6 +151,7 @@ int run_evaluate(const std::vector<std::string>& given) {
                                         {"mapped_scans", e.mapped_scans},
                                         {"map_quality", json(mq)},
                                         {"baseline_quality", json(bq)}};
+    if (traj) doc["trajectory"] = json(*traj);
     write_atomically(out, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
   }
   return 0;

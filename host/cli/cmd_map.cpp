@@ -81,9 +81,8 @@ int run_map(const std::vector<std::string>& tokens) {
   cl.binary = args.text("binary", "");
   cl.onchip = args.enabled("onchip");
   cl.buffers = buffer_mode(args.text("buffers", "device"));
-  const InputFlags in = read_input_flags(args);
+  InputFlags in = read_input_flags(args);
   const std::string& input = in.input;
-  const SequenceOptions& so = in.sequence;
   const std::uint64_t max_scans = args.count("max-scans", 0);
   const std::uint64_t snapshot_every = args.count("snapshot-every", 0);
   const std::string snapshot_dir = args.text("snapshot-dir", "");
@@ -91,6 +90,8 @@ int run_map(const std::vector<std::string>& tokens) {
     throw UsageError("--snapshot-every and --snapshot-dir go together");
   const Params params = read_params(args);
   args.finish();
+  in.sequence.poses_optional = params.registration != Registration::Off;  // registration alone maps without
+  const SequenceOptions& so = in.sequence;
   if (input.empty()) throw UsageError("--input is required");
   if (cl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
@@ -115,15 +116,14 @@ int run_map(const std::vector<std::string>& tokens) {
   Scan scan;  // its memory reused from scan to scan
   std::size_t mapped = 0;
   while (source.next(scan)) {
-    if (!scan.pose) throw std::runtime_error(scan.name + ": no odometry pose to map it with");
     ScanRecord r;
     try {
-      r = pipeline.process(scan.index, scan.xyz, *scan.pose);
+      r = pipeline.process(scan.index, scan.xyz, scan.pose);
     } catch (const std::length_error& e) {
       throw std::runtime_error(scan.name + ": " + e.what());
     }
     records.push_back(r);
-    used.push_back(*scan.pose);
+    used.push_back(r.pose);
     times.push_back(scan.time);
     if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0)
       write_pcd(snapshot_name(snapshot_dir, scan.index), pipeline.map(frame));
@@ -141,7 +141,7 @@ int run_map(const std::vector<std::string>& tokens) {
   }
   RunRecord record;
   record.input = std::filesystem::absolute(input).string();
-  record.poses = std::filesystem::absolute(seq.pose_path()).string();
+  record.poses = seq.has_poses() ? std::filesystem::absolute(seq.pose_path()).string() : "";
   record.pose_format = pose_format_name(seq.pose_format());
   record.time_tolerance_s = so.time_tolerance_s;
   record.frame = frame_name;

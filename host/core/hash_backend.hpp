@@ -63,10 +63,10 @@ class HashBackend : public Backend {
   // Registration (docs/registration.md): the scan points to align (packed
   // xyz, LiDAR frame, at most registration_points), then one iteration's
   // normal equations at `pose` against the map as the last merge left it,
-  // correspondences within one voxel side and a residual of at most
-  // sqrt(max_residual_sq), weighted for the kernel width sqrt(kernel_sq).
+  // correspondences within sqrt(max_dist_sq), weighted for the kernel width
+  // sqrt(kernel_sq).
   virtual void set_registration_points(const std::vector<float>& xyz) = 0;
-  virtual RegistrationSystem registration_system(const esoc_rigid& pose, float max_residual_sq,
+  virtual RegistrationSystem registration_system(const esoc_rigid& pose, float max_dist_sq,
                                                  float kernel_sq) = 0;
   // The map, world frame, in key order (hash_map_points).
   virtual std::vector<float> read_map() = 0;

@@ -1,11 +1,36 @@
 #include "motion_prior.hpp"
 
+#include <cmath>
+
+#include <Eigen/Geometry>
+
 namespace esoc {
+namespace {
+
+// The rotation made orthonormal again: a chain of compositions (constant
+// velocity composes each pose with the last two) lets rounding grow, and
+// Isometry3d::inverse() takes the transpose for the inverse.
+Pose3 orthonormal(Pose3 pose) {
+  pose.linear() = Eigen::Quaterniond(pose.linear()).normalized().toRotationMatrix();
+  return pose;
+}
+
+// The last motion's x, y and yaw alone. What registration cannot see (the
+// height over a floor the scope cuts, say) it holds at the prior: a full
+// constant velocity would carry such a direction's first error on forever.
+Pose3 planar_part(const Pose3& motion) {
+  Pose3 out = Pose3::Identity();
+  out.linear() = Eigen::AngleAxisd(std::atan2(motion(1, 0), motion(0, 0)), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  out.translation() = Eigen::Vector3d(motion(0, 3), motion(1, 3), 0);
+  return out;
+}
+
+}  // namespace
 
 Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry) const {
   if (!last_) return odometry ? *odometry : Pose3::Identity();
-  if (odometry && last_odometry_) return *last_ * (last_odometry_->inverse() * *odometry);
-  if (before_last_) return *last_ * (before_last_->inverse() * *last_);
+  if (odometry && last_odometry_) return orthonormal(*last_ * (last_odometry_->inverse() * *odometry));
+  if (before_last_) return orthonormal(*last_ * planar_part(before_last_->inverse() * *last_));
   return *last_;
 }
 

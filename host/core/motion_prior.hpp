@@ -1,7 +1,8 @@
 // Where the next scan should be, before registration looks: the last
 // registered pose moved by the odometry's motion since the last scan, or,
-// without odometry, by the last scan-to-scan motion again (constant
-// velocity). The first scan starts at its odometry pose, or at the origin.
+// without odometry, by the last scan-to-scan motion's x, y and yaw again
+// (constant velocity on the ground). The first scan starts at its odometry
+// pose, or at the origin.
 #pragma once
 
 #include <optional>

@@ -94,7 +94,7 @@ const std::vector<ParamField>& param_fields() {
       ESOC_COUNT("registration-iterations", Registration, "N", registration_iterations,
                  "most Gauss-Newton iterations per scan"),
       ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
-                  "largest correspondence distance (where the adaptive one starts)"),
+                  "correspondence distance; grows with the priors' errors, up to two voxel sides"),
   };
   return fields;
 }

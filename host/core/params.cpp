@@ -71,7 +71,6 @@ std::int32_t Params::neighbour_fixed() const {
 }
 float Params::match_tolerance() const { return static_cast<float>(match_m); }
 float Params::hash_inv_leaf() const { return static_cast<float>(1.0 / hash_leaf_m); }
-float Params::registration_search_sq() const { return static_cast<float>(hash_leaf_m * hash_leaf_m); }
 
 namespace {
 

@@ -43,7 +43,7 @@ struct Params {
   std::uint32_t hash_min_points = 3;
   // Registration (the hash engine's default is 6-DoF): at most this many
   // scan points (every k-th in scope), iterations, and the correspondence
-  // distance it starts from and never exceeds.
+  // distance (it grows with the priors' errors, up to two voxel sides).
   Registration registration = Registration::Off;
   std::uint32_t registration_points = 2048;
   std::uint32_t registration_iterations = 10;
@@ -60,7 +60,6 @@ struct Params {
   std::int32_t neighbour_fixed() const;
   float match_tolerance() const;
   float hash_inv_leaf() const;
-  float registration_search_sq() const;  // correspondences within one voxel side
   // Hash engine tables, powers of two: the scan table above the input
   // capacity (n points make at most n voxels), the map table at least twice
   // the map capacity (load at most 1/2), so that linear probing always ends.

@@ -92,11 +92,11 @@ void ReferenceHashBackend::hash_merge() {
   clock_.timed(Stage::HashRefit, [&] { reference::hash_refit(counters_, tables_); });
 }
 
-RegistrationSystem ReferenceHashBackend::registration_system(const esoc_rigid& pose, float max_residual_sq,
+RegistrationSystem ReferenceHashBackend::registration_system(const esoc_rigid& pose, float max_dist_sq,
                                                              float kernel_sq) {
   RegistrationSystem s{};
   clock_.timed(Stage::Register, [&] {
-    s = reference::registration_system(params_, registration_points_, pose, tables_, max_residual_sq, kernel_sq);
+    s = reference::registration_system(params_, registration_points_, pose, tables_, max_dist_sq, kernel_sq);
   });
   return s;
 }

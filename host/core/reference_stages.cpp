@@ -308,13 +308,13 @@ void hash_refit(const Counters& c, HashTables& t) {
 }
 
 RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,
-                                       const HashTables& t, float max_residual_sq, float kernel_sq) {
+                                       const HashTables& t, float max_dist_sq, float kernel_sq) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
-  const float inv_leaf = p.hash_inv_leaf(), search_sq = p.registration_search_sq();
+  const float inv_leaf = p.hash_inv_leaf();
   RegistrationSystem sum{}, row{};
   for (std::size_t i = 0; i < xyz.size() / 3; ++i) {
-    esoc_reg_row({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, pose, t.map.data(), mask, inv_leaf, search_sq,
-                 max_residual_sq, kernel_sq, row.data());
+    esoc_reg_row({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, pose, t.map.data(), mask, inv_leaf, max_dist_sq,
+                 kernel_sq, row.data());
     for (int k = 0; k < ESOC_REG_TERMS; ++k) sum[k] += row[k];
   }
   return sum;

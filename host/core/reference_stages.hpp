@@ -43,6 +43,6 @@ void hash_refit(const Counters& c, HashTables& t);
 
 // Registration's system at `pose` for the points `xyz` (register.cl).
 RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,
-                                       const HashTables& t, float max_residual_sq, float kernel_sq);
+                                       const HashTables& t, float max_dist_sq, float kernel_sq);
 
 }  // namespace esoc::reference

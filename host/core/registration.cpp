@@ -116,10 +116,14 @@ Pose3 apply_step(const Pose3& pose, const Vec6& delta) {
 Registrar::Registrar(const Params& params) : params_(params) {}
 
 double Registrar::max_distance() const {
-  const double most = params_.registration_distance_m;
-  if (deviations_ == 0) return most;
+  // From --registration-distance up to the two cells the search reaches, as
+  // the priors' errors grow (three of their standard deviations, KISS-ICP's
+  // rule). Not below: on the simulated loop a bound under the default 0.10 m
+  // lost track without odometry (0.05 m: 0.35 m ATE against 0.003 m).
+  const double least = params_.registration_distance_m, most = 2.0 * params_.hash_leaf_m;
+  if (deviations_ == 0) return least;
   const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
-  return std::clamp(3.0 * sigma, most / 3.0, most);
+  return std::clamp(3.0 * sigma, least, most);
 }
 
 RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, std::uint32_t points,
@@ -129,12 +133,12 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
   res.pose = prior;
   const double tau = max_distance(), kernel = tau / 3.0;
   res.max_distance_m = tau;
-  const auto max_residual_sq = static_cast<float>(tau * tau), kernel_sq = static_cast<float>(kernel * kernel);
+  const auto max_dist_sq = static_cast<float>(tau * tau), kernel_sq = static_cast<float>(kernel * kernel);
   const auto needed =
       std::max(kMinCorrespondences, static_cast<std::uint32_t>(std::ceil(kMinCorrespondenceShare * points)));
   Pose3 pose = prior;
   for (std::uint32_t it = 0; it < params_.registration_iterations; ++it) {
-    const RegistrationSystem s = backend.registration_system(rigid_of(pose), max_residual_sq, kernel_sq);
+    const RegistrationSystem s = backend.registration_system(rigid_of(pose), max_dist_sq, kernel_sq);
     res.iterations = it + 1;
     res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
     const double weight = term(s, 0) + term(s, 3) + term(s, 5);  // H's translation diagonal

@@ -8,6 +8,7 @@ FolderSource::FolderSource(const Sequence& sequence, std::size_t limit)
     : sequence_(sequence), count_(limit ? std::min(limit, sequence.size()) : sequence.size()) {}
 
 std::string FolderSource::describe() const {
+  if (!sequence_.has_poses()) return std::to_string(sequence_.size()) + " scans, no poses";
   return std::to_string(sequence_.size()) + " scans, poses " + sequence_.pose_path() + " [" +
          pose_format_name(sequence_.pose_format()) + "]";
 }
@@ -19,7 +20,7 @@ bool FolderSource::next(Scan& scan) {
   scan.index = at_;
   scan.time = e.time;
   scan.has_time = e.has_time;
-  scan.pose = e.pose;
+  scan.pose = sequence_.has_poses() ? std::optional<Pose3>(e.pose) : std::nullopt;
   scan.name = e.path;
   ++at_;
   return true;

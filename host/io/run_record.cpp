@@ -61,7 +61,7 @@ std::vector<std::string> record_comments(const RunRecord& r) {
 
 std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, const std::string& path) {
   RunRecord r;
-  bool found = false, have_outcomes = false;
+  bool found = false, have_outcomes = false, have_poses = false;
   for (const std::string& c : comments) {
     if (c.rfind(kPrefix, 0) != 0) continue;
     const std::string rest = c.substr(std::string(kPrefix).size());
@@ -74,6 +74,7 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
     } else if (key == "input") {
       r.input = value;
     } else if (key == "poses") {
+      have_poses = true;  // empty: the run had none (registration alone)
       r.poses = value;
     } else if (key == "pose-format") {
       r.pose_format = value;
@@ -105,7 +106,7 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
     }
   }
   if (!found) return std::nullopt;
-  if (r.input.empty() || r.poses.empty() || !have_outcomes)
+  if (r.input.empty() || !have_poses || !have_outcomes)
     throw std::runtime_error(path + ": the run record lacks its input, poses or outcomes");
   return r;
 }

@@ -61,15 +61,18 @@ std::vector<Found> list_scans(const fs::path& dir, const std::string& ext) {
   return out;
 }
 
-std::string discover_poses(const fs::path& dir) {
+// The pose file in `dir`; empty when there is none and `optional`.
+std::string discover_poses(const fs::path& dir, bool optional) {
   for (const char* name : {"poses.txt", "poses.csv"})
     if (fs::exists(dir / name)) return (dir / name).string();
   std::vector<fs::path> csv;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".csv") csv.push_back(e.path());
   if (csv.size() == 1) return csv.front().string();
+  if (optional) return "";
   throw std::runtime_error(dir.string() + ": no pose file (looked for poses.txt, poses.csv and a single *.csv); "
-                                          "name one with --poses FILE");
+                                          "name one with --poses FILE, or map with registration alone "
+                                          "(--engine hash)");
 }
 
 std::vector<double> scan_times(const fs::path& dir, const std::vector<Found>& scans) {
@@ -113,7 +116,14 @@ Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& opti
   else scans = list_scans(fs::is_directory(dir / "scans") ? dir / "scans" : dir, ".pcd");
 
   Sequence seq;
-  seq.pose_path_ = options.poses.empty() ? discover_poses(dir) : options.poses;
+  seq.pose_path_ = options.poses.empty() ? discover_poses(dir, options.poses_optional) : options.poses;
+  if (seq.pose_path_.empty()) {
+    const std::vector<double> listed = fs::exists(dir / "times.txt") ? scan_times(dir, scans) : std::vector<double>{};
+    for (std::size_t i = 0; i < scans.size(); ++i)
+      seq.scans_.push_back({scans[i].path.string(), Pose3::Identity(), listed.empty() ? static_cast<double>(i) : listed[i],
+                            !listed.empty()});
+    return seq;
+  }
   const PoseFile poses = read_poses(seq.pose_path_, options.format);
   seq.format_ = poses.format;
   if (poses.format == PoseFormat::Tum) {

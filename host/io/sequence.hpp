@@ -19,6 +19,9 @@ struct SequenceOptions {
   std::string poses;                     // pose file; empty: discovered
   PoseFormat format = PoseFormat::Auto;
   double time_tolerance_s = 0.05;        // TUM pairing
+  // With no pose file given or found: scans without poses (for registration
+  // alone) instead of an error.
+  bool poses_optional = false;
 };
 
 struct ScanEntry {
@@ -39,7 +42,8 @@ class Sequence {
   std::size_t size() const { return scans_.size(); }
   const ScanEntry& scan(std::size_t i) const { return scans_[i]; }
   std::vector<Pose3> poses() const;  // every scan's pose, in scan order
-  const std::string& pose_path() const { return pose_path_; }
+  const std::string& pose_path() const { return pose_path_; }  // empty: no poses
+  bool has_poses() const { return !pose_path_.empty(); }
   PoseFormat pose_format() const { return format_; }
 
   // The scan's points, packed xyz in the LiDAR frame.

@@ -100,8 +100,7 @@ void OpenClHashBackend::make_kernels() {
   rows_kernel_ = device_.kernel(program_, "register_rows");
   rows_kernel_.setArg(0, registration_points_);
   rows_kernel_.setArg(7, params_.hash_inv_leaf());
-  rows_kernel_.setArg(8, params_.registration_search_sq());
-  rows_kernel_.setArg(11, rows_);
+  rows_kernel_.setArg(10, rows_);
   sum_kernel_ = device_.kernel(program_, "register_sum");
   sum_kernel_.setArg(0, rows_);
   sum_kernel_.setArg(2, system_);
@@ -122,8 +121,8 @@ void OpenClHashBackend::warm_up() {
   hash_merge();
   rows_kernel_.setArg(1, cl_uint{0});
   set_rigid_args(rows_kernel_, 2, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
-  rows_kernel_.setArg(9, 0.0f);
-  rows_kernel_.setArg(10, 1.0f);
+  rows_kernel_.setArg(8, 0.0f);
+  rows_kernel_.setArg(9, 1.0f);
   for (const std::size_t global : ndrange_sizes(params_.registration_points))
     done_ = device_.ndrange(rows_kernel_, Stage::Register, global, kLocalSize, cl_runtime::present({&done_}));
   sum_kernel_.setArg(1, cl_uint{0});
@@ -188,7 +187,7 @@ void OpenClHashBackend::set_registration_points(const std::vector<float>& xyz) {
   done_ = written;
 }
 
-RegistrationSystem OpenClHashBackend::registration_system(const esoc_rigid& pose, float max_residual_sq,
+RegistrationSystem OpenClHashBackend::registration_system(const esoc_rigid& pose, float max_dist_sq,
                                                           float kernel_sq) {
   RegistrationSystem system{};
   try {
@@ -196,8 +195,8 @@ RegistrationSystem OpenClHashBackend::registration_system(const esoc_rigid& pose
     if (registration_n_ > 0) {
       rows_kernel_.setArg(1, static_cast<cl_uint>(registration_n_));
       set_rigid_args(rows_kernel_, 2, pose);
-      rows_kernel_.setArg(9, max_residual_sq);
-      rows_kernel_.setArg(10, kernel_sq);
+      rows_kernel_.setArg(8, max_dist_sq);
+      rows_kernel_.setArg(9, kernel_sq);
       rows = device_.ndrange(rows_kernel_, Stage::Register, ndrange_size(registration_n_, params_.registration_points),
                              kLocalSize, cl_runtime::present({&done_}));
     }

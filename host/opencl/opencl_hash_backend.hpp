@@ -17,7 +17,7 @@ class OpenClHashBackend final : public HashBackend {
   void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
   void hash_merge() override;
   void set_registration_points(const std::vector<float>& xyz) override;
-  RegistrationSystem registration_system(const esoc_rigid& pose, float max_residual_sq,
+  RegistrationSystem registration_system(const esoc_rigid& pose, float max_dist_sq,
                                          float kernel_sq) override;
   std::vector<float> read_map() override;
   Counters finish(StageTimes* times) override;

@@ -208,17 +208,16 @@ ESOC_FN esoc_u32 esoc_reg_match(ESOC_GLOBAL const esoc_map_slot *map, esoc_u32 m
 }
 
 /* One scan point's row (ESOC_REG_TERMS terms) at the pose `pose`: its world
- * point q, the nearest plane within sqrt(search_sq), the residual
- * r = n . (q - m) to that voxel's point m along its normal n (a
- * correspondence when |r| <= sqrt(max_residual_sq)), the Geman-McClure weight
+ * point q, the nearest plane within the correspondence distance
+ * sqrt(max_dist_sq), the residual r = n . (q - m) to that voxel's point m
+ * along its normal n (at most the same distance), the Geman-McClure weight
  * w = (k^2 / (k^2 + r^2))^2 for the kernel width k (`kernel_sq` = k^2), and
  * J = (n, a x n) with a = q - t the lever arm from the sensor. All zero
  * without a correspondence. */
 ESOC_FN void esoc_reg_row(esoc_p3f p, esoc_rigid pose, ESOC_GLOBAL const esoc_map_slot *map, esoc_u32 mask,
-                          float inv_leaf, float search_sq, float max_residual_sq, float kernel_sq,
-                          ESOC_GLOBAL esoc_i64 *row) {
+                          float inv_leaf, float max_dist_sq, float kernel_sq, ESOC_GLOBAL esoc_i64 *row) {
   esoc_p3f q = esoc_transform_rigid(p, pose);
-  esoc_u32 slot = esoc_in_world(q) ? esoc_reg_match(map, mask, q, inv_leaf, search_sq) : mask + 1u;
+  esoc_u32 slot = esoc_in_world(q) ? esoc_reg_match(map, mask, q, inv_leaf, max_dist_sq) : mask + 1u;
   esoc_p3f n;
   n.x = n.y = n.z = 0.0f;
   float r = 0.0f;
@@ -228,7 +227,7 @@ ESOC_FN void esoc_reg_row(esoc_p3f p, esoc_rigid pose, ESOC_GLOBAL const esoc_ma
     n.z = (float)map[slot].nz / ESOC_NORMAL_ONE;
     r = esoc_dot(n, esoc_sub(q, esoc_slot_point(map + slot)));
   }
-  if (slot > mask || r * r > max_residual_sq) {
+  if (slot > mask || r * r > max_dist_sq) {
     for (esoc_i32 k = 0; k < ESOC_REG_TERMS; ++k) row[k] = 0;
     return;
   }

@@ -8,11 +8,11 @@
 
 __kernel void register_rows(__global const float *restrict points, uint n, float4 row0, float4 row1, float4 row2,
                             __global const esoc_map_slot *restrict map, uint map_mask, float inv_leaf,
-                            float search_sq, float max_residual_sq, float kernel_sq, __global long *restrict rows) {
+                            float max_dist_sq, float kernel_sq, __global long *restrict rows) {
   uint i = get_global_id(0);
   if (i >= n) return;
   esoc_reg_row(esoc_load_p3f(points, i), esoc_rigid_from_rows(row0, row1, row2), map, map_mask, inv_leaf,
-               search_sq, max_residual_sq, kernel_sq, rows + (ulong)i * ESOC_REG_TERMS);
+               max_dist_sq, kernel_sq, rows + (ulong)i * ESOC_REG_TERMS);
 }
 
 ESOC_TASK __kernel void register_sum(__global const long *restrict rows, uint n, __global long *restrict system) {
