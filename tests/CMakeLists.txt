@@ -23,7 +23,8 @@ foreach(name
     opencl_runtime_test
     eval_test
     accuracy_test
-    hash_engine_test)
+    hash_engine_test
+    registration_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
