@@ -268,3 +268,47 @@ TEST(Cli, SnapshotsAreWrittenEveryNMappedScans) {
 
 }  // namespace
 }  // namespace esoc::test
+
+namespace esoc::test {
+namespace {
+
+TEST(CliRegistration, ASequenceWithoutPosesMapsWithRegistrationAloneAndIsScored) {
+  const std::string seq = simulated("noposes", 120);
+  const std::string out = fs::path(seq).parent_path().string();
+  fs::remove(seq + "/poses.txt");
+  const Result m = run("map --engine hash --backend reference --range 5 --input " + seq + " --out " + out +
+                       "/m.pcd --trajectory " + out + "/t.txt --report " + out + "/r.json");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_NE(m.output.find("no poses"), std::string::npos) << m.output;
+  const auto report = nlohmann::json::parse(read_file(out + "/r.json"));
+  EXPECT_EQ(report.at("totals").at("registration").at("scans"), 120);
+  EXPECT_TRUE(report.at("scans").at(1).at("registration").contains("correction_m"));
+  const Result e = run("evaluate " + out + "/m.pcd --out " + out + "/q.json");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const auto q = nlohmann::json::parse(read_file(out + "/q.json"));
+  EXPECT_LT(q.at("trajectory").at("ate_aligned_m").get<double>(), 0.02) << e.output;
+  EXPECT_LT(q.at("map_quality").at("error_share").get<double>(), 0.05) << e.output;
+}
+
+TEST(CliRegistration, WithoutPosesOrRegistrationTheErrorSaysWhy) {
+  const std::string seq = simulated("noposes_off", 10);
+  const std::string out = fs::path(seq).parent_path().string();
+  fs::remove(seq + "/poses.txt");
+  const Result r = run("map --engine hash --registration off --input " + seq + " --out " + out + "/m.pcd");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no pose file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("registration alone"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/m.pcd"));
+}
+
+TEST(CliRegistration, ThePaperEngineHasNoRegistration) {
+  const std::string seq = simulated("paper_reg", 10);
+  const Result r = run("map --registration 6dof --input " + seq + " --out " + seq + "/m.pcd");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--registration is a registration parameter; --engine paper does not use it"),
+            std::string::npos)
+      << r.output;
+}
+
+}  // namespace
+}  // namespace esoc::test
