@@ -68,7 +68,7 @@ struct Params {
 };
 
 // The hash engine's capacities when none are given (no decimation of a raw
-// scan, and a map of 2^21 voxels: 112 MB of tables), and 6-DoF registration.
+// scan, and a map of 2^21 voxels: 144 MiB of tables), and 6-DoF registration.
 Params hash_engine_defaults(Params p);
 
 }  // namespace esoc
