@@ -7,6 +7,7 @@
 #include "png.hpp"
 #include "raster.hpp"
 #include "reference.hpp"
+#include "poses.hpp"
 #include "sequence.hpp"
 
 namespace esoc::cli {
@@ -29,7 +30,14 @@ int run_render(const std::vector<std::string>& given) {
   scene.max_pixels = static_cast<int>(pixels);
   scene.scope_radius_m = params.max_range_m;
   if (!in.input.empty()) {
-    std::vector<Pose3> poses = Sequence::open(in.input, in.sequence).poses();
+    // The run's own poses (registered, when it registered) if it wrote them.
+    std::vector<Pose3> poses;
+    if (record && !record->trajectory.empty() && !gives_gate_flag(given)) {
+      for (const PoseEntry& e : read_poses(record->trajectory, parse_pose_format(record->trajectory_format)).poses)
+        poses.push_back(e.pose);
+    } else {
+      poses = Sequence::open(in.input, in.sequence).poses();
+    }
     const bool recorded_gate = record && !gives_gate_flag(given) && record->outcomes.size() <= poses.size();
     if (recorded_gate) poses.resize(record->outcomes.size());
     for (const auto& pose : poses) scene.trajectory.emplace_back(pose.translation().head<2>());

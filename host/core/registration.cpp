@@ -12,8 +12,11 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // Fewer correspondences than this (or than this share of the points) leave
-// the prior as it is: too little of the scan sees the map.
-constexpr std::uint32_t kMinCorrespondences = 50;
+// the prior as it is: too little of the scan sees the map. With 50, BALM's
+// sparse 5 m scans (0-210 correspondences) took a 4 cm, 0.4 degree false
+// correction that every later prior carried: 47.5 % of the map off its
+// surface against 0.22 % without registration; with 200 they fall back.
+constexpr std::uint32_t kMinCorrespondences = 200;
 constexpr double kMinCorrespondenceShare = 0.05;
 // An eigenvalue of the scaled system, per unit of weight, below which its
 // direction counts as unconstrained and is held at the prior. Of 0.01, 0.02,
