@@ -25,9 +25,11 @@ constexpr double kMinCorrespondenceShare = 0.05;
 // 0.00, 0.00, 0.00 % of the map off the surface; planar 27.6, 0.05, 0.00,
 // 0.00 %).
 constexpr double kDegenerateEigenvalue = 0.05;
-// Converged once a step moves less than this.
-constexpr double kStepTranslation = 1e-4;  // m
-constexpr double kStepRotation = 1e-5;     // rad
+// Converged once a step moves less than this. Against 0.1 mm and 1e-5 rad,
+// the realistic loop took 2011 iterations instead of 4673 for the same map
+// error (0.07 % / 0.09 %) and ATE (0.003 m).
+constexpr double kStepTranslation = 1e-3;  // m
+constexpr double kStepRotation = 1e-4;     // rad
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
 constexpr double kJumpDistances = 3.0;  // registration distances
