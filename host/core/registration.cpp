@@ -40,21 +40,18 @@ double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k
 }  // namespace
 
 std::vector<float> registration_points(const Params& params, const std::vector<float>& xyz) {
-  const std::size_t n = xyz.size() / 3;
   const float range_sq = params.max_range_sq(), scale = params.scale_f();
   const std::int32_t floor = params.floor_fixed();
-  auto usable = [&](std::size_t i) {
+  std::vector<std::uint32_t> usable;  // decided once: the stride needs their count first
+  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i) {
     const esoc_p3f p{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-    return esoc_hash_local_status(p, range_sq, scale, floor) == ESOC_POINT_VOXEL;
-  };
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) count += usable(i);
-  const std::size_t stride = (count + params.registration_points - 1) / params.registration_points;
+    if (esoc_hash_local_status(p, range_sq, scale, floor) == ESOC_POINT_VOXEL) usable.push_back(i);
+  }
+  const std::size_t stride = (usable.size() + params.registration_points - 1) / params.registration_points;
   std::vector<float> out;
-  out.reserve(3 * std::min<std::size_t>(count, params.registration_points));
-  std::size_t seen = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (usable(i) && seen++ % stride == 0) out.insert(out.end(), &xyz[3 * i], &xyz[3 * i + 3]);
+  out.reserve(3 * std::min<std::size_t>(usable.size(), params.registration_points));
+  for (std::size_t k = 0; k < usable.size(); k += stride)
+    out.insert(out.end(), &xyz[3 * usable[k]], &xyz[3 * usable[k] + 3]);
   return out;
 }
 
