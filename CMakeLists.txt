@@ -32,6 +32,8 @@ target_include_directories(esoc_lzf INTERFACE "${LZF_INCLUDE_DIR}")
 target_link_libraries(esoc_lzf INTERFACE "${LZF_LIBRARY}")
 add_library(esoc::lzf ALIAS esoc_lzf)
 
+include(cmake/FindRosPackages.cmake)
+
 add_subdirectory(kernels)
 add_subdirectory(host)
 

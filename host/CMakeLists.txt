@@ -1,6 +1,7 @@
 # The algorithm (no I/O, no OpenCL): gate, motion, reference stages, pipeline.
 add_library(esoc_core STATIC
   core/backend.cpp
+  core/frame_tree.cpp
   core/gate.cpp
   core/hash_engine.cpp
   core/hash_tables.cpp
@@ -12,6 +13,7 @@ add_library(esoc_core STATIC
   core/params.cpp
   core/pipeline.cpp
   core/pose.cpp
+  core/pose_track.cpp
   core/reference_backend.cpp
   core/reference_classify.cpp
   core/reference_stages.cpp
@@ -52,6 +54,7 @@ target_compile_features(esoc_render PUBLIC cxx_std_17)
 # Point-cloud, pose and report files.
 add_library(esoc_io STATIC
   io/atomic_file.cpp
+  io/cloud_layout.cpp
   io/folder_source.cpp
   io/kitti_bin.cpp
   io/lzf.cpp
@@ -92,15 +95,29 @@ add_library(esoc::eval ALIAS esoc_eval)
 target_include_directories(esoc_eval PUBLIC eval)
 target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::nanoflann)
 
+# ROS 1 (when found, cmake/FindRosPackages.cmake): the bag source and the
+# message conversions the live node shares.
+if(ESOC_ROS)
+  add_library(esoc_ros STATIC ros/bag_source.cpp ros/ros_messages.cpp)
+  add_library(esoc::ros ALIAS esoc_ros)
+  target_include_directories(esoc_ros PUBLIC ros)
+  target_link_libraries(esoc_ros PUBLIC esoc::core esoc_ros::bag PRIVATE esoc::io)
+endif()
+
 # Command-line plumbing shared by esoc-lam and board/de1soc's model.
 add_library(esoc_cli_support STATIC
   cli/args.cpp
   cli/input_flags.cpp
+  cli/input_source.cpp
   cli/params_flags.cpp
   cli/progress.cpp)
 add_library(esoc::cli_support ALIAS esoc_cli_support)
 target_include_directories(esoc_cli_support PUBLIC cli)
 target_link_libraries(esoc_cli_support PUBLIC esoc::core esoc::io)
+if(ESOC_ROS)
+  target_link_libraries(esoc_cli_support PRIVATE esoc::ros)
+  target_compile_definitions(esoc_cli_support PRIVATE ESOC_HAVE_ROS)
+endif()
 
 add_executable(esoc-lam
   cli/cmd_devices.cpp

@@ -5,7 +5,10 @@ set -euo pipefail
 
 packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd
           libeigen3-dev libgtest-dev libnanoflann-dev libpng-dev nlohmann-json3-dev
-          liblzf-dev)
+          liblzf-dev
+          # ROS 1 for --bag and esoc_lam_node, and its tests (a master, rosbag play)
+          ros-core libroscpp-dev librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-ros-dev
+          libdiagnostic-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-nav-msgs)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,7 +24,9 @@ foreach(name
     eval_test
     accuracy_test
     hash_engine_test
-    registration_test)
+    registration_test
+    cloud_layout_test
+    pose_track_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -37,3 +39,14 @@ gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
 # The command-line tests run the built binary.
 add_dependencies(cli_test esoc-lam)
+
+# The ROS parts (when built with ROS): bags written through the rosbag API.
+if(ESOC_ROS)
+  add_library(esoc_test_bags STATIC ros/bag_writer.cpp)
+  target_include_directories(esoc_test_bags PUBLIC ros)
+  target_link_libraries(esoc_test_bags PUBLIC esoc::ros esoc::io esoc_ros::bag)
+  add_executable(ros_bag_test ros/bag_source_test.cpp)
+  target_link_libraries(ros_bag_test PRIVATE esoc_test_bags esoc_test_support GTest::gtest_main)
+  add_dependencies(ros_bag_test esoc-lam)
+  gtest_discover_tests(ros_bag_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

@@ -41,6 +41,13 @@ StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cl
 // Bitwise equality of packed float arrays.
 ::testing::AssertionResult same_bits(const std::vector<float>& a, const std::vector<float>& b);
 
+// esoc-lam run with `args` (a shell command line), as a user runs it.
+struct CliResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+CliResult run_cli(const std::string& args);
+
 // A fresh empty directory under the test's temporary root.
 std::string temp_dir(const std::string& name);
 

@@ -7,8 +7,9 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "evaluate.hpp"
-#include "folder_source.hpp"
 #include "input_flags.hpp"
+#include "input_source.hpp"
+#include "pose_pairing.hpp"
 #include "params_flags.hpp"
 #include "map_engine.hpp"
 #include "poses.hpp"
@@ -73,6 +74,25 @@ std::optional<eval::TrajectoryError> score_trajectory(const RunRecord* record, c
   return eval::trajectory_error(estimate, truth);
 }
 
+// The ground truth of every scan: a folder pairs the file like its poses; a
+// bag's scans pair with its lines by index (KITTI) or by time (TUM).
+std::vector<Pose3> truth_poses(const Input& opened, const InputFlags& in, const std::string& gt_path) {
+  if (opened.sequence()) {
+    SequenceOptions gso = in.sequence;
+    gso.poses = gt_path, gso.format = PoseFormat::Auto;
+    return Sequence::open(in.input, gso).poses();
+  }
+  const PoseFile file = read_poses(gt_path, PoseFormat::Auto);
+  std::vector<Pose3> truth;
+  for (std::size_t i = 0; i < opened.size(); ++i) {
+    const std::string scan = in.input + " scan " + std::to_string(i);
+    truth.push_back(file.format == PoseFormat::Tum
+                        ? pose_by_time(file, opened.times()[i], in.sequence.time_tolerance_s, scan).pose
+                        : pose_by_index(file, i, scan).pose);
+  }
+  return truth;
+}
+
 }  // namespace
 
 int run_evaluate(const std::vector<std::string>& given) {
@@ -91,30 +111,27 @@ int run_evaluate(const std::vector<std::string>& given) {
   qo.coverage_radius_m = args.number("coverage-radius", qo.coverage_radius_m);
   const Params params = read_params(args);
   args.finish(1);
-  if (in.input.empty()) throw UsageError("--input is required: the map has no run record naming its sequence");
+  if (in.input.empty()) throw UsageError("--input or --bag is required: the map has no run record naming its sequence");
   if (!(qo.error_threshold_m > 0) || !(qo.coverage_radius_m > 0))
     throw UsageError("--error-threshold and --coverage-radius must be positive");
 
   const std::string& input = in.input;
-  if (world_path.empty() && fs::exists(fs::path(input) / "world.txt")) world_path = (fs::path(input) / "world.txt").string();
-  if (gt_path.empty() && fs::exists(fs::path(input) / "gt_poses.txt")) gt_path = (fs::path(input) / "gt_poses.txt").string();
+  const fs::path folder = in.bag ? fs::path() : fs::path(input);  // a bag has no world.txt or gt_poses.txt beside it
+  if (!in.bag && world_path.empty() && fs::exists(folder / "world.txt")) world_path = (folder / "world.txt").string();
+  if (!in.bag && gt_path.empty() && fs::exists(folder / "gt_poses.txt")) gt_path = (folder / "gt_poses.txt").string();
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
-  SequenceOptions so = in.sequence;
-  so.poses_optional = !gt_path.empty();  // a map made by registration alone
-  const Sequence seq = Sequence::open(input, so);
-  SequenceOptions gso = in.sequence;
-  if (!gt_path.empty()) gso.poses = gt_path, gso.format = PoseFormat::Auto;
-  std::vector<Pose3> truth = gt_path.empty() ? seq.poses() : Sequence::open(input, gso).poses();
-  std::vector<Pose3> odometry = seq.has_poses() ? seq.poses() : truth;
+  const Input opened(in, !gt_path.empty());  // a map made by registration alone
+  std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
+  std::vector<Pose3> odometry = opened.has_poses() ? opened.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans
   // made fewer), unless a gate flag asks what another gate would have mapped.
-  std::size_t scans = seq.size();
+  std::size_t scans = opened.size();
   std::vector<std::size_t> mapped;
   if (record && !gives_gate_flag(given)) {
-    if (record->outcomes.size() > seq.size())
+    if (record->outcomes.size() > opened.size())
       throw std::runtime_error(map_path + ": its run record lists " + std::to_string(record->outcomes.size()) +
-                               " scans, but " + input + " has " + std::to_string(seq.size()));
+                               " scans, but " + input + " has " + std::to_string(opened.size()));
     scans = record->outcomes.size();
     mapped = mapped_indices(record->outcomes);
   } else {
@@ -125,10 +142,10 @@ int run_evaluate(const std::vector<std::string>& given) {
 
   std::optional<sim::World> world;
   if (!world_path.empty()) world = read_world(world_path);
-  FolderSource source(seq, scans);
+  const std::unique_ptr<ScanSource> source = opened.scans(scans);
   // A map made by registration alone is in the first scan's frame.
-  const std::vector<float> placed = seq.has_poses() ? map : transform_points(map, truth.front());
-  const eval::Evaluation e = eval::evaluate(placed, source, odometry, truth, mapped, world, params, qo);
+  const std::vector<float> placed = opened.has_poses() ? map : transform_points(map, truth.front());
+  const eval::Evaluation e = eval::evaluate(placed, *source, odometry, truth, mapped, world, params, qo);
   const std::optional<eval::TrajectoryError> traj = gt_path.empty() ? std::nullopt : score_trajectory(record, truth);
   const eval::CloudQuality &mq = e.map, &bq = e.baseline;
 

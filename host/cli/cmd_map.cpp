@@ -5,8 +5,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "folder_source.hpp"
 #include "input_flags.hpp"
+#include "input_source.hpp"
 #include "backend_factory.hpp"
 #include "params_flags.hpp"
 #include "pcd.hpp"
@@ -90,9 +90,7 @@ int run_map(const std::vector<std::string>& tokens) {
     throw UsageError("--snapshot-every and --snapshot-dir go together");
   const Params params = read_params(args);
   args.finish();
-  in.sequence.poses_optional = params.registration != Registration::Off;  // registration alone maps without
-  const SequenceOptions& so = in.sequence;
-  if (input.empty()) throw UsageError("--input is required");
+  if (input.empty()) throw UsageError("--input or --bag is required");
   if (cl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
 
@@ -103,12 +101,13 @@ int run_map(const std::vector<std::string>& tokens) {
     throw std::runtime_error("--snapshot-dir " + snapshot_dir + ": not a directory");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Sequence seq = Sequence::open(input, so);
+  const Input opened(in, params.registration != Registration::Off);  // registration alone maps without poses
   Pipeline pipeline(params, make_engine(backend_name, params, cl));
   const std::string device = pipeline.engine().describe();
   const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;
 
-  FolderSource source(seq, max_scans);
+  const std::unique_ptr<ScanSource> scans = opened.scans(max_scans);
+  ScanSource& source = *scans;
   std::vector<ScanRecord> records;
   std::vector<Pose3> used;  // the pose the pipeline ran each scan on
   std::vector<double> times;
@@ -140,10 +139,7 @@ int run_map(const std::vector<std::string>& tokens) {
                              " points in; drops:" + why + "); nothing written");
   }
   RunRecord record;
-  record.input = std::filesystem::absolute(input).string();
-  record.poses = seq.has_poses() ? std::filesystem::absolute(seq.pose_path()).string() : "";
-  record.pose_format = pose_format_name(seq.pose_format());
-  record.time_tolerance_s = so.time_tolerance_s;
+  opened.record(record);
   record.frame = frame_name;
   record.params = record_params(params);
   for (const auto& r : records) record.outcomes.push_back(r.outcome);

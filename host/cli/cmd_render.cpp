@@ -3,6 +3,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "input_flags.hpp"
+#include "input_source.hpp"
 #include "params_flags.hpp"
 #include "png.hpp"
 #include "raster.hpp"
@@ -36,7 +37,7 @@ int run_render(const std::vector<std::string>& given) {
       for (const PoseEntry& e : read_poses(record->trajectory, parse_pose_format(record->trajectory_format)).poses)
         poses.push_back(e.pose);
     } else {
-      poses = Sequence::open(in.input, in.sequence).poses();
+      poses = Input(in, false).poses();
     }
     const bool recorded_gate = record && !gives_gate_flag(given) && record->outcomes.size() <= poses.size();
     if (recorded_gate) poses.resize(record->outcomes.size());

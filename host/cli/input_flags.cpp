@@ -20,10 +20,23 @@ bool gives(const std::vector<std::string>& tokens, const std::string& name) {
 
 InputFlags read_input_flags(Args& args, const RunRecord* record) {
   InputFlags f;
-  f.input = args.text("input", record ? record->input : "");
-  f.sequence.poses = args.text("poses", record ? record->poses : "");
+  const bool recorded_bag = record && record->bag;
+  const std::string folder = args.text("input", record && !recorded_bag ? record->input : "");
+  const std::string bag = args.text("bag", recorded_bag ? record->input : "");
+  if (args.has("input") && args.has("bag")) throw UsageError("--input and --bag: give one input");
+  f.bag = args.has("bag") || (!args.has("input") && recorded_bag);
+  f.input = f.bag ? bag : folder;
+  f.cloud_topic = args.text("cloud-topic", recorded_bag ? record->cloud_topic : "");
+  f.odom_topic = args.text("odom-topic", recorded_bag ? record->odom_topic : "");
+  f.imu_topic = args.text("imu-topic", recorded_bag ? record->imu_topic : "");
+  f.lidar_mount = args.text("lidar-mount", recorded_bag ? record->lidar_mount : "");
+  if (!f.bag && (args.has("cloud-topic") || args.has("odom-topic") || args.has("imu-topic") || args.has("lidar-mount")))
+    throw UsageError("--cloud-topic, --odom-topic, --imu-topic and --lidar-mount go with --bag");
+  if (f.bag && (args.has("poses") || args.has("pose-format")))
+    throw UsageError("--poses and --pose-format go with --input: a bag's poses are its odometry topic");
+  f.sequence.poses = args.text("poses", record && !recorded_bag ? record->poses : "");
   try {
-    f.sequence.format = parse_pose_format(args.text("pose-format", record ? record->pose_format : "auto"));
+    f.sequence.format = parse_pose_format(args.text("pose-format", record && !recorded_bag ? record->pose_format : "auto"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

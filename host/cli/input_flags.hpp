@@ -1,6 +1,7 @@
 // The input flags every command that reads a sequence takes (--input,
-// --poses, --pose-format, --time-tolerance), and the map's run record as
-// their defaults for the commands that read a map (evaluate, render).
+// --poses, --pose-format, --time-tolerance, or --bag and its topics), and
+// the map's run record as their defaults for the commands that read a map
+// (evaluate, render).
 #pragma once
 
 #include <optional>
@@ -14,11 +15,15 @@
 namespace esoc::cli {
 
 struct InputFlags {
-  std::string input;  // empty when neither given nor recorded
+  std::string input;  // a folder or (bag true) a bag; empty when neither given nor recorded
   SequenceOptions sequence;
+  bool bag = false;
+  std::string cloud_topic, odom_topic, imu_topic;
+  std::string lidar_mount;  // "x,y,z,roll,pitch,yaw" (m, degrees); empty: from the bag's /tf_static
 };
 
-// --input and the pose pairing flags; the record's values where a flag is not given.
+// --input and the pose pairing flags, or --bag and its topic flags; the
+// record's values where a flag is not given.
 InputFlags read_input_flags(Args& args, const RunRecord* record = nullptr);
 
 // A map's points and, when it has one, its run record.

@@ -14,9 +14,16 @@ commands:
   compile   build the kernels for a device and save the program binary
   devices   list the OpenCL platforms and devices
 
-esoc-lam map --input DIR --out MAP.pcd [options]
+esoc-lam map --input DIR | --bag FILE --out MAP.pcd [options]
   --input DIR            KITTI sequence (velodyne/*.bin + poses.txt) or PCD
                          scans (DIR/scans/*.pcd or DIR/*.pcd) with a pose file
+  --bag FILE             a ROS 1 bag: sensor_msgs/PointCloud2 scans, each posed
+                         by the nav_msgs/Odometry interpolated at its stamp
+  --cloud-topic T        default: the bag's only PointCloud2 topic
+  --odom-topic T         default: the bag's only Odometry topic
+  --imu-topic T          take the heading from sensor_msgs/Imu (default: none)
+  --lidar-mount X,Y,Z,ROLL,PITCH,YAW   the LiDAR on base_link (m, degrees);
+                         default: the bag's /tf_static
   --out MAP.pcd          the map, binary PCD (x y z float32), written atomically
   --report R.json        per-scan report: outcome, drops, voxels, latency, device times
   --trajectory FILE      the pose each scan was mapped with, one line per scan
@@ -49,7 +56,7 @@ esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
   --gyro-walk RAD_PER_S_SQRT_S [0]
 
-esoc-lam evaluate MAP.pcd [--input SEQ] [--out Q.json] [--world FILE] [--gt-poses FILE]
+esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FILE] [--gt-poses FILE]
   the map's error (share of points farther than --error-threshold [0.05] m from
   the true surface: SEQ/world.txt when present, else the reference cloud of the
   mapped sequence's scans placed with SEQ/gt_poses.txt or the sequence's
@@ -58,9 +65,11 @@ esoc-lam evaluate MAP.pcd [--input SEQ] [--out Q.json] [--world FILE] [--gt-pose
   same for the naive baseline (the scans on the odometry, averaged on a 10 cm
   grid). The map's record (its header) gives the input, the pose file, the
   parameters and which scans were mapped; --input, --poses, --pose-format,
-  --time-tolerance and parameter flags override it. --row LABEL prints a table row.
+  --time-tolerance, --bag and its topic flags and parameter flags override it.
+  A bag's --gt-poses pair by scan index (KITTI) or time (TUM). --row LABEL
+  prints a table row.
 
-esoc-lam render MAP.pcd --out map.png [--input SEQ] [--circles N] [--pixels N]
+esoc-lam render MAP.pcd --out map.png [--input SEQ | --bag FILE] [--circles N] [--pixels N]
   a top-down picture: map points coloured by height (blue low, yellow high,
   with a legend), a scale bar, the trajectory (red) and the scope circle at N
   mapped poses (grey); the input and the range come from the map's record

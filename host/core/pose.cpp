@@ -9,6 +9,12 @@ PlanarPose planar(const Pose3& pose) {
   return {pose.translation().x(), pose.translation().y(), std::atan2(r(1, 0), r(0, 0))};
 }
 
+Pose3 with_yaw(const Pose3& pose, double yaw) {
+  Pose3 p = pose;
+  p.linear() = Eigen::AngleAxisd(wrap_angle(yaw - planar(pose).yaw), Eigen::Vector3d::UnitZ()) * pose.linear();
+  return p;
+}
+
 double wrap_angle(double a) {
   a = std::remainder(a, 2.0 * M_PI);  // [-pi, pi]
   return a <= -M_PI ? a + 2.0 * M_PI : a;

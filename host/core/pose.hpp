@@ -18,6 +18,10 @@ struct PlanarPose {
 // projected on the floor; the same yaw as the paper's IMU quaternion formula.
 PlanarPose planar(const Pose3& pose);
 
+// `pose` turned about the world's z axis so that its yaw (as planar) is
+// `yaw`: the orientation from an IMU's heading, the rest from the odometry.
+Pose3 with_yaw(const Pose3& pose, double yaw);
+
 // Angle wrapped to (-pi, pi].
 double wrap_angle(double a);
 

@@ -44,6 +44,12 @@ std::vector<std::string> record_comments(const RunRecord& r) {
     lines.push_back(kPrefix + key + " " + value);
   };
   add("input", r.input);
+  if (r.bag) {
+    add("bag-cloud-topic", r.cloud_topic);
+    add("bag-odom-topic", r.odom_topic);
+    add("bag-imu-topic", r.imu_topic);
+    add("bag-lidar-mount", r.lidar_mount);
+  }
   add("poses", r.poses);
   add("pose-format", r.pose_format);
   add("time-tolerance", exact_text(r.time_tolerance_s));
@@ -73,6 +79,15 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
       throw bad(path, key, "version " + value + " is not one this esoc-lam reads (1)");
     } else if (key == "input") {
       r.input = value;
+    } else if (key == "bag-cloud-topic") {
+      r.bag = true;
+      r.cloud_topic = value;
+    } else if (key == "bag-odom-topic") {
+      r.odom_topic = value;
+    } else if (key == "bag-imu-topic") {
+      r.imu_topic = value;
+    } else if (key == "bag-lidar-mount") {
+      r.lidar_mount = value;
     } else if (key == "poses") {
       have_poses = true;  // empty: the run had none (registration alone)
       r.poses = value;

@@ -15,7 +15,9 @@
 namespace esoc {
 
 struct RunRecord {
-  std::string input;                  // the sequence
+  std::string input;                  // the sequence: a folder, or a bag
+  bool bag = false;                   // input is a ROS bag, read through these:
+  std::string cloud_topic, odom_topic, imu_topic, lidar_mount;
   std::string poses, pose_format;     // the pose file it was paired with
   double time_tolerance_s = 0.05;
   std::string frame = "world";        // the map's frame

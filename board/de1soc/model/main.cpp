@@ -1,7 +1,7 @@
 // esoc-fpga-model: the DE1-SoC resource budget and cycle estimates.
 //   esoc-fpga-model budget [--engine E] [capacity flags] [--voxel-units N] [--bsp-reserve F]
 //     exits 1 when the configuration cannot fit the Cyclone V
-//   esoc-fpga-model cycles --input SEQ [map flags] [--voxel-units N]
+//   esoc-fpga-model cycles --input SEQ | --bag FILE [map flags] [--voxel-units N]
 //     maps SEQ with the reference backend and estimates the FPGA latency of
 //     every processed scan at 50 MHz (the paper's clock) and 100/140 MHz,
 //     for either engine (the hash engine's with registration when it is on)
@@ -12,7 +12,7 @@
 
 #include "args.hpp"
 #include "cycles.hpp"
-#include "folder_source.hpp"
+#include "input_source.hpp"
 #include "hash_engine.hpp"
 #include "input_flags.hpp"
 #include "param_table.hpp"
@@ -77,14 +77,14 @@ void print_cycles(const std::map<std::string, std::vector<double>>& cycles) {
   }
 }
 
-int paper_cycles(const Sequence& seq, const std::string& input, const Params& p, const CycleAssumptions& a) {
+int paper_cycles(const cli::Input& seq, const std::string& input, const Params& p, const CycleAssumptions& a) {
   auto backend = std::make_unique<ReferencePaperBackend>(p);
   ReferencePaperBackend& ref = *backend;
   Pipeline pipeline(p, std::make_unique<PaperEngine>(p, std::move(backend)));
   std::map<std::string, std::vector<double>> cycles;
   std::uint32_t map_before = 0;
-  FolderSource source(seq);
-  for (Scan scan; source.next(scan);) {
+  const auto source = seq.scans();
+  for (Scan scan; source->next(scan);) {
     const ScanRecord r = pipeline.process(scan.index, scan.xyz, *scan.pose);
     if (r.outcome != Outcome::Skipped)
       cycles[outcome_name(r.outcome)].push_back(scan_cycles(r.outcome, r.counters, ref.last_trips(), map_before, a).total);
@@ -100,14 +100,14 @@ int paper_cycles(const Sequence& seq, const std::string& input, const Params& p,
   return 0;
 }
 
-int hash_cycles(const Sequence& seq, const std::string& input, const Params& p) {
+int hash_cycles(const cli::Input& seq, const std::string& input, const Params& p) {
   const HashAssumptions a;
   Pipeline pipeline(p, std::make_unique<HashEngine>(p, std::make_unique<ReferenceHashBackend>(p)));
   std::map<std::string, std::vector<double>> cycles;
   HashStageCycles sums;
   std::uint32_t map_before = 0;
-  FolderSource source(seq);
-  for (Scan scan; source.next(scan);) {
+  const auto source = seq.scans();
+  for (Scan scan; source->next(scan);) {
     const ScanRecord r = pipeline.process(scan.index, scan.xyz, scan.pose);
     HashWork w;
     w.outcome = r.outcome;
@@ -147,9 +147,9 @@ int run_cycles(cli::Args& args) {
   a.voxel_units = static_cast<int>(args.count("voxel-units", 1));
   const Params p = cli::read_params(args);
   args.finish();
-  if (input.empty()) throw cli::UsageError("--input is required");
+  if (input.empty()) throw cli::UsageError("--input or --bag is required");
   if (a.voxel_units < 1 || a.voxel_units > 4) throw cli::UsageError("--voxel-units: expected 1 to 4");
-  const Sequence seq = Sequence::open(input, in.sequence);
+  const cli::Input seq(in, p.registration != Registration::Off);
   return p.engine == Engine::Hash ? hash_cycles(seq, input, p) : paper_cycles(seq, input, p, a);
 }
 }  // namespace
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     if (command == "budget") return fpga::run_budget(args);
     if (command == "cycles") return fpga::run_cycles(args);
     std::fprintf(stderr, "usage: esoc-fpga-model budget [--engine E] [capacity flags] [--voxel-units N] [--bsp-reserve F]\n"
-                         "       esoc-fpga-model cycles --input SEQ [map flags] [--voxel-units N]\n");
+                         "       esoc-fpga-model cycles --input SEQ | --bag FILE [map flags] [--voxel-units N]\n");
     return 2;
   } catch (const cli::UsageError& e) {
     std::fprintf(stderr, "esoc-fpga-model %s: %s\n", command.c_str(), e.what());

@@ -1,0 +1,127 @@
+#include "input_source.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "args.hpp"
+#include "folder_source.hpp"
+#ifdef ESOC_HAVE_ROS
+#include "bag_source.hpp"
+#endif
+
+namespace esoc::cli {
+namespace {
+
+#ifdef ESOC_HAVE_ROS
+ros1::BagOptions bag_options(const InputFlags& f, bool poses_optional) {
+  ros1::BagOptions o;
+  o.path = f.input;
+  o.cloud_topic = f.cloud_topic;
+  o.odom_topic = f.odom_topic;
+  o.imu_topic = f.imu_topic;
+  if (!f.lidar_mount.empty()) o.mount = parse_mount(f.lidar_mount);
+  o.poses_optional = poses_optional;
+  return o;
+}
+#else
+[[noreturn]] void no_ros() {
+  throw UsageError("--bag: this esoc-lam was built without ROS (its configure found no ROS 1 packages; "
+                   "scripts/install-deps.sh installs them)");
+}
+#endif
+
+}  // namespace
+
+Pose3 parse_mount(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    char* end = nullptr;
+    const double d = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end || !std::isfinite(d))
+      throw UsageError("--lidar-mount: '" + part + "' is not a number; expected x,y,z,roll,pitch,yaw (m, degrees)");
+    v.push_back(d);
+  }
+  if (v.size() != 6) throw UsageError("--lidar-mount: expected six numbers x,y,z,roll,pitch,yaw (m, degrees)");
+  const double r = M_PI / 180;
+  Pose3 p = Pose3::Identity();
+  p.linear() = (Eigen::AngleAxisd(v[5] * r, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(v[4] * r, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(v[3] * r, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  p.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return p;
+}
+
+Input::Input(const InputFlags& flags, bool poses_optional) : flags_(flags), poses_optional_(poses_optional) {
+  if (!flags.bag) {
+    SequenceOptions so = flags.sequence;
+    so.poses_optional = poses_optional;
+    sequence_ = std::make_unique<Sequence>(Sequence::open(flags.input, so));
+    return;
+  }
+#ifdef ESOC_HAVE_ROS
+  const ros1::BagSource bag(bag_options(flags, poses_optional));  // checks the bag and its topics
+  cloud_topic_ = bag.cloud_topic();
+  odom_topic_ = bag.odom_topic();
+#else
+  no_ros();
+#endif
+}
+
+std::unique_ptr<ScanSource> Input::scans(std::size_t limit) const {
+  if (sequence_) return std::make_unique<FolderSource>(*sequence_, limit);
+#ifdef ESOC_HAVE_ROS
+  return std::make_unique<ros1::BagSource>(bag_options(flags_, poses_optional_), limit);
+#else
+  no_ros();
+#endif
+}
+
+bool Input::has_poses() const { return sequence_ ? sequence_->has_poses() : !odom_topic_.empty(); }
+
+void Input::collect() const {
+  if (poses_) return;
+  poses_.emplace();
+  if (sequence_) {
+    *poses_ = sequence_->poses();
+    for (std::size_t i = 0; i < sequence_->size(); ++i) times_.push_back(sequence_->scan(i).time);
+    return;
+  }
+  const auto source = scans();
+  for (Scan scan; source->next(scan);) {
+    poses_->push_back(scan.pose.value_or(Pose3::Identity()));
+    times_.push_back(scan.time);
+  }
+}
+
+const std::vector<Pose3>& Input::poses() const {
+  collect();
+  return *poses_;
+}
+
+const std::vector<double>& Input::times() const {
+  collect();
+  return times_;
+}
+
+void Input::record(RunRecord& r) const {
+  r.input = std::filesystem::absolute(flags_.input).string();
+  r.time_tolerance_s = flags_.sequence.time_tolerance_s;
+  if (sequence_) {
+    r.poses = sequence_->has_poses() ? std::filesystem::absolute(sequence_->pose_path()).string() : "";
+    r.pose_format = pose_format_name(sequence_->pose_format());
+    return;
+  }
+  r.bag = true;
+  r.poses = odom_topic_;  // empty: none (registration alone)
+  r.pose_format = "odometry";
+  r.cloud_topic = cloud_topic_;
+  r.odom_topic = odom_topic_;
+  r.imu_topic = flags_.imu_topic;
+  r.lidar_mount = flags_.lidar_mount;
+}
+
+}  // namespace esoc::cli

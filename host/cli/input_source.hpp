@@ -1,0 +1,52 @@
+// An input opened for reading, whichever it is: a folder's sequence
+// (io/sequence) or a ROS bag (ros/bag_source, when built with ROS). The
+// commands read scans through it, and record it in the map's run record.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "input_flags.hpp"
+#include "run_record.hpp"
+#include "scan_source.hpp"
+#include "sequence.hpp"
+
+namespace esoc::cli {
+
+class Input {
+ public:
+  // Opens (and checks) the input; `poses_optional`: an input without poses
+  // is accepted (registration alone, or ground truth given).
+  Input(const InputFlags& flags, bool poses_optional);
+
+  // A new pass over the scans from the first; at most `limit` (0: all).
+  std::unique_ptr<ScanSource> scans(std::size_t limit = 0) const;
+
+  bool has_poses() const;
+  // Every scan's odometry pose and time, in order (a bag: one pass over it).
+  const std::vector<Pose3>& poses() const;
+  const std::vector<double>& times() const;
+  std::size_t size() const { return poses().size(); }
+  const Sequence* sequence() const { return sequence_.get(); }  // folder inputs
+
+  // The input's fields of the run record (input, poses, topics).
+  void record(RunRecord& r) const;
+
+ private:
+  void collect() const;
+
+  InputFlags flags_;
+  bool poses_optional_;
+  std::unique_ptr<Sequence> sequence_;
+  std::string cloud_topic_, odom_topic_;  // a bag's, as resolved
+  mutable std::optional<std::vector<Pose3>> poses_;
+  mutable std::vector<double> times_;
+};
+
+// "x,y,z,roll,pitch,yaw" (metres, degrees) as the LiDAR's pose on the robot;
+// throws UsageError naming --lidar-mount.
+Pose3 parse_mount(const std::string& text);
+
+}  // namespace esoc::cli

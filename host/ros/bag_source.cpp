@@ -1,0 +1,229 @@
+#include "bag_source.hpp"
+
+#include <map>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "frame_tree.hpp"
+#include "pose_track.hpp"
+#include "ros_messages.hpp"
+
+namespace esoc::ros1 {
+namespace {
+
+const char* const kCloudType = "sensor_msgs/PointCloud2";
+const char* const kOdomType = "nav_msgs/Odometry";
+const char* const kImuType = "sensor_msgs/Imu";
+
+// topic -> type of every connection in the bag.
+std::map<std::string, std::string> topics_of(rosbag::Bag& bag) {
+  std::map<std::string, std::string> topics;
+  rosbag::View all(bag);
+  for (const rosbag::ConnectionInfo* c : all.getConnections()) topics[c->topic] = c->datatype;
+  return topics;
+}
+
+std::string listing(const std::map<std::string, std::string>& topics) {
+  std::string s;
+  for (const auto& [topic, type] : topics) s += "\n  " + topic + " [" + type + "]";
+  return s.empty() ? " (none)" : s;
+}
+
+// The topic of `type` to read: `given` (which must have that type), else the
+// only one; empty when there is none and `optional`.
+std::string pick(const std::map<std::string, std::string>& topics, const std::string& given, const char* type,
+                 const char* flag, bool optional, const std::string& bag) {
+  if (!given.empty()) {
+    const auto t = topics.find(given);
+    if (t == topics.end())
+      throw std::runtime_error(bag + ": no topic " + given + " (" + flag + "); its topics:" + listing(topics));
+    if (t->second != type)
+      throw std::runtime_error(bag + ": topic " + given + " is " + t->second + ", expected " + type);
+    return given;
+  }
+  std::vector<std::string> found;
+  for (const auto& [topic, t] : topics)
+    if (t == type) found.push_back(topic);
+  if (found.size() == 1) return found[0];
+  if (found.empty() && optional) return "";
+  throw std::runtime_error(bag + ": " + std::to_string(found.size()) + " topics of " + type + "; give " + flag +
+                           ". Its topics:" + listing(topics));
+}
+
+template <class Message>
+boost::shared_ptr<Message> instantiate(const rosbag::MessageInstance& m, std::size_t index) {
+  auto msg = m.instantiate<Message>();
+  if (!msg)
+    throw std::runtime_error(message_name(m.getTopic(), index, m.getTime()) + ": type " + m.getDataType() +
+                             ", expected " + ros::message_traits::DataType<Message>::value());
+  return msg;
+}
+
+// Reads a stream of stamped poses into `track`; throws naming the message.
+template <class Message, class PoseOf>
+std::size_t read_track(rosbag::Bag& bag, const std::string& topic, PoseTrack& track, std::string* child_frame,
+                       PoseOf pose_of_message) {
+  rosbag::View view(bag, rosbag::TopicQuery(topic));
+  std::size_t index = 0;
+  for (const rosbag::MessageInstance& m : view) {
+    const auto msg = instantiate<Message>(m, index);
+    const std::string name = message_name(topic, index, msg->header.stamp);
+    Pose3 pose;
+    try {
+      pose = pose_of_message(*msg);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(name + ": " + e.what());
+    }
+    if (!track.add(msg->header.stamp.toSec(), pose))
+      throw std::runtime_error(name + ": its stamp is not after the previous message's (" +
+                               std::to_string(track.last_time()) + " s): stamps must increase");
+    if constexpr (std::is_same_v<Message, nav_msgs::Odometry>)
+      if (index == 0) *child_frame = msg->child_frame_id;
+    ++index;
+  }
+  return index;
+}
+
+}  // namespace
+
+struct BagSource::Impl {
+  BagOptions options;
+  std::size_t limit = 0;
+  rosbag::Bag bag;
+  std::string cloud_topic, odom_topic, imu_topic, base_frame;
+  PoseTrack odometry, imu;
+  FrameTree frames;
+  std::optional<Pose3> mount;  // resolved at the first cloud, from its frame
+  std::string mount_from;      // how: "given", "/tf_static", "same frame"
+  BagCounts counts;
+  std::unique_ptr<rosbag::View> clouds;
+  rosbag::View::iterator at;
+  std::size_t yielded = 0;
+  double last_stamp = 0;
+
+  Pose3 resolve_mount(const std::string& frame, const std::string& name) {
+    if (options.mount) {
+      mount_from = "given";
+      return *options.mount;
+    }
+    if (frame == base_frame || odom_topic.empty()) {
+      mount_from = "the cloud's frame is the odometry's";
+      return Pose3::Identity();
+    }
+    if (const auto m = frames.find(base_frame, frame)) {
+      mount_from = "/tf_static " + base_frame + " -> " + frame;
+      return *m;
+    }
+    throw std::runtime_error(name + ": no /tf_static transform from " + base_frame + " (the odometry's child) to " +
+                             frame + " (the cloud's frame): give --lidar-mount");
+  }
+};
+
+BagSource::BagSource(const BagOptions& options, std::size_t limit) : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.options = options;
+  s.limit = limit;
+  try {
+    s.bag.open(options.path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(options.path + ": not a readable ROS bag: " + e.what());
+  }
+  const auto topics = topics_of(s.bag);
+  s.cloud_topic = pick(topics, options.cloud_topic, kCloudType, "--cloud-topic", false, options.path);
+  s.odom_topic = pick(topics, options.odom_topic, kOdomType, "--odom-topic", options.poses_optional, options.path);
+  if (!options.imu_topic.empty())
+    s.imu_topic = pick(topics, options.imu_topic, kImuType, "--imu-topic", false, options.path);
+  if (!s.odom_topic.empty())
+    s.counts.odometry = read_track<nav_msgs::Odometry>(s.bag, s.odom_topic, s.odometry, &s.base_frame,
+                                                        [](const nav_msgs::Odometry& o) { return pose_of(o.pose.pose); });
+  if (!s.imu_topic.empty())
+    s.counts.imu = read_track<sensor_msgs::Imu>(s.bag, s.imu_topic, s.imu, nullptr,
+                                                [](const sensor_msgs::Imu& m) { return orientation_of(m); });
+  if (topics.count("/tf_static")) {
+    rosbag::View view(s.bag, rosbag::TopicQuery("/tf_static"));
+    std::size_t index = 0;
+    for (const rosbag::MessageInstance& m : view) {
+      const auto msg = instantiate<tf2_msgs::TFMessage>(m, index);
+      for (const auto& t : msg->transforms) {
+        try {
+          s.frames.add(t.header.frame_id, t.child_frame_id, pose_of(t.transform));
+        } catch (const std::invalid_argument& e) {
+          throw std::runtime_error(message_name("/tf_static", index, t.header.stamp) + ": " + e.what());
+        }
+      }
+      ++index;
+    }
+  }
+  s.clouds = std::make_unique<rosbag::View>(s.bag, rosbag::TopicQuery(s.cloud_topic));
+  s.at = s.clouds->begin();
+}
+
+BagSource::~BagSource() = default;
+
+std::string BagSource::describe() const {
+  const Impl& s = *impl_;
+  std::string d = "bag, " + std::to_string(s.counts.clouds) + " clouds on " + s.cloud_topic;
+  if (s.odom_topic.empty()) d += ", no odometry";
+  else d += ", " + std::to_string(s.counts.odometry) + " odometry on " + s.odom_topic;
+  if (!s.imu_topic.empty()) d += ", " + std::to_string(s.counts.imu) + " IMU on " + s.imu_topic;
+  if (!s.mount_from.empty()) d += "; mount: " + s.mount_from;
+  d += "; skipped (no odometry on both sides) " + std::to_string(s.counts.unbracketed);
+  return d;
+}
+
+std::optional<std::size_t> BagSource::size() const {
+  const std::size_t n = impl_->clouds->size();
+  return impl_->limit ? std::min(n, impl_->limit) : n;
+}
+
+bool BagSource::next(Scan& scan) {
+  Impl& s = *impl_;
+  while (s.at != s.clouds->end() && !(s.limit && s.yielded == s.limit)) {
+    const rosbag::MessageInstance& m = *s.at;
+    const std::size_t index = s.counts.clouds++;
+    const auto cloud = instantiate<sensor_msgs::PointCloud2>(m, index);
+    ++s.at;
+    const std::string name = message_name(s.cloud_topic, index, cloud->header.stamp);
+    const double t = cloud->header.stamp.toSec();
+    if (index > 0 && !(t > s.last_stamp))
+      throw std::runtime_error(name + ": its stamp is not after the previous cloud's (" +
+                               std::to_string(s.last_stamp) + " s): stamps must increase");
+    s.last_stamp = t;
+    try {
+      decode_cloud(*cloud, scan.xyz);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(name + ": " + e.what());
+    }
+    if (!s.mount) s.mount = s.resolve_mount(cloud->header.frame_id, name);
+    scan.pose.reset();
+    if (!s.odom_topic.empty()) {
+      std::optional<Pose3> base = s.odometry.at(t);
+      if (base && !s.imu_topic.empty()) {
+        const std::optional<Pose3> heading = s.imu.at(t);
+        base = heading ? std::optional<Pose3>(with_yaw(*base, planar(*heading).yaw)) : std::nullopt;
+      }
+      if (!base) {
+        ++s.counts.unbracketed;
+        continue;
+      }
+      scan.pose = *base * *s.mount;
+    }
+    scan.index = s.yielded++;
+    scan.time = t;
+    scan.has_time = true;
+    scan.name = name;
+    return true;
+  }
+  return false;
+}
+
+const BagCounts& BagSource::counts() const { return impl_->counts; }
+const std::string& BagSource::cloud_topic() const { return impl_->cloud_topic; }
+const std::string& BagSource::odom_topic() const { return impl_->odom_topic; }
+
+}  // namespace esoc::ros1

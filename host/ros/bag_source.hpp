@@ -1,0 +1,55 @@
+// Scans from a ROS 1 bag as a ScanSource: the sensor_msgs/PointCloud2
+// messages of one topic, in order, each with its pose interpolated from the
+// nav_msgs/Odometry messages that bracket its header stamp (and, given an
+// IMU topic, its heading from sensor_msgs/Imu, as the paper's rotation
+// module takes it), through the LiDAR's mounting on the robot (REP 105:
+// odom -> base_link -> the cloud's frame, from /tf_static or given).
+// A scan that no odometry brackets is counted and skipped, never guessed.
+// A malformed message is an error naming its topic, index and stamp.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scan_source.hpp"
+
+namespace esoc::ros1 {
+
+struct BagOptions {
+  std::string path;
+  // Empty: the bag's only PointCloud2 / Odometry topic (none with an
+  // Odometry topic is allowed when poses are optional). No IMU when empty.
+  std::string cloud_topic, odom_topic, imu_topic;
+  std::optional<Pose3> mount;  // base_T_lidar; nothing: from /tf_static
+  bool poses_optional = false;
+};
+
+struct BagCounts {
+  std::size_t clouds = 0;        // cloud messages read
+  std::size_t unbracketed = 0;   // skipped: no odometry (or IMU) message on both sides of the stamp
+  std::size_t odometry = 0, imu = 0;
+};
+
+class BagSource final : public ScanSource {
+ public:
+  // Opens the bag, resolves the topics and reads the odometry, IMU and
+  // static transforms; throws naming the bag (listing its topics when one
+  // cannot be picked) or the message at fault. At most `limit` scans (0: all).
+  explicit BagSource(const BagOptions& options, std::size_t limit = 0);
+  ~BagSource() override;
+
+  std::string describe() const override;
+  std::optional<std::size_t> size() const override;
+  bool next(Scan& scan) override;
+
+  const BagCounts& counts() const;
+  const std::string& cloud_topic() const;
+  const std::string& odom_topic() const;  // empty: none (registration alone)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace esoc::ros1
