@@ -5,6 +5,7 @@ add_library(esoc_core STATIC
   core/gate.cpp
   core/hash_engine.cpp
   core/hash_tables.cpp
+  core/live_pairing.cpp
   core/map_engine.cpp
   core/motion_prior.cpp
   core/paper_backend.cpp
@@ -130,3 +131,19 @@ add_executable(esoc-lam
 target_link_libraries(esoc-lam PRIVATE esoc::cli_support esoc::opencl esoc::io esoc::sim esoc::eval
                       nlohmann_json::nlohmann_json)
 install(TARGETS esoc-lam)
+
+# The live mapping node (ROS 1), when ROS is found.
+if(ESOC_ROS)
+  add_executable(esoc_lam_node ros/node/main.cpp ros/node/mapping_node.cpp)
+  target_include_directories(esoc_lam_node PRIVATE ros/node)
+  target_link_libraries(esoc_lam_node PRIVATE esoc::ros esoc::opencl esoc::cli_support esoc_ros::node Threads::Threads)
+  install(TARGETS esoc_lam_node)
+  # A ROS package folder for roslaunch (ROS_PACKAGE_PATH=build/ros): the
+  # launch file, the RViz view and the node beside them.
+  set(pkg "${PROJECT_BINARY_DIR}/ros/esoc_lam")
+  foreach(f package.xml launch/esoc_lam.launch rviz/esoc_lam.rviz)
+    configure_file("${PROJECT_SOURCE_DIR}/ros/esoc_lam/${f}" "${pkg}/${f}" COPYONLY)
+  endforeach()
+  add_custom_command(TARGET esoc_lam_node POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E create_symlink "$<TARGET_FILE:esoc_lam_node>" "${pkg}/esoc_lam_node")
+endif()

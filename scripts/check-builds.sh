@@ -6,13 +6,7 @@
 # build-asan/. Installs clang when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-if ! command -v clang++ > /dev/null; then
-  as_root=()
-  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
-  "${as_root[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends clang
-fi
+scripts/install-deps.sh clang
 
 variant() {  # name, then cmake arguments
   local dir="build-$1"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages esoc-lam needs, only those missing (a quick
+# Installs the Debian packages esoc-lam needs, and any named as arguments
+# (the benchmarks' peers, the RViz picture's), only those missing (a quick
 # no-op when all are present). Runs apt-get as root, or through sudo.
 set -euo pipefail
 
@@ -8,7 +9,9 @@ packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers 
           liblzf-dev
           # ROS 1 for --bag and esoc_lam_node, and its tests (a master, rosbag play)
           ros-core libroscpp-dev librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-ros-dev
-          libdiagnostic-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-nav-msgs)
+          libdiagnostic-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-nav-msgs python3-std-srvs
+          python3-diagnostic-msgs
+          "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

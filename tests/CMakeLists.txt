@@ -26,7 +26,8 @@ foreach(name
     hash_engine_test
     registration_test
     cloud_layout_test
-    pose_track_test)
+    pose_track_test
+    live_pairing_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -49,4 +50,17 @@ if(ESOC_ROS)
   target_link_libraries(ros_bag_test PRIVATE esoc_test_bags esoc_test_support GTest::gtest_main)
   add_dependencies(ros_bag_test esoc-lam)
   gtest_discover_tests(ros_bag_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+if(ESOC_ROS)
+  add_executable(ros_live_test ros/live_node_test.cpp ros/ros_processes.cpp)
+  target_link_libraries(ros_live_test PRIVATE esoc_test_bags esoc_test_support esoc_ros::node GTest::gtest_main)
+  target_compile_definitions(ros_live_test PRIVATE ESOC_NODE="$<TARGET_FILE:esoc_lam_node>")
+  add_dependencies(ros_live_test esoc-lam esoc_lam_node)
+  # One master for the binary: the cases run in one process, in order.
+  add_test(NAME ros_live_test COMMAND ros_live_test)
+  set_tests_properties(ros_live_test PROPERTIES TIMEOUT 600)
+endif()
+if(ESOC_ROS)
+  add_executable(esoc-write-bag ros/write_bag_main.cpp)
+  target_link_libraries(esoc-write-bag PRIVATE esoc_test_bags esoc::cli_support)
 endif()

@@ -50,12 +50,35 @@ TEST(RunRecord, ReadsBackWhatItWrote) {
   EXPECT_EQ(mapped_indices(back->outcomes), (std::vector<std::size_t>{0, 2}));
 }
 
+TEST(RunRecord, ReadsBackABagAndItsTopics) {
+  RunRecord r;
+  r.input = "/data/run.bag";
+  r.poses = "/odom";
+  r.pose_format = "odometry";
+  r.outcomes = {Outcome::Init};
+  r.bag = true;
+  r.cloud_topic = "/rslidar_points";
+  r.odom_topic = "/odom";
+  r.imu_topic = "/mobile_base/sensors/imu_data";
+  r.lidar_mount = "0.1,0,0.4,0,0,90";
+  const auto back = parse_record(record_comments(r), "m.pcd");
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->bag);
+  EXPECT_EQ(back->cloud_topic, r.cloud_topic);
+  EXPECT_EQ(back->odom_topic, r.odom_topic);
+  EXPECT_EQ(back->imu_topic, r.imu_topic);
+  EXPECT_EQ(back->lidar_mount, r.lidar_mount);
+  RunRecord folder = r;
+  folder.bag = false;
+  EXPECT_FALSE(parse_record(record_comments(folder), "m.pcd")->bag);
+}
+
 TEST(RunRecord, AMapWithoutARecordHasNone) {
   EXPECT_FALSE(parse_record({".PCD v0.7 - Point Cloud Data file format", "made by PCL"}, "m.pcd"));
 }
 
 TEST(RunRecord, ABadRecordIsAnErrorNamingTheMapAndKey) {
-  auto lines = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", ""});
+  auto lines = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", "", false, "", "", "", ""});
   for (auto& l : lines)
     if (l.rfind("esoc-lam outcomes", 0) == 0) l = "esoc-lam outcomes imx";
   try {
@@ -66,9 +89,9 @@ TEST(RunRecord, ABadRecordIsAnErrorNamingTheMapAndKey) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(record_comments(RunRecord{"/a\nb", "/p", "kitti", 0.05, "world", {}, {}, "", ""}),
+  EXPECT_THROW(record_comments(RunRecord{"/a\nb", "/p", "kitti", 0.05, "world", {}, {}, "", "", false, "", "", "", ""}),
                std::invalid_argument);
-  auto unknown = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", ""});
+  auto unknown = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", "", false, "", "", "", ""});
   unknown.push_back("esoc-lam param warp-drive 9");
   try {
     parse_record(unknown, "m.pcd");

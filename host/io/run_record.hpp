@@ -15,9 +15,7 @@
 namespace esoc {
 
 struct RunRecord {
-  std::string input;                  // the sequence: a folder, or a bag
-  bool bag = false;                   // input is a ROS bag, read through these:
-  std::string cloud_topic, odom_topic, imu_topic, lidar_mount;
+  std::string input;                  // the sequence: a folder, or a bag (see below)
   std::string poses, pose_format;     // the pose file it was paired with
   double time_tolerance_s = 0.05;
   std::string frame = "world";        // the map's frame
@@ -25,6 +23,8 @@ struct RunRecord {
   std::vector<std::pair<std::string, std::string>> params;
   std::vector<Outcome> outcomes;      // every processed scan, in order
   std::string trajectory, trajectory_format;  // empty when none was written
+  bool bag = false;                   // input is a ROS bag, read through these:
+  std::string cloud_topic, odom_topic, imu_topic, lidar_mount;
 };
 
 // The parameters of `p` that its engine uses, as flag/value text.

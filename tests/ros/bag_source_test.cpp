@@ -144,6 +144,10 @@ TEST(BagSource, OdometryAtAnotherRateMapsAsWellAsTheFolder) {
     EXPECT_NEAR(bag_error, folder_error, 0.005) << engine;
     EXPECT_NEAR(bag_coverage, folder_coverage, 0.005) << engine;
   }
+  // The map's record names the bag: render finds its trajectory there.
+  const CliResult r = run_cli("render " + out + "/bag.pcd --out " + out + "/bag.png");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("with the trajectory"), std::string::npos) << r.output;
 }
 
 TEST(BagSource, ImuHeadingReplacesTheOdometrysDriftingYaw) {

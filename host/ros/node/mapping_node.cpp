@@ -1,0 +1,371 @@
+#include "mapping_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include <diagnostic_msgs/KeyValue.h>
+#include <geometry_msgs/TransformStamped.h>
+
+#include "args.hpp"
+#include "backend_factory.hpp"
+#include "input_source.hpp"
+#include "param_table.hpp"
+#include "params_flags.hpp"
+#include "ros_messages.hpp"
+#include "summary.hpp"
+
+namespace esoc::ros1 {
+namespace {
+
+constexpr std::size_t kLatencyWindow = 1000;  // scans in the p50/p95 of /diagnostics
+
+double steady_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A ROS parameter's value as the text its CLI flag takes.
+std::string text_of(const XmlRpc::XmlRpcValue& v, const std::string& name) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString: return static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v));
+    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeDouble: {
+      char s[32];
+      std::snprintf(s, sizeof(s), "%.17g", static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+      return s;
+    }
+    default: throw std::invalid_argument("~" + name + ": expected a string or a number");
+  }
+}
+
+std::string underscored(std::string flag) {
+  std::replace(flag.begin(), flag.end(), '-', '_');
+  return flag;
+}
+
+geometry_msgs::Quaternion quaternion_msg(const Pose3& p) {
+  const Eigen::Quaterniond q(p.linear());
+  geometry_msgs::Quaternion m;
+  m.x = q.x(), m.y = q.y(), m.z = q.z(), m.w = q.w();
+  return m;
+}
+
+diagnostic_msgs::KeyValue kv(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue k;
+  k.key = key;
+  k.value = value;
+  return k;
+}
+
+}  // namespace
+
+NodeOptions read_node_options(const ros::NodeHandle& nh) {
+  NodeOptions o;
+  auto text = [&](const char* name, std::string& into) {
+    if (!nh.hasParam(name)) return;
+    XmlRpc::XmlRpcValue v;
+    nh.getParam(name, v);
+    into = text_of(v, name);
+  };
+  auto count = [&](const char* name, std::size_t& into) {
+    if (!nh.hasParam(name)) return;
+    int v = 0;
+    if (!nh.getParam(name, v) || v < 1) throw std::invalid_argument(std::string("~") + name + ": expected an integer >= 1");
+    into = static_cast<std::size_t>(v);
+  };
+  text("backend", o.backend);
+  text("device", o.device);
+  text("cloud_topic", o.cloud_topic);
+  text("odom_topic", o.odom_topic);
+  text("imu_topic", o.imu_topic);
+  text("odom_frame", o.odom_frame);
+  text("base_frame", o.base_frame);
+  text("registered_frame", o.registered_frame);
+  std::string mount;
+  text("lidar_mount", mount);
+  if (!mount.empty()) o.mount = cli::parse_mount(mount);
+  count("publish_every", o.publish_every);
+  count("queue_size", o.queue_size);
+  if (nh.hasParam("odom_wait") && (!nh.getParam("odom_wait", o.odom_wait_s) || !(o.odom_wait_s >= 0)))
+    throw std::invalid_argument("~odom_wait: expected seconds >= 0");
+  if (o.backend != "opencl" && o.backend != "reference")
+    throw std::invalid_argument("~backend: expected opencl or reference, found '" + o.backend + "'");
+  // The map parameters through the CLI's own parser: the same names, checks and defaults.
+  std::vector<std::string> tokens;
+  for (const ParamField& f : param_fields()) {
+    std::string value;
+    text(underscored(f.name).c_str(), value);
+    if (!value.empty()) tokens.insert(tokens.end(), {"--" + std::string(f.name), value});
+  }
+  cli::Args args(tokens, {});
+  o.params = cli::read_params(args);
+  args.finish();
+  if (o.odom_topic.empty() && o.params.registration == Registration::Off)
+    throw std::invalid_argument("~odom_topic is empty: without registration the scans need odometry");
+  if (!o.imu_topic.empty() && o.odom_topic.empty())
+    throw std::invalid_argument("~imu_topic gives the odometry's heading: it needs ~odom_topic");
+  return o;
+}
+
+MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options)
+    : options_(options),
+      pipeline_(options.params, make_engine(options.backend, options.params, [&] {
+                  OpenClOptions cl;
+                  cl.device = options.device;
+                  return cl;
+                }())),
+      tf_listener_(tf_buffer_),
+      pairing_(options.queue_size, options.odom_wait_s, !options.odom_topic.empty(), !options.imu_topic.empty()),
+      drops_(drop_counts(Counters{}).size(), 0) {
+  map_pub_ = private_nh.advertise<sensor_msgs::PointCloud2>("map", 1, true);
+  diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  pose_pub_ = private_nh.advertise<nav_msgs::Odometry>("pose", 10);
+  if (!options.odom_topic.empty()) odometry_ = nh.subscribe(options.odom_topic, 200, &MappingNode::on_odometry, this);
+  if (!options.imu_topic.empty()) imu_ = nh.subscribe(options.imu_topic, 400, &MappingNode::on_imu, this);
+  clouds_ = nh.subscribe(options.cloud_topic, 10, &MappingNode::on_cloud, this);
+  publish_service_ = private_nh.advertiseService("publish_map", &MappingNode::on_publish_map, this);
+  worker_ = std::thread(&MappingNode::work, this);
+  ROS_INFO("esoc_lam: %s; clouds %s, odometry %s%s%s; map on %s every %zu integrated scans", pipeline_.engine().describe().c_str(),
+           options.cloud_topic.c_str(), options.odom_topic.empty() ? "none (registration alone)" : options.odom_topic.c_str(),
+           options.imu_topic.empty() ? "" : ", IMU ", options.imu_topic.c_str(), map_pub_.getTopic().c_str(),
+           options.publish_every);
+}
+
+MappingNode::~MappingNode() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  PendingScan scan;
+  scan.arrived = steady_now();
+  scan.stamp = msg->header.stamp.toSec();
+  std::unique_lock<std::mutex> lock(mutex_);
+  scan.name = message_name(options_.cloud_topic, cloud_index_++, msg->header.stamp);
+  lock.unlock();
+  try {
+    decode_cloud(*msg, scan.xyz);
+  } catch (const std::invalid_argument& e) {
+    lock.lock();
+    ++malformed_clouds_;
+    ROS_WARN("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
+    return;
+  }
+  scan.frame = msg->header.frame_id;
+  lock.lock();
+  const std::string name = scan.name;
+  if (!pairing_.add_scan(std::move(scan))) {
+    ROS_WARN("esoc_lam: %s: its stamp is not after the previous cloud's; skipped", name.c_str());
+    return;
+  }
+  lock.unlock();
+  wake_.notify_one();
+}
+
+void MappingNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string name = message_name(options_.odom_topic, odometry_index_++, msg->header.stamp);
+  try {
+    if (!pairing_.add_odometry(msg->header.stamp.toSec(), pose_of(msg->pose.pose)))
+      ROS_WARN("esoc_lam: %s: its stamp is not after the previous odometry's; skipped", name.c_str());
+  } catch (const std::invalid_argument& e) {
+    ++malformed_odometry_;
+    ROS_WARN("esoc_lam: %s: %s; skipped", name.c_str(), e.what());
+  }
+  wake_.notify_one();
+}
+
+void MappingNode::on_imu(const sensor_msgs::Imu::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string name = message_name(options_.imu_topic, imu_index_++, msg->header.stamp);
+  try {
+    if (!pairing_.add_imu(msg->header.stamp.toSec(), orientation_of(*msg)))
+      ROS_WARN("esoc_lam: %s: its stamp is not after the previous IMU message's; skipped", name.c_str());
+  } catch (const std::invalid_argument& e) {
+    ++malformed_imu_;
+    ROS_WARN("esoc_lam: %s: %s; skipped", name.c_str(), e.what());
+  }
+  wake_.notify_one();
+}
+
+bool MappingNode::on_publish_map(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    map_requested_ = true;
+  }
+  wake_.notify_one();
+  res.success = true;
+  res.message = "the map is published on " + map_pub_.getTopic();
+  return true;
+}
+
+void MappingNode::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  double last_diagnostics = steady_now();
+  while (!stopping_) {
+    const double now = steady_now();
+    std::optional<PendingScan> scan = pairing_.next(now);
+    if (scan) {
+      lock.unlock();
+      map_one(*scan);
+      lock.lock();
+      last_diagnostics = steady_now();
+      continue;
+    }
+    if (now - last_diagnostics >= 1.0) {  // a heartbeat while no scan comes
+      last_diagnostics = now;
+      lock.unlock();
+      publish_diagnostics(nullptr, 0);
+      lock.lock();
+      continue;
+    }
+    if (map_requested_) {
+      map_requested_ = false;
+      lock.unlock();
+      publish_map(last_stamp_);
+      lock.lock();
+      continue;
+    }
+    // Woken by a message, or soon, to skip scans that waited too long.
+    wake_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+}
+
+bool MappingNode::mount_for(const std::string& frame, const std::string& name) {
+  if (mount_) return true;
+  if (options_.mount || frame.empty() || frame == options_.base_frame || options_.odom_topic.empty()) {
+    mount_ = options_.mount.value_or(Pose3::Identity());
+    return true;
+  }
+  try {
+    const auto t = tf_buffer_.lookupTransform(options_.base_frame, frame, ros::Time(0), ros::Duration(0.5));
+    mount_ = pose_of(t.transform);
+    ROS_INFO("esoc_lam: LiDAR mount %s -> %s from TF", options_.base_frame.c_str(), frame.c_str());
+    return true;
+  } catch (const std::exception& e) {
+    ++no_mount_;
+    ROS_WARN_THROTTLE(5, "esoc_lam: %s: no transform %s -> %s (%s); skipped (set ~lidar_mount)", name.c_str(),
+                      options_.base_frame.c_str(), frame.c_str(), e.what());
+    return false;
+  }
+}
+
+void MappingNode::map_one(PendingScan& scan) {
+  if (!mount_for(scan.frame, scan.name)) return;
+  const std::optional<Pose3> lidar = scan.pose ? std::optional<Pose3>(*scan.pose * *mount_) : std::nullopt;
+  ros::Time stamp;
+  stamp.fromSec(scan.stamp);
+  ScanRecord r;
+  try {
+    r = pipeline_.process(processed_, scan.xyz, lidar);
+  } catch (const std::exception& e) {
+    ROS_ERROR("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
+    return;
+  }
+  ++processed_;
+  last_stamp_ = stamp;
+  const auto d = drop_counts(r.counters);
+  for (std::size_t i = 0; i < d.size(); ++i) drops_[i] += d[i].second;
+  if (r.registration.ran && r.registration.fallback) ++fallbacks_;
+  if (pipeline_.started()) publish_pose(r.pose, stamp);  // registered, or the odometry's
+  const bool integrated = r.outcome == Outcome::Init || r.outcome == Outcome::Integrated;
+  if (integrated && ++integrated_ % options_.publish_every == 0) publish_map(stamp);
+  const double latency_ms = (steady_now() - scan.arrived) * 1e3;  // subscription to publication
+  if (recent_latency_ms_.size() < kLatencyWindow) {
+    recent_latency_ms_.push_back(latency_ms);
+    recent_pipeline_ms_.push_back(r.latency_ms);
+  } else {
+    recent_latency_ms_[latency_at_ % kLatencyWindow] = latency_ms;
+    recent_pipeline_ms_[latency_at_++ % kLatencyWindow] = r.latency_ms;
+  }
+  publish_diagnostics(&r, latency_ms);
+}
+
+void MappingNode::publish_map(const ros::Time& stamp) {
+  if (!pipeline_.started()) return;
+  std_msgs::Header h;
+  h.stamp = stamp;
+  h.frame_id = options_.odom_frame;
+  map_pub_.publish(cloud_message(pipeline_.map(Frame::World), h));
+}
+
+void MappingNode::publish_pose(const Pose3& lidar, const ros::Time& stamp) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = options_.odom_frame;
+  o.child_frame_id = options_.registered_frame;
+  o.pose.pose.position.x = lidar.translation().x();
+  o.pose.pose.position.y = lidar.translation().y();
+  o.pose.pose.position.z = lidar.translation().z();
+  o.pose.pose.orientation = quaternion_msg(lidar);
+  pose_pub_.publish(o);
+  geometry_msgs::TransformStamped t;
+  t.header = o.header;
+  t.child_frame_id = o.child_frame_id;
+  t.transform.translation.x = o.pose.pose.position.x;
+  t.transform.translation.y = o.pose.pose.position.y;
+  t.transform.translation.z = o.pose.pose.position.z;
+  t.transform.rotation = o.pose.pose.orientation;
+  tf_broadcaster_.sendTransform(t);
+}
+
+void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = "esoc_lam: mapping";
+  s.hardware_id = pipeline_.engine().describe();
+  PairingCounts c;
+  std::size_t malformed = 0, queued = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c = pairing_.counts();
+    malformed = malformed_clouds_ + malformed_odometry_ + malformed_imu_;
+    queued = pairing_.queued();
+  }
+  const std::size_t lost = c.dropped_queue + c.unbracketed + c.out_of_order + malformed + no_mount_;
+  s.level = lost ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)" : "mapping";
+  const LatencyStats l = latency_stats(recent_latency_ms_), p = latency_stats(recent_pipeline_ms_);
+  auto n = [](std::size_t v) { return std::to_string(v); };
+  auto ms = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.3f", v);
+    return std::string(b);
+  };
+  s.values = {kv("scans_received", n(c.received)),
+              kv("scans_processed", n(processed_)),
+              kv("scans_integrated", n(integrated_)),
+              kv("outcome", r ? outcome_name(r->outcome) : "-"),
+              kv("points_in", r ? n(r->points_in) : "-"),
+              kv("map_points", r ? n(r->map_size) : "-"),
+              kv("latency_ms", r ? ms(latency_ms) : "-"),
+              kv("latency_p50_ms", ms(l.p50)),
+              kv("latency_p95_ms", ms(l.p95)),
+              kv("pipeline_p50_ms", ms(p.p50)),
+              kv("pipeline_p95_ms", ms(p.p95)),
+              kv("queued", n(queued)),
+              kv("dropped_queue_full", n(c.dropped_queue)),
+              kv("skipped_no_odometry", n(c.unbracketed)),
+              kv("skipped_stamp_order", n(c.out_of_order)),
+              kv("skipped_no_mount", n(no_mount_)),
+              kv("malformed_clouds", n(malformed_clouds_)),
+              kv("malformed_odometry", n(malformed_odometry_)),
+              kv("malformed_imu", n(malformed_imu_)),
+              kv("odometry_stamp_order", n(c.odometry_out_of_order))};
+  if (r && r->registration.ran) {
+    s.values.push_back(kv("registration_iterations", n(r->registration.iterations)));
+    s.values.push_back(kv("registration_fallback", r->registration.fallback ? r->registration.fallback : "no"));
+    s.values.push_back(kv("registration_fallbacks", n(fallbacks_)));
+  }
+  for (std::size_t i = 0; i < drops_.size(); ++i)
+    s.values.push_back(kv("drops_" + drop_counts(Counters{})[i].first, n(drops_[i])));
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  a.status.push_back(s);
+  diagnostics_pub_.publish(a);
+}
+
+}  // namespace esoc::ros1

@@ -1,0 +1,117 @@
+// Live scans and odometry paired with made-up clocks: a scan waits for the
+// odometry after its stamp, up to a limit; the queue is bounded and drops
+// the oldest; every scan lost is counted by why.
+#include "live_pairing.hpp"
+#include "support.hpp"
+
+namespace esoc::test {
+namespace {
+
+Pose3 at_x(double x) {
+  Pose3 p = Pose3::Identity();
+  p.translation().x() = x;
+  return p;
+}
+
+PendingScan scan(double stamp, double arrived) {
+  PendingScan s;
+  s.stamp = stamp;
+  s.arrived = arrived;
+  s.name = "scan at " + std::to_string(stamp);
+  return s;
+}
+
+TEST(LivePairing, AScanWaitsForTheOdometryAfterItsStamp) {
+  LivePairing p(4, 0.5, true, false);
+  p.add_odometry(0.0, at_x(0));
+  p.add_scan(scan(0.05, 10.0));
+  EXPECT_FALSE(p.next(10.1));  // no odometry after 0.05 yet
+  p.add_odometry(0.1, at_x(1));
+  const auto s = p.next(10.12);
+  ASSERT_TRUE(s);
+  EXPECT_NEAR(s->pose->translation().x(), 0.5, 1e-12);
+  EXPECT_EQ(p.counts().unbracketed, 0u);
+}
+
+TEST(LivePairing, AScanThatWaitedTooLongIsSkippedAndCounted) {
+  LivePairing p(4, 0.5, true, false);
+  p.add_odometry(0.0, at_x(0));
+  p.add_scan(scan(0.05, 10.0));
+  EXPECT_FALSE(p.next(10.4));
+  EXPECT_FALSE(p.next(10.6));
+  EXPECT_EQ(p.counts().unbracketed, 1u);
+  EXPECT_EQ(p.queued(), 0u);
+}
+
+TEST(LivePairing, AScanOlderThanTheOdometryKeptIsSkippedAtOnce) {
+  LivePairing p(4, 5, true, false);
+  p.add_odometry(1.0, at_x(0));
+  p.add_odometry(2.0, at_x(1));
+  p.add_scan(scan(0.5, 10.0));
+  p.add_scan(scan(1.5, 10.0));
+  const auto s = p.next(10.0);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->stamp, 1.5);
+  EXPECT_EQ(p.counts().unbracketed, 1u);
+}
+
+TEST(LivePairing, AFullQueueDropsTheOldestAndCountsIt) {
+  LivePairing p(2, 5, true, false);
+  for (int i = 0; i < 5; ++i) p.add_scan(scan(1 + 0.1 * i, 10));
+  EXPECT_EQ(p.queued(), 2u);
+  EXPECT_EQ(p.counts().dropped_queue, 3u);
+  EXPECT_EQ(p.counts().received, 5u);
+  p.add_odometry(1.0, at_x(0));
+  p.add_odometry(2.0, at_x(1));
+  EXPECT_NEAR(p.next(10)->stamp, 1.3, 1e-12);  // the two newest remain
+  EXPECT_NEAR(p.next(10)->stamp, 1.4, 1e-12);
+}
+
+TEST(LivePairing, StampsThatDoNotIncreaseAreCountedAndRefused) {
+  LivePairing p(4, 5, true, false);
+  EXPECT_TRUE(p.add_scan(scan(1.0, 0)));
+  EXPECT_FALSE(p.add_scan(scan(1.0, 0)));
+  EXPECT_FALSE(p.add_scan(scan(0.5, 0)));
+  EXPECT_TRUE(p.add_odometry(1.0, at_x(0)));
+  EXPECT_FALSE(p.add_odometry(0.9, at_x(0)));
+  EXPECT_EQ(p.counts().out_of_order, 2u);
+  EXPECT_EQ(p.counts().odometry_out_of_order, 1u);
+  EXPECT_EQ(p.queued(), 1u);
+}
+
+TEST(LivePairing, WithoutOdometryScansAreReadyAtOnce) {
+  LivePairing p(4, 0.5, false, false);
+  p.add_scan(scan(1.0, 0));
+  const auto s = p.next(0);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->pose);
+}
+
+TEST(LivePairing, TheImuHeadingReplacesTheOdometrysYaw) {
+  LivePairing p(4, 0.5, true, true);
+  p.add_odometry(0.0, at_x(0));
+  p.add_odometry(1.0, at_x(1));
+  p.add_scan(scan(0.5, 0));
+  EXPECT_FALSE(p.next(0.1));  // waits for the IMU too
+  Pose3 turned = Pose3::Identity();
+  turned.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.add_imu(0.0, turned);
+  p.add_imu(1.0, turned);
+  const auto s = p.next(0.1);
+  ASSERT_TRUE(s);
+  EXPECT_NEAR(planar(*s->pose).yaw, 0.4, 1e-12);
+  EXPECT_NEAR(s->pose->translation().x(), 0.5, 1e-12);
+}
+
+TEST(LivePairing, TheOdometryHistoryStaysBounded) {
+  LivePairing p(4, 0.5, true, false);
+  for (int i = 0; i < 100000; ++i) p.add_odometry(i * 0.01, at_x(i));
+  p.add_scan(scan(500, 0));  // 10 s of history kept: 500 is older than it
+  EXPECT_FALSE(p.next(0));
+  EXPECT_EQ(p.counts().unbracketed, 1u);
+  p.add_scan(scan(995, 0));
+  EXPECT_TRUE(p.next(0));
+}
+
+}  // namespace
+}  // namespace esoc::test
