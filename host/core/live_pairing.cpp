@@ -35,20 +35,19 @@ bool LivePairing::add_scan(PendingScan scan) {
 }
 
 bool LivePairing::add_odometry(double stamp, const Pose3& base) {
-  if (!odometry_.add(stamp, base)) {
-    ++counts_.odometry_out_of_order;
-    return false;
-  }
-  odometry_.forget_before(stamp - kHistoryS);
-  return true;
+  return add_to(odometry_, counts_.odometry_out_of_order, stamp, base);
 }
 
 bool LivePairing::add_imu(double stamp, const Pose3& orientation) {
-  if (!imu_.add(stamp, orientation)) {
-    ++counts_.imu_out_of_order;
+  return add_to(imu_, counts_.imu_out_of_order, stamp, orientation);
+}
+
+bool LivePairing::add_to(PoseTrack& track, std::size_t& refused, double stamp, const Pose3& pose) {
+  if (!track.add(stamp, pose)) {
+    ++refused;
     return false;
   }
-  imu_.forget_before(stamp - kHistoryS);
+  track.forget_before(stamp - kHistoryS);
   return true;
 }
 

@@ -56,6 +56,8 @@ class LivePairing {
   // Kept behind the newest message: a scan older than this is stale anyway.
   static constexpr double kHistoryS = 10.0;
 
+  bool add_to(PoseTrack& track, std::size_t& refused, double stamp, const Pose3& pose);
+
   std::size_t queue_size_;
   double max_wait_s_;
   bool need_odometry_, need_imu_;

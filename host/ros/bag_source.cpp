@@ -51,7 +51,10 @@ std::string pick(const std::map<std::string, std::string>& topics, const std::st
     if (t == type) found.push_back(topic);
   if (found.size() == 1) return found[0];
   if (found.empty() && optional) return "";
+  const bool odometry = std::string(type) == kOdomType;
   throw std::runtime_error(bag + ": " + std::to_string(found.size()) + " topics of " + type + "; give " + flag +
+                           (found.empty() && odometry ? " (without registration every scan needs an odometry pose)"
+                                                      : "") +
                            ". Its topics:" + listing(topics));
 }
 
