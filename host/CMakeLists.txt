@@ -110,6 +110,7 @@ add_library(esoc_cli_support STATIC
   cli/args.cpp
   cli/input_flags.cpp
   cli/input_source.cpp
+  cli/output_paths.cpp
   cli/params_flags.cpp
   cli/progress.cpp)
 add_library(esoc::cli_support ALIAS esoc_cli_support)

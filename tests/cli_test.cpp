@@ -1,15 +1,22 @@
 // The esoc-lam command line, run as a user would: outputs on success; on bad
 // input a message naming the file and line, a non-zero exit, and no output.
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
+#include "atomic_file.hpp"
+#include "pcd.hpp"
 #include "text.hpp"
 
 namespace esoc::test {
@@ -166,12 +173,104 @@ TEST(Cli, APoseBeyondAnyPlaceIsAnErrorNamingTheLineAndField) {
 TEST(Cli, MissingOutputDirectoryFailsBeforeMapping) {
   const std::string seq = simulated("sim", 3);
   const Result r = run("map --backend reference --input " + seq + " --out " + seq + "/no/such/dir/map.pcd");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/no/such/dir does not exist"), std::string::npos) << r.output;
   const Result q = run("map --backend reference --input " + seq + " --out " + seq + "/m.pcd --report " + seq +
                        "/nope/r.json");
-  EXPECT_EQ(q.exit_code, 1);
+  EXPECT_EQ(q.exit_code, 2);
   EXPECT_FALSE(fs::exists(seq + "/m.pcd"));
+}
+
+TEST(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeAnyWork) {
+  const std::string seq = simulated("sim", 5);
+  const std::string dir = fs::path(seq).parent_path().string();
+  const std::string scan = seq + "/velodyne/000002.bin", poses = seq + "/poses.txt";
+  const std::string scan_bytes = read_file(scan), pose_bytes = read_file(poses);
+  fs::create_directory(dir + "/adir");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--out " + scan, "--out " + scan + ": is the input"},
+      {"--out " + seq + "/velodyne/../velodyne/000002.bin", "refusing to overwrite an input"},
+      {"--out " + poses, "--out " + poses + ": is the input"},
+      {"--out " + dir + "/m.pcd --trajectory " + poses, "--trajectory " + poses + ": is the input"},
+      {"--out " + dir + "/x.pcd --report " + dir + "/x.pcd", "--report " + dir + "/x.pcd: is also --out"},
+      {"--out " + dir + "/adir", "--out " + dir + "/adir: is a directory"},
+      {"--out /proc/esoc-map.pcd", "--out /proc/esoc-map.pcd: cannot create a file in /proc"},
+      {"--out " + dir + "/s.pcd --snapshot-every 1 --snapshot-dir " + seq + "/velodyne",
+       "holds the input " + seq + "/velodyne/000000.bin"},
+  };
+  for (const auto& [flags, expect] : cases) {
+    const Result r = run("map --backend reference --input " + seq + " " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.output;
+    EXPECT_NE(r.output.find(expect), std::string::npos) << flags << ": " << r.output;
+  }
+  EXPECT_EQ(read_file(scan), scan_bytes);
+  EXPECT_EQ(read_file(poses), pose_bytes);
+  EXPECT_FALSE(fs::exists(dir + "/x.pcd"));
+  EXPECT_FALSE(fs::exists(dir + "/m.pcd"));
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  const Result e = run("evaluate " + dir + "/m.pcd --out " + dir + "/m.pcd");
+  EXPECT_EQ(e.exit_code, 2) << e.output;
+  EXPECT_NE(e.output.find("is the input " + dir + "/m.pcd"), std::string::npos) << e.output;
+  const Result g = run("render " + dir + "/m.pcd --out " + dir + "/m.pcd");
+  EXPECT_EQ(g.exit_code, 2) << g.output;
+}
+
+TEST(Cli, StaleTemporariesOfKilledRunsAreSweptAndALiveRunsKept) {
+  const std::string seq = simulated("sim", 5);
+  const std::string dir = fs::path(seq).parent_path().string();
+  const pid_t gone = ::fork();  // a process that has exited: its PID names a killed run's files
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string stale = dir + "/.m.pcd.esoc-tmp." + std::to_string(gone) + ".0";
+  const std::string live = dir + "/.m.pcd.esoc-tmp." + std::to_string(::getpid()) + ".0";
+  std::ofstream(stale) << "half a map";
+  std::ofstream(live) << "a map being written";
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+  for (const auto& e : fs::directory_iterator(dir))  // the run left none of its own
+    EXPECT_TRUE(e.path() == live || !is_temporary_name(e.path().filename().string())) << e.path();
+}
+
+TEST(Cli, RunsKilledAtRandomMomentsLeaveNoTornMapAndNothingAfterTheNextRun) {
+  const std::string seq = simulated("sim", 60);
+  const std::string dir = fs::path(seq).parent_path().string(), snaps = dir + "/snaps";
+  fs::create_directory(snaps);
+  const std::string map = dir + "/m.pcd";
+  const std::vector<std::string> argv = {ESOC_CLI, "map", "--backend", "reference", "--input", seq, "--out", map,
+                                         "--report", dir + "/r.json", "--snapshot-every", "1", "--snapshot-dir", snaps};
+  std::mt19937_64 rng(15);
+  std::uniform_int_distribution<int> at_us(0, 400000);
+  for (int kill = 0; kill < 12; ++kill) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1), ::dup2(null, 2);
+      std::vector<char*> args;
+      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      ::_exit(127);
+    }
+    ::usleep(static_cast<useconds_t>(at_us(rng)));
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    // Whatever the moment: the map is the last whole one or absent, never torn.
+    if (fs::exists(map)) {
+      EXPECT_NO_THROW(read_pcd(map)) << "after kill " << kill;
+    }
+  }
+  auto leftovers = [&] {
+    std::size_t n = 0;
+    for (const std::string& d : {dir, snaps})
+      for (const auto& e : fs::directory_iterator(d)) n += is_temporary_name(e.path().filename().string());
+    return n;
+  };
+  std::printf("[ kills ] 12 kills left %zu temporary files\n", leftovers());
+  const Result r = run("map --backend reference --input " + seq + " --out " + map + " --report " + dir +
+                       "/r.json --snapshot-every 1 --snapshot-dir " + snaps);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(leftovers(), 0u);
 }
 
 TEST(Cli, EvaluateScoresAMapAndWritesJson) {

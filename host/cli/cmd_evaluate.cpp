@@ -9,6 +9,7 @@
 #include "evaluate.hpp"
 #include "input_flags.hpp"
 #include "input_source.hpp"
+#include "output_paths.hpp"
 #include "pose_pairing.hpp"
 #include "params_flags.hpp"
 #include "map_engine.hpp"
@@ -122,6 +123,9 @@ int run_evaluate(const std::vector<std::string>& given) {
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
   const Input opened(in, !gt_path.empty());  // a map made by registration alone
+  std::vector<std::string> inputs = opened.files();
+  inputs.insert(inputs.end(), {map_path, world_path, gt_path});
+  check_outputs({{"out", out}}, inputs);
   std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
   std::vector<Pose3> odometry = opened.has_poses() ? opened.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans

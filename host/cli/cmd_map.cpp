@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "input_flags.hpp"
 #include "input_source.hpp"
+#include "output_paths.hpp"
 #include "backend_factory.hpp"
 #include "params_flags.hpp"
 #include "pcd.hpp"
@@ -25,14 +26,6 @@ BufferMode buffer_mode(const std::string& name) {
   if (name == "device") return BufferMode::Device;
   if (name == "zero-copy") return BufferMode::ZeroCopy;
   throw UsageError("--buffers: expected device or zero-copy, found '" + name + "'");
-}
-
-// Fails before any work when an output could not be written at the end.
-void require_writable_dir(const std::string& file, const char* option) {
-  const auto dir = std::filesystem::absolute(file).parent_path();
-  if (!std::filesystem::is_directory(dir))
-    throw std::runtime_error(std::string("--") + option + " " + file + ": directory " + dir.string() +
-                             " does not exist");
 }
 
 std::string snapshot_name(const std::string& dir, std::size_t index) {
@@ -94,14 +87,12 @@ int run_map(const std::vector<std::string>& tokens) {
   if (cl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
 
-  require_writable_dir(out, "out");
-  if (!report.empty()) require_writable_dir(report, "report");
-  if (!trajectory.empty()) require_writable_dir(trajectory, "trajectory");
-  if (!snapshot_dir.empty() && !std::filesystem::is_directory(snapshot_dir))
-    throw std::runtime_error("--snapshot-dir " + snapshot_dir + ": not a directory");
-
   const auto t0 = std::chrono::steady_clock::now();
   const Input opened(in, params.registration != Registration::Off);  // registration alone maps without poses
+  // Before any work: every output can be written, and none is an input.
+  const std::vector<std::string> inputs = opened.files();
+  check_outputs({{"out", out}, {"report", report}, {"trajectory", trajectory}}, inputs);
+  if (!snapshot_dir.empty()) check_snapshot_dir(snapshot_dir, inputs);
   Pipeline pipeline(params, make_engine(backend_name, params, cl));
   const std::string device = pipeline.engine().describe();
   const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;

@@ -107,6 +107,18 @@ const std::vector<double>& Input::times() const {
   return times_;
 }
 
+std::vector<std::string> Input::files() const {
+  std::vector<std::string> files = {flags_.input};
+  if (!sequence_) return files;
+  for (std::size_t i = 0; i < sequence_->size(); ++i) files.push_back(sequence_->scan(i).path);
+  if (sequence_->has_poses()) files.push_back(sequence_->pose_path());
+  for (const char* side : {"times.txt", "world.txt", "gt_poses.txt", "poses.txt"}) {
+    const std::filesystem::path p = std::filesystem::path(flags_.input) / side;
+    if (std::filesystem::exists(p)) files.push_back(p.string());
+  }
+  return files;
+}
+
 void Input::record(RunRecord& r) const {
   r.input = std::filesystem::absolute(flags_.input).string();
   r.time_tolerance_s = flags_.sequence.time_tolerance_s;

@@ -31,6 +31,9 @@ class Input {
   std::size_t size() const { return poses().size(); }
   const Sequence* sequence() const { return sequence_.get(); }  // folder inputs
 
+  // Every file the input reads (scans, pose and side files, or the bag).
+  std::vector<std::string> files() const;
+
   // The input's fields of the run record (input, poses, topics).
   void record(RunRecord& r) const;
 

@@ -45,12 +45,17 @@ void read_kitti_bin(const std::string& path, std::vector<float>& xyz) {
 }
 
 void write_kitti_bin(const std::string& path, const std::vector<float>& xyz, float intensity) {
-  write_atomically(path, [&](std::ostream& out) {
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
-      const float rec[4] = {xyz[i], xyz[i + 1], xyz[i + 2], intensity};
-      out.write(reinterpret_cast<const char*>(rec), sizeof(rec));
-    }
-  });
+  // Not flushed to the disk one by one: the simulator writes its scans into
+  // a temporary folder renamed whole, and can write them again.
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+          const float rec[4] = {xyz[i], xyz[i + 1], xyz[i + 2], intensity};
+          out.write(reinterpret_cast<const char*>(rec), sizeof(rec));
+        }
+      },
+      Sync::Fast);
 }
 
 }  // namespace esoc

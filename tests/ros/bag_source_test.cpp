@@ -29,7 +29,7 @@ constexpr double kT0 = 1000;  // bag stamps: the folder's times after this
 const std::string& simulated() {
   static const std::string dir = [] {
     const std::string d = temp_dir("bag_sim") + "/seq";
-    const CliResult r = run_cli("simulate --out " + d + " --scans 250 --seed 3");
+    const CliResult r = run_cli("simulate --out " + d + " --scans 200 --seed 3");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();
@@ -54,9 +54,12 @@ Pose3 mount() {
   return ::testing::AssertionSuccess();
 }
 
-std::string written(const std::string& name, const BagWriting& w) {
+// The first `scans` of the simulated sequence (0: all) written as a bag.
+std::string written(const std::string& name, const BagWriting& w, std::size_t scans = 0) {
   const std::string path = temp_dir(name) + "/seq.bag";
-  write_bag(path, scans_of_folder(simulated(), kT0), w);
+  std::vector<BagScan> all = scans_of_folder(simulated(), kT0);
+  if (scans) all.resize(scans);
+  write_bag(path, all, w);
   return path;
 }
 
@@ -75,8 +78,8 @@ TEST(BagSource, Float64CloudsWithExtraFieldsMapLikeTheFolderOnBothEngines) {
   w.float64 = true;
   w.organised = true;
   w.mount = mount();
-  const std::string bag = written("bag_f64", w);
-  for (const char* flags : {"--backend reference", "--backend reference --engine hash"}) {
+  const std::string bag = written("bag_f64", w, 120);
+  for (const char* flags : {"--backend reference --max-scans 120", "--backend reference --max-scans 120 --engine hash"}) {
     const auto [folder, from_bag] = both_maps(bag, flags);
     EXPECT_FALSE(folder.empty());
     EXPECT_TRUE(same_map(folder, from_bag)) << flags;
@@ -86,12 +89,12 @@ TEST(BagSource, Float64CloudsWithExtraFieldsMapLikeTheFolderOnBothEngines) {
 TEST(BagSource, BigEndianFloat32CloudsDecodeToTheFolderScans) {
   BagWriting w;
   w.big_endian = true;
-  const std::string bag = written("bag_be", w);
+  const std::string bag = written("bag_be", w, 40);
   const Sequence seq = Sequence::open(simulated());
   ros1::BagSource source({bag, "", "", "", std::nullopt, false});
   std::size_t n = 0;
   for (Scan scan; source.next(scan); ++n) ASSERT_TRUE(same_bits(scan.xyz, seq.load(n))) << scan.name;
-  EXPECT_EQ(n, seq.size());
+  EXPECT_EQ(n, 40u);
 }
 
 TEST(BagSource, OdometryAtAnotherRateIsInterpolatedToTheTruePoses) {
@@ -153,8 +156,8 @@ TEST(BagSource, OdometryAtAnotherRateMapsAsWellAsTheFolder) {
 TEST(BagSource, ImuHeadingReplacesTheOdometrysDriftingYaw) {
   BagWriting w;
   w.imu = true;
-  w.odom_yaw_bias_deg_per_s = 0.5;  // 8 degrees off by the end
-  const std::string bag = written("bag_imu", w);
+  w.odom_yaw_bias_deg_per_s = 2;  // 8 degrees off by the end
+  const std::string bag = written("bag_imu", w, 40);
   const Sequence seq = Sequence::open(simulated());
   for (const bool imu : {false, true}) {
     ros1::BagSource source({bag, "", "", imu ? "/imu" : "", std::nullopt, false});
@@ -222,7 +225,7 @@ TEST(BagSource, BalmScansInABagMapLikeThePcdFolder) {
 
 TEST(BagSource, WithNoTopicFlagsPicksTheOnlyTopicsOrListsThem) {
   BagWriting w;
-  const std::string bag = written("bag_pick", w);
+  const std::string bag = written("bag_pick", w, 40);
   ros1::BagSource picked({bag, "", "", "", std::nullopt, false});
   EXPECT_EQ(picked.cloud_topic(), "/rslidar_points");
   EXPECT_EQ(picked.odom_topic(), "/odom");

@@ -262,7 +262,8 @@ void MappingNode::map_one(PendingScan& scan) {
   ScanRecord r;
   try {
     r = pipeline_.process(processed_, scan.xyz, lidar);
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // e.g. more points than the input capacity
+    ++failed_;
     ROS_ERROR("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
     return;
   }
@@ -325,7 +326,7 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     malformed = malformed_clouds_ + malformed_odometry_ + malformed_imu_;
     queued = pairing_.queued();
   }
-  const std::size_t lost = c.dropped_queue + c.unbracketed + c.out_of_order + malformed + no_mount_;
+  const std::size_t lost = c.dropped_queue + c.unbracketed + c.out_of_order + malformed + no_mount_ + failed_;
   s.level = lost ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
   s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)" : "mapping";
   const LatencyStats l = latency_stats(recent_latency_ms_), p = latency_stats(recent_pipeline_ms_);
@@ -351,6 +352,7 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
               kv("skipped_no_odometry", n(c.unbracketed)),
               kv("skipped_stamp_order", n(c.out_of_order)),
               kv("skipped_no_mount", n(no_mount_)),
+              kv("skipped_pipeline_error", n(failed_)),
               kv("malformed_clouds", n(malformed_clouds_)),
               kv("malformed_odometry", n(malformed_odometry_)),
               kv("malformed_imu", n(malformed_imu_)),
