@@ -26,7 +26,7 @@ if(PCL_FOUND)
   message(STATUS "esoc-lam: PCL ${PCL_VERSION} found: VoxelGrid, GICP and NDT peers")
   target_include_directories(esoc-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(esoc-bench PRIVATE ${PCL_LIBRARIES})
-  target_compile_definitions(esoc-bench PRIVATE ESOC_HAVE_PCL ESOC_HAVE_PCL_REGISTRATION)
+  target_compile_definitions(esoc-bench PRIVATE ESOC_HAVE_PCL)
   # GCC 12 sees Eigen's SSE load of a 3-vector in Eigen::umeyama, which PCL's
   # registration headers instantiate in this file, as out of bounds (Eigen
   # loads 4 floats of a padded packet): not this project's code.

@@ -18,7 +18,7 @@
 #include "fixtures.hpp"
 #include "registration.hpp"
 
-#ifdef ESOC_HAVE_PCL_REGISTRATION
+#ifdef ESOC_HAVE_PCL
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
@@ -139,7 +139,7 @@ struct PeerInput {
 [[maybe_unused]] constexpr double kPeerDistance = 0.2;
 [[maybe_unused]] constexpr int kPeerIterations = 30;
 
-#ifdef ESOC_HAVE_PCL_REGISTRATION
+#ifdef ESOC_HAVE_PCL
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 Cloud::Ptr pcl_cloud(const std::vector<float>& xyz) {
@@ -222,7 +222,7 @@ void register_registration_benchmarks() {
                                  backend)
         ->Unit(benchmark::kMillisecond);
   }
-#ifdef ESOC_HAVE_PCL_REGISTRATION
+#ifdef ESOC_HAVE_PCL
   benchmark::RegisterBenchmark("registration/peer/pcl_gicp", peer, pcl_gicp)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("registration/peer/pcl_ndt", peer, pcl_ndt)->Unit(benchmark::kMillisecond);
 #endif

@@ -73,6 +73,31 @@ Pose3 orientation_of(const sensor_msgs::Imu& imu) {
   return p;
 }
 
+geometry_msgs::Quaternion quaternion_message(const Pose3& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  geometry_msgs::Quaternion m;
+  m.x = q.x(), m.y = q.y(), m.z = q.z(), m.w = q.w();
+  return m;
+}
+
+geometry_msgs::Pose pose_message(const Pose3& pose) {
+  geometry_msgs::Pose m;
+  m.position.x = pose.translation().x();
+  m.position.y = pose.translation().y();
+  m.position.z = pose.translation().z();
+  m.orientation = quaternion_message(pose);
+  return m;
+}
+
+geometry_msgs::Transform transform_message(const Pose3& pose) {
+  geometry_msgs::Transform m;
+  m.translation.x = pose.translation().x();
+  m.translation.y = pose.translation().y();
+  m.translation.z = pose.translation().z();
+  m.rotation = quaternion_message(pose);
+  return m;
+}
+
 sensor_msgs::PointCloud2 cloud_message(const std::vector<float>& xyz, const std_msgs::Header& header) {
   sensor_msgs::PointCloud2 m;
   m.header = header;

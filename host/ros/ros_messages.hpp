@@ -35,6 +35,11 @@ Pose3 pose_of(const geometry_msgs::Transform& transform);
 // mapping takes, as the paper's rotation module does); throws like pose_of.
 Pose3 orientation_of(const sensor_msgs::Imu& imu);
 
+// The other way: a pose as a message's pose, transform or quaternion.
+geometry_msgs::Pose pose_message(const Pose3& pose);
+geometry_msgs::Transform transform_message(const Pose3& pose);
+geometry_msgs::Quaternion quaternion_message(const Pose3& pose);
+
 // A message to publish: packed xyz as float32 x, y, z.
 sensor_msgs::PointCloud2 cloud_message(const std::vector<float>& xyz, const std_msgs::Header& header);
 

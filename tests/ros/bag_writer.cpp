@@ -8,17 +8,11 @@
 #include <sensor_msgs/Imu.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "ros_messages.hpp"
 #include "sequence.hpp"
 
 namespace esoc::test {
 namespace {
-
-geometry_msgs::Quaternion quaternion(const Pose3& p) {
-  const Eigen::Quaterniond q(p.linear());
-  geometry_msgs::Quaternion m;
-  m.x = q.x(), m.y = q.y(), m.z = q.z(), m.w = q.w();
-  return m;
-}
 
 void put(std::vector<std::uint8_t>& data, std::size_t at, const void* value, std::size_t bytes, bool big_endian) {
   std::memcpy(&data[at], value, bytes);
@@ -93,10 +87,7 @@ void write_bag(const std::string& path, const std::vector<BagScan>& scans, const
   mount.header.stamp = start;
   mount.header.frame_id = "base_link";
   mount.child_frame_id = "rslidar";
-  mount.transform.translation.x = w.mount.translation().x();
-  mount.transform.translation.y = w.mount.translation().y();
-  mount.transform.translation.z = w.mount.translation().z();
-  mount.transform.rotation = quaternion(w.mount);
+  mount.transform = ros1::transform_message(w.mount);
   tf.transforms.push_back(mount);
   bag.write("/tf_static", start, tf);
 
@@ -122,16 +113,13 @@ void write_bag(const std::string& path, const std::vector<BagScan>& scans, const
     m.header.stamp.fromSec(t);
     m.header.frame_id = "odom";
     m.child_frame_id = "base_link";
-    m.pose.pose.position.x = base.translation().x();
-    m.pose.pose.position.y = base.translation().y();
-    m.pose.pose.position.z = base.translation().z();
-    m.pose.pose.orientation = quaternion(base);
+    m.pose.pose = ros1::pose_message(base);
     bag.write(w.odom_topic, m.header.stamp, m);
     if (w.imu) {
       sensor_msgs::Imu imu;
       imu.header = m.header;
       imu.header.frame_id = "base_link";
-      imu.orientation = quaternion(truth);
+      imu.orientation = ros1::quaternion_message(truth);
       bag.write(w.imu_topic, imu.header.stamp, imu);
     }
   };

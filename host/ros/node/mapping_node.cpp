@@ -25,13 +25,13 @@ double steady_now() {
 }
 
 // A ROS parameter's value as the text its CLI flag takes.
-std::string text_of(const XmlRpc::XmlRpcValue& v, const std::string& name) {
+std::string text_of(XmlRpc::XmlRpcValue& v, const std::string& name) {  // its conversions are not const
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeString: return static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v));
-    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeString: return static_cast<std::string>(v);
+    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(v));
     case XmlRpc::XmlRpcValue::TypeDouble: {
       char s[32];
-      std::snprintf(s, sizeof(s), "%.17g", static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+      std::snprintf(s, sizeof(s), "%.17g", static_cast<double>(v));
       return s;
     }
     default: throw std::invalid_argument("~" + name + ": expected a string or a number");
@@ -41,13 +41,6 @@ std::string text_of(const XmlRpc::XmlRpcValue& v, const std::string& name) {
 std::string underscored(std::string flag) {
   std::replace(flag.begin(), flag.end(), '-', '_');
   return flag;
-}
-
-geometry_msgs::Quaternion quaternion_msg(const Pose3& p) {
-  const Eigen::Quaterniond q(p.linear());
-  geometry_msgs::Quaternion m;
-  m.x = q.x(), m.y = q.y(), m.z = q.z(), m.w = q.w();
-  return m;
 }
 
 diagnostic_msgs::KeyValue kv(const std::string& key, const std::string& value) {
@@ -299,18 +292,12 @@ void MappingNode::publish_pose(const Pose3& lidar, const ros::Time& stamp) {
   o.header.stamp = stamp;
   o.header.frame_id = options_.odom_frame;
   o.child_frame_id = options_.registered_frame;
-  o.pose.pose.position.x = lidar.translation().x();
-  o.pose.pose.position.y = lidar.translation().y();
-  o.pose.pose.position.z = lidar.translation().z();
-  o.pose.pose.orientation = quaternion_msg(lidar);
+  o.pose.pose = pose_message(lidar);
   pose_pub_.publish(o);
   geometry_msgs::TransformStamped t;
   t.header = o.header;
   t.child_frame_id = o.child_frame_id;
-  t.transform.translation.x = o.pose.pose.position.x;
-  t.transform.translation.y = o.pose.pose.position.y;
-  t.transform.translation.z = o.pose.pose.position.z;
-  t.transform.rotation = o.pose.pose.orientation;
+  t.transform = transform_message(lidar);
   tf_broadcaster_.sendTransform(t);
 }
 
@@ -362,8 +349,8 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     s.values.push_back(kv("registration_fallback", r->registration.fallback ? r->registration.fallback : "no"));
     s.values.push_back(kv("registration_fallbacks", n(fallbacks_)));
   }
-  for (std::size_t i = 0; i < drops_.size(); ++i)
-    s.values.push_back(kv("drops_" + drop_counts(Counters{})[i].first, n(drops_[i])));
+  static const auto names = drop_counts(Counters{});
+  for (std::size_t i = 0; i < drops_.size(); ++i) s.values.push_back(kv("drops_" + names[i].first, n(drops_[i])));
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
   a.status.push_back(s);
