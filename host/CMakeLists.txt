@@ -5,6 +5,7 @@ add_library(esoc_core STATIC
   core/gate.cpp
   core/hash_engine.cpp
   core/hash_tables.cpp
+  core/latency_histogram.cpp
   core/live_pairing.cpp
   core/map_engine.cpp
   core/motion_prior.cpp
@@ -59,6 +60,7 @@ add_library(esoc_io STATIC
   io/folder_source.cpp
   io/kitti_bin.cpp
   io/lzf.cpp
+  io/output_set.cpp
   io/pcd.cpp
   io/png.cpp
   io/pose_pairing.cpp

@@ -27,7 +27,9 @@ foreach(name
     registration_test
     cloud_layout_test
     pose_track_test
-    live_pairing_test)
+    live_pairing_test
+    latency_histogram_test
+    output_set_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -71,6 +72,36 @@ TEST(RunRecord, ReadsBackABagAndItsTopics) {
   RunRecord folder = r;
   folder.bag = false;
   EXPECT_FALSE(parse_record(record_comments(folder), "m.pcd")->bag);
+}
+
+TEST(RunRecord, OutcomesAreKeptAsCountedRunsAndReadBackInOrder) {
+  OutcomeLog log;
+  std::vector<Outcome> all;
+  std::mt19937 rng(15);
+  for (int i = 0; i < 5000; ++i) {
+    const Outcome o = rng() % 4 == 0 ? Outcome::Integrated : Outcome::Skipped;
+    log.add(o);
+    all.push_back(o);
+  }
+  EXPECT_EQ(log.size(), 5000u);
+  EXPECT_EQ(log.expand(), all);
+  EXPECT_LT(log.text().size(), 5000u);  // shorter than a letter a scan
+  EXPECT_EQ((OutcomeLog{Outcome::Init, Outcome::Skipped, Outcome::Skipped, Outcome::Skipped, Outcome::Integrated}).text(),
+            "is3m");
+  RunRecord r{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, log, "", "", false, "", "", "", ""};
+  EXPECT_EQ(parse_record(record_comments(r), "m.pcd")->outcomes.expand(), all);
+}
+
+TEST(RunRecord, OutcomesOfALetterAScanStillRead) {  // maps made before the counts
+  auto lines = record_comments(RunRecord{"/s", "/s/poses.txt", "kitti", 0.05, "world", {}, {Outcome::Init}, "", "", false, "", "", "", ""});
+  for (auto& l : lines)
+    if (l.rfind("esoc-lam outcomes", 0) == 0) l = "esoc-lam outcomes imsssr";
+  EXPECT_EQ(parse_record(lines, "m.pcd")->outcomes.text(), "ims3r");
+  for (const char* bad : {"esoc-lam outcomes s0", "esoc-lam outcomes s01", "esoc-lam outcomes s9999999999999"}) {
+    for (auto& l : lines)
+      if (l.rfind("esoc-lam outcomes", 0) == 0) l = bad;
+    EXPECT_THROW(parse_record(lines, "m.pcd"), std::runtime_error) << bad;
+  }
 }
 
 TEST(RunRecord, AMapWithoutARecordHasNone) {

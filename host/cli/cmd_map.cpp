@@ -2,11 +2,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <set>
 
 #include "args.hpp"
 #include "commands.hpp"
 #include "input_flags.hpp"
 #include "input_source.hpp"
+#include "atomic_file.hpp"
+#include "output_set.hpp"
 #include "output_paths.hpp"
 #include "backend_factory.hpp"
 #include "params_flags.hpp"
@@ -34,10 +38,20 @@ std::string snapshot_name(const std::string& dir, std::size_t index) {
   return (std::filesystem::path(dir) / name).string();
 }
 
+// The snapshots in `dir` ("map_NNNNNN.pcd"), as snapshot_name spells them.
+std::vector<std::string> previous_snapshots(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() >= 14 && name.rfind("map_", 0) == 0 && name.compare(name.size() - 4, 4, ".pcd") == 0 &&
+        name.find_first_not_of("0123456789", 4) == name.size() - 4)
+      out.push_back((std::filesystem::path(dir) / name).string());
+  }
+  return out;
+}
+
 void print_summary(const Summary& s, const std::string& out, double wall_s) {
-  std::size_t scans = 0;
-  for (const auto& o : s.outcomes) scans += o.second;
-  std::printf("scans: %zu in %.1f s (", scans, wall_s);
+  std::printf("scans: %zu in %.1f s (", s.scans(), wall_s);
   bool first = true;
   for (const auto& [o, n] : s.outcomes) {
     std::printf("%s%s %zu", first ? "" : ", ", o.c_str(), n);
@@ -89,19 +103,31 @@ int run_map(const std::vector<std::string>& tokens) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const Input opened(in, params.registration != Registration::Off);  // registration alone maps without poses
-  // Before any work: every output can be written, and none is an input.
+  // Before any work: a run killed after its commit point is finished, every
+  // output can be written, and none is an input.
+  recover_outputs(out);
   const std::vector<std::string> inputs = opened.files();
   check_outputs({{"out", out}, {"report", report}, {"trajectory", trajectory}}, inputs);
+  sweep_stale_temporaries(journal_path(out));
   if (!snapshot_dir.empty()) check_snapshot_dir(snapshot_dir, inputs);
   Pipeline pipeline(params, make_engine(backend_name, params, cl));
   const std::string device = pipeline.engine().describe();
   const Frame frame = frame_name == "world" ? Frame::World : Frame::Lidar;
 
+  // Every output streams to its temporary as the scans go, and all of them
+  // appear at the end, together (io/output_set).
+  OutputSet outputs(out);
+  std::optional<ReportWriter> report_out;
+  if (!report.empty()) report_out.emplace(outputs.open(report), RunInfo{input, backend_name, device, frame_name, params});
+  std::optional<PoseWriter> trajectory_out;
+  if (!trajectory.empty())
+    trajectory_out.emplace(outputs.open(trajectory), trajectory_format == "tum" ? PoseFormat::Tum : PoseFormat::Kitti);
+  std::set<std::string> snapshots;
+
   const std::unique_ptr<ScanSource> scans = opened.scans(max_scans);
   ScanSource& source = *scans;
-  std::vector<ScanRecord> records;
-  std::vector<Pose3> used;  // the pose the pipeline ran each scan on
-  std::vector<double> times;
+  SummaryBuilder totals;
+  RunRecord record;
   Progress progress("map", source.size().value_or(0));
   Scan scan;  // its memory reused from scan to scan
   std::size_t mapped = 0;
@@ -112,16 +138,20 @@ int run_map(const std::vector<std::string>& tokens) {
     } catch (const std::length_error& e) {
       throw std::runtime_error(scan.name + ": " + e.what());
     }
-    records.push_back(r);
-    used.push_back(r.pose);
-    times.push_back(scan.time);
-    if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0)
-      write_pcd(snapshot_name(snapshot_dir, scan.index), pipeline.map(frame));
+    totals.add(r);
+    record.outcomes.add(r.outcome);
+    if (report_out) report_out->add(r);
+    if (trajectory_out) trajectory_out->add(scan.time, r.pose);  // the pose the pipeline ran the scan on
+    if (r.outcome != Outcome::Skipped && snapshot_every && ++mapped % snapshot_every == 0) {
+      const std::string name = snapshot_name(snapshot_dir, scan.index);
+      outputs.write(name, [&](std::ostream& o) { write_pcd(o, pipeline.map(frame)); });
+      snapshots.insert(name);
+    }
     progress.update(scan.index + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
   }
   progress.done();
 
-  const Summary summary = summarize(records);
+  const Summary summary = totals.summary();
   const std::vector<float> map = pipeline.map(frame);
   if (map.empty()) {
     std::string why;
@@ -129,25 +159,19 @@ int run_map(const std::vector<std::string>& tokens) {
     throw std::runtime_error("the map is empty: every point was dropped (" + std::to_string(summary.points_in) +
                              " points in; drops:" + why + "); nothing written");
   }
-  RunRecord record;
   opened.record(record);
   record.frame = frame_name;
   record.params = record_params(params);
-  for (const auto& r : records) record.outcomes.push_back(r.outcome);
   if (!trajectory.empty()) {
     record.trajectory = std::filesystem::absolute(trajectory).string();
     record.trajectory_format = trajectory_format;
   }
-  write_pcd(out, map, record_comments(record));
-  try {
-    if (!report.empty()) write_report(report, {input, backend_name, device, frame_name, params}, records);
-    if (trajectory_format == "tum" && !trajectory.empty()) write_tum_poses(trajectory, times, used);
-    else if (!trajectory.empty()) write_kitti_poses(trajectory, used);
-  } catch (...) {
-    for (const auto& written : {out, report})  // all outputs or none
-      if (!written.empty()) std::filesystem::remove(written);
-    throw;
-  }
+  if (report_out) report_out->finish(summary);
+  outputs.write(out, [&](std::ostream& o) { write_pcd(o, map, record_comments(record)); });
+  if (!snapshot_dir.empty())  // the previous run's snapshots go with its set
+    for (const auto& old : previous_snapshots(snapshot_dir))
+      if (!snapshots.count(old)) outputs.remove_at_commit(old);
+  outputs.commit();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("input: %s (%s)\nbackend: %s\n", input.c_str(), source.describe().c_str(), device.c_str());
   print_summary(summary, out, wall);

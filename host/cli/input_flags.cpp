@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "output_set.hpp"
 #include "param_table.hpp"
 #include "pcd.hpp"
 #include "text.hpp"
@@ -47,6 +48,7 @@ InputFlags read_input_flags(Args& args, const RunRecord* record) {
 }
 
 RecordedMap read_recorded_map(const std::string& path) {
+  recover_outputs(path);  // a run killed after its commit point: its set is finished first
   const std::string bytes = read_file(path);
   RecordedMap m;
   m.path = path;

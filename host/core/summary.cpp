@@ -1,8 +1,5 @@
 #include "summary.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace esoc {
 
 std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c) {
@@ -18,38 +15,44 @@ std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c
           {"sparse_voxel", c[ESOC_C_SPARSE]}};
 }
 
-LatencyStats latency_stats(const std::vector<double>& ms) {
-  LatencyStats s;
-  s.count = ms.size();
-  if (ms.empty()) return s;
-  std::vector<double> v = ms;
-  std::sort(v.begin(), v.end());
-  for (double x : v) s.mean += x;
-  s.mean /= static_cast<double>(v.size());
-  auto rank = [&](double p) { return v[static_cast<std::size_t>(std::ceil(p * v.size())) - 1]; };
-  s.p50 = rank(0.50);
-  s.p95 = rank(0.95);
-  s.max = v.back();
+std::size_t Summary::scans() const {
+  std::size_t n = 0;
+  for (const auto& o : outcomes) n += o.second;
+  return n;
+}
+
+SummaryBuilder::SummaryBuilder() { totals_.drops = drop_counts(Counters{}); }
+
+void SummaryBuilder::add(const ScanRecord& r) {
+  const std::string o = outcome_name(r.outcome);
+  ++totals_.outcomes[o];
+  totals_.points_in += r.points_in;
+  if (r.outcome != Outcome::Skipped) latency_[o].add(r.latency_ms);
+  const auto d = drop_counts(r.counters);
+  for (std::size_t i = 0; i < d.size(); ++i) totals_.drops[i].second += d[i].second;
+  totals_.map_size = r.map_size;
+  const RegistrationResult& g = r.registration;
+  if (!g.ran) return;
+  RegistrationTotals& t = totals_.registration;
+  ++t.scans;
+  t.iterations += g.iterations;
+  t.correspondences += g.correspondences;
+  t.correction_m += g.correction_m;
+  t.correction_deg += g.correction_deg;
+  t.residual_sum_m += g.residual_m;
+  if (g.fallback) ++t.fallbacks[g.fallback];
+}
+
+Summary SummaryBuilder::summary() const {
+  Summary s = totals_;
+  for (const auto& [o, h] : latency_) s.latency[o] = h.stats();
   return s;
 }
 
 Summary summarize(const std::vector<ScanRecord>& records) {
-  Summary s;
-  std::map<std::string, std::vector<double>> latencies;
-  for (const auto& r : records) {
-    const std::string o = outcome_name(r.outcome);
-    ++s.outcomes[o];
-    s.points_in += r.points_in;
-    if (r.outcome != Outcome::Skipped) latencies[o].push_back(r.latency_ms);
-    const auto d = drop_counts(r.counters);
-    if (s.drops.empty()) s.drops = d;
-    else
-      for (std::size_t i = 0; i < d.size(); ++i) s.drops[i].second += d[i].second;
-    s.map_size = r.map_size;
-  }
-  if (s.drops.empty()) s.drops = drop_counts(Counters{});
-  for (const auto& [o, v] : latencies) s.latency[o] = latency_stats(v);
-  return s;
+  SummaryBuilder b;
+  for (const auto& r : records) b.add(r);
+  return b.summary();
 }
 
 }  // namespace esoc

@@ -1,4 +1,5 @@
-// Totals and latency statistics over a run's scan records.
+// Totals and latency statistics over a run's scan records, accumulated scan
+// by scan in constant memory (a run may last a day).
 #pragma once
 
 #include <map>
@@ -6,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "latency_histogram.hpp"
 #include "pipeline.hpp"
 
 namespace esoc {
@@ -13,13 +15,12 @@ namespace esoc {
 // Every drop counter of one scan by name, in report order.
 std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c);
 
-struct LatencyStats {
-  std::size_t count = 0;
-  double mean = 0, p50 = 0, p95 = 0, max = 0;  // milliseconds
+// Over the scans registration ran on.
+struct RegistrationTotals {
+  std::size_t scans = 0, iterations = 0, correspondences = 0;
+  double correction_m = 0, correction_deg = 0, residual_sum_m = 0;
+  std::map<std::string, std::size_t> fallbacks;  // by reason
 };
-
-// Nearest-rank percentiles of the host latency.
-LatencyStats latency_stats(const std::vector<double>& ms);
 
 struct Summary {
   std::map<std::string, std::size_t> outcomes;             // scans per outcome
@@ -27,6 +28,19 @@ struct Summary {
   std::vector<std::pair<std::string, std::uint64_t>> drops;  // summed over the run
   std::uint64_t points_in = 0;
   std::uint32_t map_size = 0;
+  RegistrationTotals registration;
+  std::size_t scans() const;
+};
+
+class SummaryBuilder {
+ public:
+  SummaryBuilder();
+  void add(const ScanRecord& r);
+  Summary summary() const;
+
+ private:
+  Summary totals_;  // all but the latency
+  std::map<std::string, LatencyHistogram> latency_;
 };
 
 Summary summarize(const std::vector<ScanRecord>& records);

@@ -44,11 +44,28 @@ long pid_in(const std::string& name) {
 
 bool is_temporary_name(const std::string& name) { return pid_in(name) > 0; }
 
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, Sync sync) {
+bool temporary_is_stale(const std::string& name) {
+  const long pid = pid_in(name);
+  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM;
+}
+
+std::string temporary_for(const std::string& path) {
   static std::atomic<unsigned> serial{0};
   const fs::path target(path);
-  const fs::path tmp = directory_of(target) / ("." + target.filename().string() + kMark + std::to_string(::getpid()) +
-                                               "." + std::to_string(serial++));
+  return (directory_of(target) / ("." + target.filename().string() + kMark + std::to_string(::getpid()) + "." +
+                                  std::to_string(serial++)))
+      .string();
+}
+
+std::string folder_of(const std::string& path) { return directory_of(fs::path(path)).string(); }
+
+void flush_file(const std::string& path) { fsync_path(path, O_RDONLY); }
+
+void flush_folder(const std::string& dir) { fsync_path(dir, O_RDONLY | O_DIRECTORY); }
+
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, Sync sync) {
+  const fs::path target(path);
+  const fs::path tmp = temporary_for(path);
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -80,9 +97,7 @@ std::size_t sweep(const fs::path& dir, const std::string& prefix) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    const long pid = pid_in(name);
-    if (name.rfind(prefix, 0) != 0 || pid <= 0) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) continue;  // its writer still runs
+    if (name.rfind(prefix, 0) != 0 || !temporary_is_stale(name)) continue;  // not one, or its writer still runs
     std::error_code ignored;
     removed += fs::remove(entry.path(), ignored);
   }

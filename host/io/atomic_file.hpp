@@ -29,5 +29,15 @@ std::size_t sweep_stale_temporaries_in(const std::string& dir);
 
 // Whether `name` (a file name, no folder) is a temporary of write_atomically.
 bool is_temporary_name(const std::string& name);
+// Whether it is one whose process is gone.
+bool temporary_is_stale(const std::string& name);
+
+// A new temporary name beside `path` (".NAME.esoc-tmp.PID.N").
+std::string temporary_for(const std::string& path);
+// The folder holding `path` ("." for a bare name).
+std::string folder_of(const std::string& path);
+// fsync of a file's data, and of a folder's entries (a rename or a removal in it).
+void flush_file(const std::string& path);
+void flush_folder(const std::string& dir);
 
 }  // namespace esoc

@@ -264,19 +264,30 @@ std::vector<float> read_pcd(const std::string& path) {
   return xyz;
 }
 
-void write_pcd(const std::string& path, const std::vector<float>& xyz, const std::vector<std::string>& comments) {
+namespace {
+
+void check_comments(const std::vector<std::string>& comments, const std::string& path) {
   for (const auto& c : comments)
     if (c.find_first_of("\r\n") != std::string::npos)
       throw std::invalid_argument(path + ": a header comment may not hold a line break: '" + c + "'");
+}
+
+}  // namespace
+
+void write_pcd(std::ostream& out, const std::vector<float>& xyz, const std::vector<std::string>& comments) {
+  check_comments(comments, "PCD");
   const std::size_t n = xyz.size() / 3;
-  write_atomically(path, [&](std::ostream& out) {
-    out << "# .PCD v0.7 - Point Cloud Data file format\n";
-    for (const auto& c : comments) out << "# " << c << "\n";
-    out << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
-           "COUNT 1 1 1\nWIDTH "
-        << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
-    out.write(reinterpret_cast<const char*>(xyz.data()), static_cast<std::streamsize>(sizeof(float) * 3 * n));
-  });
+  out << "# .PCD v0.7 - Point Cloud Data file format\n";
+  for (const auto& c : comments) out << "# " << c << "\n";
+  out << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+         "COUNT 1 1 1\nWIDTH "
+      << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
+  out.write(reinterpret_cast<const char*>(xyz.data()), static_cast<std::streamsize>(sizeof(float) * 3 * n));
+}
+
+void write_pcd(const std::string& path, const std::vector<float>& xyz, const std::vector<std::string>& comments) {
+  check_comments(comments, path);
+  write_atomically(path, [&](std::ostream& out) { write_pcd(out, xyz, comments); });
 }
 
 }  // namespace esoc

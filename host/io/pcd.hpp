@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,7 @@ std::vector<float> read_pcd(const std::string& path);
 // with `comments` as header comment lines (PCL skips them). A comment may
 // not hold a newline.
 void write_pcd(const std::string& path, const std::vector<float>& xyz, const std::vector<std::string>& comments = {});
+// The same into a stream (an OutputSet's).
+void write_pcd(std::ostream& out, const std::vector<float>& xyz, const std::vector<std::string>& comments = {});
 
 }  // namespace esoc

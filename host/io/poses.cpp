@@ -152,30 +152,40 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
   return file;
 }
 
+PoseWriter::PoseWriter(std::ostream& out, PoseFormat format) : out_(out), tum_(format == PoseFormat::Tum) {
+  if (format != PoseFormat::Kitti && format != PoseFormat::Tum)
+    throw std::invalid_argument("poses are written as KITTI or TUM lines");
+  if (tum_) out_ << "# timestamp tx ty tz qx qy qz qw\n";
+}
+
+void PoseWriter::add(double time, const Pose3& pose) {
+  char buf[256];
+  if (tum_) {
+    const Eigen::Quaterniond q(pose.linear());
+    const Eigen::Vector3d& t = pose.translation();
+    std::snprintf(buf, sizeof(buf), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", time, t.x(), t.y(), t.z(),
+                  q.x(), q.y(), q.z(), q.w());
+    out_ << buf;
+    return;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) {
+      std::snprintf(buf, sizeof(buf), "%.17g", pose.matrix()(r, c));
+      out_ << buf << (r == 2 && c == 3 ? "\n" : " ");
+    }
+}
+
 void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses) {
   write_atomically(path, [&](std::ostream& out) {
-    char buf[64];
-    for (const auto& p : poses) {
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) {
-          std::snprintf(buf, sizeof(buf), "%.17g", p.matrix()(r, c));
-          out << buf << (r == 2 && c == 3 ? "\n" : " ");
-        }
-    }
+    PoseWriter w(out, PoseFormat::Kitti);
+    for (const auto& p : poses) w.add(0, p);
   });
 }
 
 void write_tum_poses(const std::string& path, const std::vector<double>& times, const std::vector<Pose3>& poses) {
   write_atomically(path, [&](std::ostream& out) {
-    out << "# timestamp tx ty tz qx qy qz qw\n";
-    char buf[256];
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const Eigen::Quaterniond q(poses[i].linear());
-      const Eigen::Vector3d& t = poses[i].translation();
-      std::snprintf(buf, sizeof(buf), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", times.at(i), t.x(), t.y(),
-                    t.z(), q.x(), q.y(), q.z(), q.w());
-      out << buf;
-    }
+    PoseWriter w(out, PoseFormat::Tum);
+    for (std::size_t i = 0; i < poses.size(); ++i) w.add(times.at(i), poses[i]);
   });
 }
 

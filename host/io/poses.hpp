@@ -2,6 +2,7 @@
 // the 4x4-per-pose CSV of the BALM data (row-major, timestamp in [3][3]).
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,18 @@ struct PoseFile {
 // Auto detects from the first data line: commas mean CSV, 12 numbers KITTI,
 // 8 numbers TUM. Errors name the file, the line and the field.
 PoseFile read_poses(const std::string& path, PoseFormat format = PoseFormat::Auto);
+
+// Poses written one at a time, as KITTI or TUM lines (a run's trajectory,
+// streamed while it goes on).
+class PoseWriter {
+ public:
+  PoseWriter(std::ostream& out, PoseFormat format);
+  void add(double time, const Pose3& pose);  // KITTI lines have no time
+
+ private:
+  std::ostream& out_;
+  bool tum_;
+};
 
 // Writes poses as KITTI lines, atomically.
 void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses);

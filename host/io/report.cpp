@@ -5,7 +5,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
 #include "param_table.hpp"
 #include "summary.hpp"
 
@@ -37,29 +36,16 @@ Json registration(const RegistrationResult& g) {
           {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)}};
 }
 
-// Over the scans registration ran on: sums, means and fall-backs by reason.
-Json registration_totals(const std::vector<ScanRecord>& records) {
-  std::size_t scans = 0, iterations = 0, correspondences = 0;
-  double correction_m = 0, correction_deg = 0, residual = 0;
+Json registration_totals(const RegistrationTotals& t) {
   Json fallbacks = Json::object();
-  for (const ScanRecord& r : records) {
-    const RegistrationResult& g = r.registration;
-    if (!g.ran) continue;
-    ++scans;
-    iterations += g.iterations;
-    correspondences += g.correspondences;
-    correction_m += g.correction_m;
-    correction_deg += g.correction_deg;
-    residual += g.residual_m;
-    if (g.fallback) fallbacks[g.fallback] = fallbacks.value(g.fallback, 0) + 1;
-  }
-  const double n = scans > 0 ? static_cast<double>(scans) : 1.0;
-  return {{"scans", scans},
-          {"iterations", iterations},
-          {"correspondences", correspondences},
-          {"correction_m", number(correction_m)},
-          {"correction_deg", number(correction_deg)},
-          {"mean_residual_m", number(residual / n)},
+  for (const auto& [reason, n] : t.fallbacks) fallbacks[reason] = n;
+  const double n = t.scans > 0 ? static_cast<double>(t.scans) : 1.0;
+  return {{"scans", t.scans},
+          {"iterations", t.iterations},
+          {"correspondences", t.correspondences},
+          {"correction_m", number(t.correction_m)},
+          {"correction_deg", number(t.correction_deg)},
+          {"mean_residual_m", number(t.residual_sum_m / n)},
           {"fallbacks", fallbacks}};
 }
 
@@ -97,23 +83,25 @@ Json params(const Params& p) {
 
 }  // namespace
 
-void write_report(const std::string& path, const RunInfo& info, const std::vector<ScanRecord>& records) {
-  const Summary s = summarize(records);
-  Json totals = {{"scans", records.size()}, {"points_in", s.points_in}, {"map_size", s.map_size}};
+ReportWriter::ReportWriter(std::ostream& out, const RunInfo& info) : out_(out), registration_(info.params.registration != Registration::Off) {
+  out_ << "{\n  \"input\": " << Json(info.input).dump() << ",\n  \"backend\": " << Json(info.backend).dump()
+       << ",\n  \"device\": " << Json(info.device).dump() << ",\n  \"frame\": " << Json(info.frame).dump()
+       << ",\n  \"params\": " << params(info.params).dump() << ",\n  \"scans\": [";
+}
+
+void ReportWriter::add(const ScanRecord& r) {
+  // One scan a line, so that a long run's report stays readable and greppable.
+  out_ << (scans_++ ? ",\n    " : "\n    ") << record(r).dump();
+}
+
+void ReportWriter::finish(const Summary& s) {
+  Json totals = {{"scans", s.scans()}, {"points_in", s.points_in}, {"map_size", s.map_size}};
   for (const auto& [o, n] : s.outcomes) totals["outcomes"][o] = n;
   for (const auto& [name, n] : s.drops) totals["drops"][name] = n;
-  if (info.params.registration != Registration::Off) totals["registration"] = registration_totals(records);
+  if (registration_) totals["registration"] = registration_totals(s.registration);
   Json latencies = Json::object();
   for (const auto& [o, l] : s.latency) latencies[o] = latency(l);
-  write_atomically(path, [&](std::ostream& out) {
-    // One scan a line, so that a long run's report stays readable and greppable.
-    out << "{\n  \"input\": " << Json(info.input).dump() << ",\n  \"backend\": " << Json(info.backend).dump()
-        << ",\n  \"device\": " << Json(info.device).dump() << ",\n  \"frame\": " << Json(info.frame).dump()
-        << ",\n  \"params\": " << params(info.params).dump() << ",\n  \"scans\": [\n";
-    for (std::size_t i = 0; i < records.size(); ++i)
-      out << "    " << record(records[i]).dump() << (i + 1 < records.size() ? ",\n" : "\n");
-    out << "  ],\n  \"totals\": " << totals.dump() << ",\n  \"latency\": " << latencies.dump() << "\n}\n";
-  });
+  out_ << "\n  ],\n  \"totals\": " << totals.dump() << ",\n  \"latency\": " << latencies.dump() << "\n}\n";
 }
 
 }  // namespace esoc

@@ -1,10 +1,11 @@
 // The JSON report of a mapping run (--report FILE).
 #pragma once
 
+#include <ostream>
 #include <string>
-#include <vector>
 
 #include "pipeline.hpp"
+#include "summary.hpp"
 
 namespace esoc {
 
@@ -13,7 +14,18 @@ struct RunInfo {
   Params params;
 };
 
-// Writes the per-scan records, totals and latency statistics, atomically.
-void write_report(const std::string& path, const RunInfo& info, const std::vector<ScanRecord>& records);
+// The report streamed while the run goes on: the run's facts first, one
+// line per scan record as it comes, the totals and latency statistics last.
+class ReportWriter {
+ public:
+  ReportWriter(std::ostream& out, const RunInfo& info);
+  void add(const ScanRecord& r);
+  void finish(const Summary& summary);
+
+ private:
+  std::ostream& out_;
+  bool registration_;
+  std::size_t scans_ = 0;
+};
 
 }  // namespace esoc

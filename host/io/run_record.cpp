@@ -1,5 +1,6 @@
 #include "run_record.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -12,7 +13,8 @@ namespace {
 constexpr const char* kPrefix = "esoc-lam ";
 constexpr const char* kVersion = "run-record 1";
 
-// One letter per scan keeps the record of a long run one short line.
+// A letter per outcome and a count per run of them keeps the record of a
+// long run one short line.
 char outcome_letter(Outcome o) {
   switch (o) {
     case Outcome::Init: return 'i';
@@ -28,6 +30,50 @@ std::runtime_error bad(const std::string& path, const std::string& key, const st
 }
 
 }  // namespace
+
+OutcomeLog::OutcomeLog(std::initializer_list<Outcome> outcomes) {
+  for (const Outcome o : outcomes) add(o);
+}
+
+void OutcomeLog::add(Outcome o, std::size_t n) {
+  if (n == 0) return;
+  if (size_ > 0 && o == last_) {
+    count_ += n;
+  } else {
+    flush();
+    last_ = o;
+    count_ = n;
+  }
+  size_ += n;
+}
+
+void OutcomeLog::flush() {
+  if (count_ == 0) return;
+  done_ += outcome_letter(last_);
+  if (count_ > 1) done_ += std::to_string(count_);
+  count_ = 0;
+}
+
+std::string OutcomeLog::text() const {
+  OutcomeLog copy = *this;
+  copy.flush();
+  return copy.done_;
+}
+
+std::vector<Outcome> OutcomeLog::expand() const {
+  std::vector<Outcome> out;
+  out.reserve(size_);
+  const std::string t = text();
+  for (std::size_t i = 0; i < t.size();) {
+    const Outcome o = t[i] == 'i' ? Outcome::Init : t[i] == 'm' ? Outcome::Integrated : t[i] == 'r' ? Outcome::Revisit
+                                                                                                  : Outcome::Skipped;
+    std::size_t n = 0, j = i + 1;
+    for (; j < t.size() && std::isdigit(static_cast<unsigned char>(t[j])); ++j) n = 10 * n + (t[j] - '0');
+    out.insert(out.end(), j > i + 1 ? n : 1, o);
+    i = j;
+  }
+  return out;
+}
 
 std::vector<std::pair<std::string, std::string>> record_params(const Params& p) {
   std::vector<std::pair<std::string, std::string>> out;
@@ -55,9 +101,7 @@ std::vector<std::string> record_comments(const RunRecord& r) {
   add("time-tolerance", exact_text(r.time_tolerance_s));
   add("frame", r.frame);
   for (const auto& [name, value] : r.params) add("param", name + " " + value);
-  std::string letters;
-  for (const Outcome o : r.outcomes) letters += outcome_letter(o);
-  add("outcomes", letters);
+  add("outcomes", r.outcomes.text());
   if (!r.trajectory.empty()) {
     add("trajectory", r.trajectory);
     add("trajectory-format", r.trajectory_format);
@@ -107,12 +151,23 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
       r.params.emplace_back(value.substr(0, sep), value.substr(sep + 1));
     } else if (key == "outcomes") {
       have_outcomes = true;
-      for (const char l : value) {
-        if (l == 'i') r.outcomes.push_back(Outcome::Init);
-        else if (l == 'm') r.outcomes.push_back(Outcome::Integrated);
-        else if (l == 'r') r.outcomes.push_back(Outcome::Revisit);
-        else if (l == 's') r.outcomes.push_back(Outcome::Skipped);
-        else throw bad(path, key, std::string("expected the letters i, m, r and s, found '") + l + "'");
+      for (std::size_t i = 0; i < value.size();) {
+        const char l = value[i];
+        const std::string letters = "imrs";
+        if (letters.find(l) == std::string::npos)
+          throw bad(path, key, std::string("expected the letters i, m, r and s, each with an optional count, found '") +
+                                   l + "'");
+        std::size_t j = i + 1;
+        while (j < value.size() && std::isdigit(static_cast<unsigned char>(value[j]))) ++j;
+        std::size_t n = 1;
+        if (j > i + 1) {
+          if (j - i - 1 > 12 || value[i + 1] == '0')
+            throw bad(path, key, "count '" + value.substr(i + 1, j - i - 1) + "' after '" + l + "' is not 1 to 10^12");
+          n = std::stoull(value.substr(i + 1, j - i - 1));
+        }
+        const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped};
+        r.outcomes.add(all[letters.find(l)], n);
+        i = j;
       }
     } else if (key == "trajectory") {
       r.trajectory = value;
@@ -126,7 +181,8 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
   return r;
 }
 
-std::vector<std::size_t> mapped_indices(const std::vector<Outcome>& outcomes) {
+std::vector<std::size_t> mapped_indices(const OutcomeLog& log) {
+  const std::vector<Outcome> outcomes = log.expand();
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < outcomes.size(); ++i)
     if (outcomes[i] == Outcome::Init || outcomes[i] == Outcome::Integrated) out.push_back(i);
