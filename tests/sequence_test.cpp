@@ -143,17 +143,20 @@ TEST(Sequence, ADirectoryOrDanglingLinkNamedLikeAScanIsAnError) {
 }
 
 TEST(PosePairing, ByIndexAndByTimeOrAnErrorNamingTheScan) {
-  PoseFile f{"p.tum", PoseFormat::Tum, {}};
-  for (int i = 0; i < 3; ++i) {
-    Pose3 p = Pose3::Identity();
-    p.translation().x() = i;
-    f.poses.push_back({p, 10.0 + i, true, std::size_t(i + 1)});
+  const std::string dir = temp_dir("pairing");
+  write_text(dir + "/p.tum", "10 0 0 0 0 0 0 1\n# between\n11 1 0 0 0 0 0 1\n12 2 0 0 0 0 0 1\n");
+  write_text(dir + "/shuffled.tum", "12 2 0 0 0 0 0 1\n10 0 0 0 0 0 0 1\n11 1 0 0 0 0 0 1\n");
+  const PoseIndex f = PoseIndex::open(dir + "/p.tum"), shuffled = PoseIndex::open(dir + "/shuffled.tum");
+  EXPECT_EQ(f.at(pose_by_index(f, 2, "s")).pose.translation().x(), 2.0);
+  EXPECT_EQ(f.at(2).line, 4u);
+  for (const PoseIndex* p : {&f, &shuffled}) {  // a binary search when the times ascend, else a scan
+    EXPECT_EQ(p->at(pose_by_time(*p, 11.04, 0.05, "s")).pose.translation().x(), 1.0);
+    EXPECT_EQ(p->at(pose_by_time(*p, 9.99, 0.05, "s")).pose.translation().x(), 0.0);
+    EXPECT_EQ(p->at(pose_by_time(*p, 12.01, 0.05, "s")).pose.translation().x(), 2.0);
   }
-  EXPECT_EQ(pose_by_index(f, 2, "s").pose.translation().x(), 2.0);
-  EXPECT_EQ(pose_by_time(f, 11.04, 0.05, "s").pose.translation().x(), 1.0);
-  EXPECT_NE(error_of([&] { pose_by_index(f, 3, "s.bin"); }).find("s.bin: needs pose 3 but p.tum has only 3"),
+  EXPECT_NE(error_of([&] { pose_by_index(f, 3, "s.bin"); }).find("s.bin: needs pose 3 but " + dir + "/p.tum has only 3"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { pose_by_time(f, 11.4, 0.05, "s.pcd"); }).find("s.pcd: no pose in p.tum within"),
+  EXPECT_NE(error_of([&] { pose_by_time(f, 11.4, 0.05, "s.pcd"); }).find("s.pcd: no pose in " + dir + "/p.tum within"),
             std::string::npos);
 }
 
@@ -206,6 +209,26 @@ TEST(Sequence, PairsPcdScansWithTumPosesByTimeFromTheirNames) {
   SequenceOptions strict;
   strict.time_tolerance_s = 0.0001;
   EXPECT_NE(error_of([&] { Sequence::open(dir, strict); }).find("no pose in"), std::string::npos);
+}
+
+TEST(Sequence, NamesOfOnePatternAndNamesOfManyListInNumberOrder) {
+  // 000000.bin .. : kept as numbers; 1.pcd, 10.pcd, 2.pcd, scan_3.pcd: kept as names.
+  const Sequence kitti = Sequence::open(kitti_sequence(12, 12));
+  ASSERT_EQ(kitti.size(), 12u);
+  EXPECT_EQ(fs::path(kitti.path(11)).filename(), "000011.bin");
+  EXPECT_EQ(kitti.scan(11).pose.translation().x(), 11.0);
+  const std::string dir = temp_dir("mixed");
+  for (const char* name : {"1.pcd", "10.pcd", "2.pcd", "scan_3.pcd"}) write_pcd(dir + "/" + name, {1, 2, 3});
+  std::string poses;
+  for (int i = 0; i <= 10; ++i) poses += "1 0 0 " + std::to_string(i) + " 0 1 0 0 0 0 1 0\n";
+  write_text(dir + "/poses.txt", poses);
+  const Sequence mixed = Sequence::open(dir);
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < mixed.size(); ++i) order.push_back(fs::path(mixed.path(i)).filename().string());
+  EXPECT_EQ(order, (std::vector<std::string>{"1.pcd", "2.pcd", "scan_3.pcd", "10.pcd"}));
+  EXPECT_EQ(mixed.scan(3).pose.translation().x(), 10.0);
+  write_pcd(dir + "/02.pcd", {1, 2, 3});
+  EXPECT_NE(error_of([&] { Sequence::open(dir); }).find("same number as"), std::string::npos);
 }
 
 TEST(Sequence, OpensTheBalmLayoutWithItsCsvPoses) {

@@ -83,13 +83,14 @@ std::vector<Pose3> truth_poses(const Input& opened, const InputFlags& in, const 
     gso.poses = gt_path, gso.format = PoseFormat::Auto;
     return Sequence::open(in.input, gso).poses();
   }
-  const PoseFile file = read_poses(gt_path, PoseFormat::Auto);
+  const PoseIndex file = PoseIndex::open(gt_path, PoseFormat::Auto);
   std::vector<Pose3> truth;
   for (std::size_t i = 0; i < opened.size(); ++i) {
     const std::string scan = in.input + " scan " + std::to_string(i);
-    truth.push_back(file.format == PoseFormat::Tum
-                        ? pose_by_time(file, opened.times()[i], in.sequence.time_tolerance_s, scan).pose
-                        : pose_by_index(file, i, scan).pose);
+    truth.push_back(file.at(file.format() == PoseFormat::Tum
+                                ? pose_by_time(file, opened.times()[i], in.sequence.time_tolerance_s, scan)
+                                : pose_by_index(file, i, scan))
+                        .pose);
   }
   return truth;
 }
@@ -123,9 +124,10 @@ int run_evaluate(const std::vector<std::string>& given) {
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
   const Input opened(in, !gt_path.empty());  // a map made by registration alone
-  std::vector<std::string> inputs = opened.files();
-  inputs.insert(inputs.end(), {map_path, world_path, gt_path});
-  check_outputs({{"out", out}}, inputs);
+  check_outputs({{"out", out}}, [&](const auto& each) {
+    opened.for_each_file(each);
+    input_files({map_path, world_path, gt_path})(each);
+  });
   std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
   std::vector<Pose3> odometry = opened.has_poses() ? opened.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans

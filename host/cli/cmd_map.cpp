@@ -106,7 +106,7 @@ int run_map(const std::vector<std::string>& tokens) {
   // Before any work: a run killed after its commit point is finished, every
   // output can be written, and none is an input.
   recover_outputs(out);
-  const std::vector<std::string> inputs = opened.files();
+  const InputFiles inputs = [&](const auto& each) { opened.for_each_file(each); };
   check_outputs({{"out", out}, {"report", report}, {"trajectory", trajectory}}, inputs);
   sweep_stale_temporaries(journal_path(out));
   if (!snapshot_dir.empty()) check_snapshot_dir(snapshot_dir, inputs);

@@ -26,7 +26,7 @@ int run_render(const std::vector<std::string>& given) {
   const Params params = read_params(args);  // range and gate, to place the scope circles
   args.finish(1);
   if (pixels < 64 || pixels > 8192) throw UsageError("--pixels: expected 64 to 8192");
-  check_outputs({{"out", out}}, {map_path});
+  check_outputs({{"out", out}}, input_files({map_path}));
 
   render::TopDown scene;
   scene.map = recorded.xyz;

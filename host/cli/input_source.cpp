@@ -107,16 +107,15 @@ const std::vector<double>& Input::times() const {
   return times_;
 }
 
-std::vector<std::string> Input::files() const {
-  std::vector<std::string> files = {flags_.input};
-  if (!sequence_) return files;
-  for (std::size_t i = 0; i < sequence_->size(); ++i) files.push_back(sequence_->scan(i).path);
-  if (sequence_->has_poses()) files.push_back(sequence_->pose_path());
+void Input::for_each_file(const std::function<void(const std::string&)>& each) const {
+  each(flags_.input);
+  if (!sequence_) return;
+  for (std::size_t i = 0; i < sequence_->size(); ++i) each(sequence_->path(i));
+  if (sequence_->has_poses()) each(sequence_->pose_path());
   for (const char* side : {"times.txt", "world.txt", "gt_poses.txt", "poses.txt"}) {
     const std::filesystem::path p = std::filesystem::path(flags_.input) / side;
-    if (std::filesystem::exists(p)) files.push_back(p.string());
+    if (std::filesystem::exists(p)) each(p.string());
   }
-  return files;
 }
 
 void Input::record(RunRecord& r) const {

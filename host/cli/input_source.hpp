@@ -3,6 +3,7 @@
 // commands read scans through it, and record it in the map's run record.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,8 +32,9 @@ class Input {
   std::size_t size() const { return poses().size(); }
   const Sequence* sequence() const { return sequence_.get(); }  // folder inputs
 
-  // Every file the input reads (scans, pose and side files, or the bag).
-  std::vector<std::string> files() const;
+  // Calls `each` with every file the input reads (scans, pose and side
+  // files, or the bag).
+  void for_each_file(const std::function<void(const std::string&)>& each) const;
 
   // The input's fields of the run record (input, poses, topics).
   void record(RunRecord& r) const;

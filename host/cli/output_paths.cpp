@@ -1,9 +1,12 @@
 #include "output_paths.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <set>
 
 #include "args.hpp"
 #include "atomic_file.hpp"
@@ -19,6 +22,17 @@ bool same_file(const std::string& a, const std::string& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
+struct Identity {
+  dev_t device;
+  ino_t inode;
+};
+
+std::optional<Identity> identity(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return Identity{st.st_dev, st.st_ino};
+}
+
 std::string name(const Output& o) { return "--" + o.flag + " " + o.path; }
 
 // Whether a new file can be made in `dir`: by making one.
@@ -32,7 +46,19 @@ bool can_create_in(const fs::path& dir) {
 
 }  // namespace
 
-void check_outputs(const std::vector<Output>& outputs, const std::vector<std::string>& inputs) {
+InputFiles input_files(const std::vector<std::string>& paths) {
+  return [paths](const std::function<void(const std::string&)>& each) {
+    for (const auto& p : paths)
+      if (!p.empty()) each(p);
+  };
+}
+
+void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs) {
+  // Only an output that exists can be an input: those are compared by inode
+  // with every input, one stat each.
+  std::vector<std::pair<const Output*, Identity>> existing;
+  for (const Output& o : outputs)
+    if (const auto id = o.path.empty() ? std::nullopt : identity(o.path)) existing.emplace_back(&o, *id);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const Output& o = outputs[i];
     if (o.path.empty()) continue;
@@ -41,22 +67,32 @@ void check_outputs(const std::vector<Output>& outputs, const std::vector<std::st
     const fs::path dir = fs::absolute(o.path).parent_path();
     if (!fs::is_directory(dir, ec)) throw UsageError(name(o) + ": its folder " + dir.string() + " does not exist");
     if (!can_create_in(dir)) throw UsageError(name(o) + ": cannot create a file in " + dir.string() + " (read-only?)");
-    for (const std::string& in : inputs)
-      if (!in.empty() && same_file(o.path, in)) throw UsageError(name(o) + ": is the input " + in + "; refusing to overwrite an input");
     for (std::size_t j = 0; j < i; ++j)
       if (!outputs[j].path.empty() && same_file(o.path, outputs[j].path))
         throw UsageError(name(o) + ": is also " + name(outputs[j]) + "; give each output its own file");
   }
+  if (!existing.empty())
+    inputs([&](const std::string& in) {
+      const auto id = identity(in);
+      for (const auto& [o, out] : existing)
+        if (id && id->device == out.device && id->inode == out.inode)
+          throw UsageError(name(*o) + ": is the input " + in + "; refusing to overwrite an input");
+    });
   for (const Output& o : outputs)
     if (!o.path.empty()) sweep_stale_temporaries(o.path);
 }
 
-void check_snapshot_dir(const std::string& dir, const std::vector<std::string>& inputs) {
+void check_snapshot_dir(const std::string& dir, const InputFiles& inputs) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError("--snapshot-dir " + dir + ": not a directory");
-  for (const std::string& in : inputs)
-    if (!in.empty() && fs::equivalent(fs::absolute(in).parent_path(), dir, ec))
-      throw UsageError("--snapshot-dir " + dir + ": holds the input " + in + "; snapshots could overwrite inputs");
+  std::set<std::string> folders;  // few: the inputs' folders by name, then each compared once
+  std::string example;
+  inputs([&](const std::string& in) {
+    const fs::path folder = fs::path(in).parent_path().empty() ? fs::path(".") : fs::path(in).parent_path();
+    if (folders.insert(folder.string()).second && fs::equivalent(folder, dir, ec) && example.empty()) example = in;
+  });
+  if (!example.empty())
+    throw UsageError("--snapshot-dir " + dir + ": holds the input " + example + "; snapshots could overwrite inputs");
   if (!can_create_in(dir)) throw UsageError("--snapshot-dir " + dir + ": cannot create a file there (read-only?)");
   sweep_stale_temporaries_in(dir);
 }

@@ -5,6 +5,7 @@
 // files of killed runs swept.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,15 +17,20 @@ struct Output {
   std::string path;
 };
 
-// Throws UsageError naming the flag and the path: an output equal to one of
-// `inputs` (same file, by path or by inode) or to another output, an output
-// that is a directory, or one whose folder is missing or not writable (found
-// by creating and removing a file there). Then removes the outputs' stale
+// Calls its argument with every input file, one at a time (a folder's
+// sequence may hold a million scans: they are not listed in memory).
+using InputFiles = std::function<void(const std::function<void(const std::string&)>&)>;
+InputFiles input_files(const std::vector<std::string>& paths);
+
+// Throws UsageError naming the flag and the path: an output that is one of
+// `inputs` (the same file, by inode) or another output, an output that is a
+// directory, or one whose folder is missing or not writable (found by
+// creating and removing a file there). Then removes the outputs' stale
 // temporaries (io/atomic_file).
-void check_outputs(const std::vector<Output>& outputs, const std::vector<std::string>& inputs);
+void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs);
 
 // Throws UsageError when `dir` (snapshots are written there) holds one of
 // `inputs`.
-void check_snapshot_dir(const std::string& dir, const std::vector<std::string>& inputs);
+void check_snapshot_dir(const std::string& dir, const InputFiles& inputs);
 
 }  // namespace esoc::cli

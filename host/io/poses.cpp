@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -86,69 +87,126 @@ const char* pose_format_name(PoseFormat f) {
   return "?";
 }
 
+namespace {
+
+// The data lines of a pose file (neither blank nor a # comment), each with
+// its line number and the byte offset where it starts.
+class DataLines {
+ public:
+  DataLines(std::istream& in, std::size_t line, std::uint64_t offset) : in_(in), line_(line), offset_(offset) {}
+  // The next data line into `l`; false at the end of the file.
+  bool next(Line& l, std::uint64_t* offset = nullptr) {
+    for (std::string text; std::getline(in_, text);) {
+      const std::uint64_t at = offset_;
+      offset_ += text.size() + 1;
+      ++line_;
+      const auto first = text.find_first_not_of(" \t\r");
+      if (first == std::string::npos || text[first] == '#') continue;
+      l = {line_, std::move(text)};
+      if (offset) *offset = at;
+      return true;
+    }
+    return false;
+  }
+  std::size_t line() const { return line_; }
+
+ private:
+  std::istream& in_;
+  std::size_t line_;       // of the last line read
+  std::uint64_t offset_;  // of the next line
+};
+
+PoseFormat detect(const Line& l, const std::string& path) {
+  const std::size_t n = split_whitespace(l.text).size();
+  if (l.text.find(',') != std::string::npos) return PoseFormat::Csv4x4;
+  if (n == 12) return PoseFormat::Kitti;
+  if (n == 8) return PoseFormat::Tum;
+  throw bad(path, l.number, "cannot tell the pose format: expected 12 numbers (KITTI), 8 (TUM) or "
+                            "comma-separated 4x4 rows (CSV), found " + std::to_string(n) + " fields");
+}
+
+// The pose that starts at data line `first` (the CSV's takes four lines).
+PoseEntry parse_pose(const Line& first, DataLines& rest, PoseFormat format, const std::string& path) {
+  if (format == PoseFormat::Kitti) {
+    const auto v = numbers(split_whitespace(first.text), path, first.number);
+    expect(v.size(), 12, path, first.number, "a 3x4 row-major pose");
+    const int t[3] = {4, 8, 12};
+    const Pose3 pose = from_rows(v);
+    check_pose(pose, path, first.number, t, "fields 1-3, 5-7, 9-11");
+    return {pose, 0, false, first.number};
+  }
+  if (format == PoseFormat::Tum) {
+    const auto v = numbers(split_whitespace(first.text), path, first.number);
+    expect(v.size(), 8, path, first.number, "t x y z qx qy qz qw");
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    if (q.norm() < 1e-6) throw bad(path, first.number, "quaternion qx qy qz qw has zero length");
+    Pose3 p = Pose3::Identity();
+    p.linear() = q.normalized().toRotationMatrix();
+    p.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    const int t[3] = {2, 3, 4};
+    check_pose(p, path, first.number, t, "fields 5-8");
+    return {p, v[0], true, first.number};
+  }
+  std::vector<double> rows;
+  Line l = first, last = first;
+  for (std::size_t r = 0; r < 4; ++r) {
+    if (r > 0 && !rest.next(l))
+      throw bad(path, last.number, "expected 4 lines per pose (a 4x4 matrix), the file ends after " +
+                                       std::to_string(r) + " of pose " + std::to_string(first.number));
+    const auto v = numbers(split_on(l.text, ','), path, l.number);
+    expect(v.size(), 4, path, l.number, "one row of a 4x4 pose, comma-separated");
+    rows.insert(rows.end(), v.begin(), v.end());
+    last = l;
+  }
+  if (rows[12] != 0 || rows[13] != 0 || rows[14] != 0)
+    throw bad(path, last.number, "the last row of a pose must be 0,0,0,timestamp");
+  const int t[3] = {4, 8, 12};  // the fourth value of rows 1-3
+  const Pose3 pose = from_rows(rows);
+  check_pose(pose, path, first.number, t, "rows 1-3, values 1-3");
+  return {pose, rows[15], true, first.number};
+}
+
+std::ifstream open_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the pose file");
+  return in;
+}
+
+}  // namespace
+
+PoseIndex PoseIndex::open(const std::string& path, PoseFormat format, const std::function<void(const PoseEntry&)>& each) {
+  std::ifstream in = open_text(path);
+  DataLines lines(in, 0, 0);
+  PoseIndex index;
+  index.path_ = path;
+  Line l;
+  std::uint64_t offset = 0;
+  while (lines.next(l, &offset)) {
+    if (index.places_.empty()) index.format_ = format == PoseFormat::Auto ? detect(l, path) : format;
+    const PoseEntry e = parse_pose(l, lines, index.format_, path);
+    if (!index.places_.empty() && !(e.time >= index.places_.back().time)) index.ascending_ = false;
+    index.places_.push_back({offset, l.number - 1, e.time});
+    if (each) each(e);
+  }
+  if (in.bad()) throw std::runtime_error(path + ": reading the pose file failed");
+  if (index.places_.empty()) throw std::runtime_error(path + ": no poses in the file");
+  return index;
+}
+
+PoseEntry PoseIndex::at(std::size_t i) const {
+  const Place& p = places_.at(i);
+  if (!in_) in_ = std::make_shared<std::ifstream>(open_text(path_));
+  in_->clear();
+  in_->seekg(static_cast<std::streamoff>(p.offset));
+  DataLines lines(*in_, p.line, p.offset);
+  Line l;
+  if (!lines.next(l)) throw std::runtime_error(path_ + ": changed while it was read (pose " + std::to_string(i) + ")");
+  return parse_pose(l, lines, format_, path_);
+}
+
 PoseFile read_poses(const std::string& path, PoseFormat format) {
-  std::istringstream in(read_file(path));
-  std::vector<Line> lines;
-  std::size_t number = 0;
-  for (std::string text; std::getline(in, text);) {
-    ++number;
-    const auto first = text.find_first_not_of(" \t\r");
-    if (first == std::string::npos || text[first] == '#') continue;
-    lines.push_back({number, text});
-  }
-  if (lines.empty()) throw std::runtime_error(path + ": no poses in the file");
   PoseFile file{path, format, {}};
-  if (format == PoseFormat::Auto) {
-    const Line& l = lines.front();
-    const std::size_t n = split_whitespace(l.text).size();
-    if (l.text.find(',') != std::string::npos) file.format = PoseFormat::Csv4x4;
-    else if (n == 12) file.format = PoseFormat::Kitti;
-    else if (n == 8) file.format = PoseFormat::Tum;
-    else
-      throw bad(path, l.number, "cannot tell the pose format: expected 12 numbers (KITTI), 8 (TUM) or "
-                                "comma-separated 4x4 rows (CSV), found " + std::to_string(n) + " fields");
-  }
-  if (file.format == PoseFormat::Kitti) {
-    for (const Line& l : lines) {
-      const auto v = numbers(split_whitespace(l.text), path, l.number);
-      expect(v.size(), 12, path, l.number, "a 3x4 row-major pose");
-      const int t[3] = {4, 8, 12};
-      const Pose3 pose = from_rows(v);
-      check_pose(pose, path, l.number, t, "fields 1-3, 5-7, 9-11");
-      file.poses.push_back({pose, 0, false, l.number});
-    }
-  } else if (file.format == PoseFormat::Tum) {
-    for (const Line& l : lines) {
-      const auto v = numbers(split_whitespace(l.text), path, l.number);
-      expect(v.size(), 8, path, l.number, "t x y z qx qy qz qw");
-      Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-      if (q.norm() < 1e-6) throw bad(path, l.number, "quaternion qx qy qz qw has zero length");
-      Pose3 p = Pose3::Identity();
-      p.linear() = q.normalized().toRotationMatrix();
-      p.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
-      const int t[3] = {2, 3, 4};
-      check_pose(p, path, l.number, t, "fields 5-8");
-      file.poses.push_back({p, v[0], true, l.number});
-    }
-  } else {
-    if (lines.size() % 4 != 0)
-      throw bad(path, lines.back().number, "expected 4 lines per pose (a 4x4 matrix), the file has " +
-                                               std::to_string(lines.size()) + " data lines");
-    for (std::size_t i = 0; i < lines.size(); i += 4) {
-      std::vector<double> rows;
-      for (std::size_t r = 0; r < 4; ++r) {
-        const auto v = numbers(split_on(lines[i + r].text, ','), path, lines[i + r].number);
-        expect(v.size(), 4, path, lines[i + r].number, "one row of a 4x4 pose, comma-separated");
-        rows.insert(rows.end(), v.begin(), v.end());
-      }
-      if (rows[12] != 0 || rows[13] != 0 || rows[14] != 0)
-        throw bad(path, lines[i + 3].number, "the last row of a pose must be 0,0,0,timestamp");
-      const int t[3] = {4, 8, 12};  // the fourth value of rows 1-3
-      const Pose3 pose = from_rows(rows);
-      check_pose(pose, path, lines[i].number, t, "rows 1-3, values 1-3");
-      file.poses.push_back({pose, rows[15], true, lines[i].number});
-    }
-  }
+  file.format = PoseIndex::open(path, format, [&](const PoseEntry& e) { file.poses.push_back(e); }).format();
   return file;
 }
 

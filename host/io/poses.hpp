@@ -2,6 +2,10 @@
 // the 4x4-per-pose CSV of the BALM data (row-major, timestamp in [3][3]).
 #pragma once
 
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -27,6 +31,34 @@ struct PoseFile {
   std::string path;
   PoseFormat format = PoseFormat::Kitti;
   std::vector<PoseEntry> poses;
+};
+
+// A pose file read pose by pose: opening reads it through once, checking
+// every pose and keeping where each starts (24 bytes a pose), so that a
+// sequence of any length pairs its scans without holding their poses.
+class PoseIndex {
+ public:
+  // Errors as read_poses; `each` sees every pose as it is checked.
+  static PoseIndex open(const std::string& path, PoseFormat format = PoseFormat::Auto,
+                        const std::function<void(const PoseEntry&)>& each = {});
+  const std::string& path() const { return path_; }
+  PoseFormat format() const { return format_; }
+  std::size_t size() const { return places_.size(); }
+  PoseEntry at(std::size_t i) const;  // read again from the file
+  double time(std::size_t i) const { return places_[i].time; }  // TUM and CSV; 0 for KITTI
+  bool times_ascending() const { return ascending_; }
+
+ private:
+  struct Place {
+    std::uint64_t offset;  // of its first line
+    std::uint64_t line;    // the line before it
+    double time;
+  };
+  std::string path_;
+  PoseFormat format_ = PoseFormat::Kitti;
+  std::vector<Place> places_;
+  bool ascending_ = true;
+  mutable std::shared_ptr<std::ifstream> in_;  // opened at the first at()
 };
 
 // Auto detects from the first data line: commas mean CSV, 12 numbers KITTI,

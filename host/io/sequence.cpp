@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,13 +18,9 @@ namespace esoc {
 namespace fs = std::filesystem;
 namespace {
 
-struct Found {
-  fs::path path;
-  unsigned long long number = 0;
-};
-
-// The last run of digits in the file's stem: full127 -> 127, 000042 -> 42.
-bool stem_number(const fs::path& p, unsigned long long* n) {
+// The last run of digits in the file's stem: full127 -> 127, 000042 -> 42;
+// `at` gets where it starts.
+bool stem_number(const fs::path& p, unsigned long long* n, std::size_t* at = nullptr, std::size_t* digits_out = nullptr) {
   const std::string stem = p.stem().string();
   const auto last = stem.find_last_of("0123456789");
   if (last == std::string::npos) return false;
@@ -34,11 +31,29 @@ bool stem_number(const fs::path& p, unsigned long long* n) {
   *n = std::strtoull(digits.c_str(), nullptr, 10);
   if (errno == ERANGE)
     throw std::runtime_error(p.string() + ": the number " + digits + " in the file name does not fit in 64 bits");
-  return true;
+  if (at) *at = first;
+  if (digits_out) *digits_out = digits.size();
+  return last + 1 == stem.size();
 }
 
-std::vector<Found> list_scans(const fs::path& dir, const std::string& ext) {
-  std::vector<Found> out;
+std::string padded(std::uint64_t n, std::size_t width) {
+  std::string d = std::to_string(n);
+  return d.size() < width ? std::string(width - d.size(), '0') + d : d;
+}
+
+// The scans of `dir`: their numbers when every name follows the first one's
+// pattern, else their names; sorted by number, checked for duplicates.
+struct Listing {
+  bool patterned = true;
+  std::string prefix;
+  std::size_t width = 0;
+  std::vector<std::uint64_t> numbers;
+  std::vector<std::pair<std::uint64_t, std::string>> named;
+};
+
+Listing list_scans(const fs::path& dir, const std::string& ext) {
+  Listing out;
+  bool first = true;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ext) continue;
     // A scan's name on anything but a readable file is an error, not a gap.
@@ -46,18 +61,34 @@ std::vector<Found> list_scans(const fs::path& dir, const std::string& ext) {
       throw std::runtime_error(e.path().string() + ": named like a scan but " +
                                (e.is_directory() ? "a directory" : !fs::exists(e.path()) ? "a dangling link"
                                                                                          : "not a regular file"));
-    Found f{e.path(), 0};
-    if (!stem_number(f.path, &f.number))
-      throw std::runtime_error(f.path.string() + ": no number in the file name to pair it with a pose");
-    out.push_back(f);
+    unsigned long long number = 0;
+    std::size_t at = 0, digits = 0;
+    const bool ends_in_number = stem_number(e.path(), &number, &at, &digits);
+    if (digits == 0) throw std::runtime_error(e.path().string() + ": no number in the file name to pair it with a pose");
+    const std::string name = e.path().filename().string();
+    if (first) {
+      out.prefix = name.substr(0, at);
+      out.width = digits;
+      first = false;
+    }
+    if (out.patterned && !(ends_in_number && name == out.prefix + padded(number, out.width) + ext)) {
+      out.patterned = false;  // keep names from here on
+      for (const std::uint64_t n : out.numbers) out.named.emplace_back(n, out.prefix + padded(n, out.width) + ext);
+      out.numbers = {};
+    }
+    if (out.patterned) out.numbers.push_back(number);
+    else out.named.emplace_back(number, name);
   }
-  std::sort(out.begin(), out.end(), [](const Found& a, const Found& b) {
-    return a.number != b.number ? a.number < b.number : a.path < b.path;
-  });
-  for (std::size_t i = 1; i < out.size(); ++i)
-    if (out[i].number == out[i - 1].number)
-      throw std::runtime_error(out[i].path.string() + ": same number as " + out[i - 1].path.string());
-  if (out.empty()) throw std::runtime_error(dir.string() + ": no *" + ext + " scans");
+  if (out.numbers.empty() && out.named.empty()) throw std::runtime_error(dir.string() + ": no *" + ext + " scans");
+  if (out.patterned) {
+    std::sort(out.numbers.begin(), out.numbers.end());  // one name a number: no duplicates
+  } else {
+    std::sort(out.named.begin(), out.named.end());
+    for (std::size_t i = 1; i < out.named.size(); ++i)
+      if (out.named[i].first == out.named[i - 1].first)
+        throw std::runtime_error((dir / out.named[i].second).string() + ": same number as " +
+                                 (dir / out.named[i - 1].second).string());
+  }
   return out;
 }
 
@@ -75,34 +106,24 @@ std::string discover_poses(const fs::path& dir, bool optional) {
                                           "(--engine hash)");
 }
 
-std::vector<double> scan_times(const fs::path& dir, const std::vector<Found>& scans) {
+// times.txt: a time per scan, in file order.
+std::vector<double> listed_times(const fs::path& listed, std::size_t scans) {
   std::vector<double> times;
-  const fs::path listed = dir / "times.txt";
-  if (fs::exists(listed)) {
-    std::istringstream in(read_file(listed.string()));
-    std::size_t line = 0;
-    for (std::string text; std::getline(in, text);) {
-      ++line;
-      if (split_whitespace(text).empty()) continue;
-      double t;
-      if (!parse_number(split_whitespace(text)[0], &t) || !std::isfinite(t))
-        throw std::runtime_error(listed.string() + ":" + std::to_string(line) + ": expected a time in seconds");
-      times.push_back(t);
-    }
-    if (times.size() < scans.size())
-      throw std::runtime_error(listed.string() + ": " + std::to_string(times.size()) + " times for " +
-                               std::to_string(scans.size()) + " scans");
-    return times;
-  }
-  for (const auto& s : scans) {
-    const std::string stem = s.path.stem().string();
+  std::ifstream in(listed);
+  if (!in) throw std::runtime_error(listed.string() + ": cannot open");
+  std::size_t line = 0;
+  for (std::string text; std::getline(in, text);) {
+    ++line;
+    const auto tokens = split_whitespace(text);
+    if (tokens.empty()) continue;
     double t;
-    if (!parse_number(stem, &t))
-      throw std::runtime_error(s.path.string() + ": a TUM pose file pairs by time, but the file name is not a "
-                                                 "time and there is no times.txt");
-    const bool nanoseconds = stem.size() >= 16 && stem.find_first_not_of("0123456789") == std::string::npos;
-    times.push_back(nanoseconds ? static_cast<double>(s.number) * 1e-9 : t);
+    if (!parse_number(tokens[0], &t) || !std::isfinite(t))
+      throw std::runtime_error(listed.string() + ":" + std::to_string(line) + ": expected a time in seconds");
+    if (times.size() < scans) times.push_back(t);  // later lines are checked, not kept
   }
+  if (times.size() < scans)
+    throw std::runtime_error(listed.string() + ": " + std::to_string(times.size()) + " times for " +
+                             std::to_string(scans) + " scans");
   return times;
 }
 
@@ -111,51 +132,81 @@ std::vector<double> scan_times(const fs::path& dir, const std::vector<Found>& sc
 Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& options) {
   const fs::path dir(dir_name);
   if (!fs::is_directory(dir)) throw std::runtime_error(dir_name + ": not a directory");
-  std::vector<Found> scans;
-  if (fs::is_directory(dir / "velodyne")) scans = list_scans(dir / "velodyne", ".bin");
-  else scans = list_scans(fs::is_directory(dir / "scans") ? dir / "scans" : dir, ".pcd");
-
   Sequence seq;
-  seq.pose_path_ = options.poses.empty() ? discover_poses(dir, options.poses_optional) : options.poses;
-  if (seq.pose_path_.empty()) {
-    const std::vector<double> listed = fs::exists(dir / "times.txt") ? scan_times(dir, scans) : std::vector<double>{};
-    for (std::size_t i = 0; i < scans.size(); ++i)
-      seq.scans_.push_back({scans[i].path.string(), Pose3::Identity(), listed.empty() ? static_cast<double>(i) : listed[i],
-                            !listed.empty()});
-    return seq;
+  const bool kitti = fs::is_directory(dir / "velodyne");
+  const fs::path scans = kitti ? dir / "velodyne" : fs::is_directory(dir / "scans") ? dir / "scans" : dir;
+  seq.ext_ = kitti ? ".bin" : ".pcd";
+  seq.dir_ = scans.string();
+  Listing listing = list_scans(scans, seq.ext_);
+  seq.patterned_ = listing.patterned;
+  seq.prefix_ = listing.prefix;
+  seq.width_ = listing.width;
+  seq.numbers_ = std::move(listing.numbers);
+  for (auto& [n, name] : listing.named) {
+    seq.numbers_.push_back(n);
+    seq.names_.push_back(std::move(name));
   }
-  const PoseFile poses = read_poses(seq.pose_path_, options.format);
-  seq.format_ = poses.format;
-  if (poses.format == PoseFormat::Tum) {
-    const auto times = scan_times(dir, scans);
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-      const PoseEntry& p = pose_by_time(poses, times[i], options.time_tolerance_s, scans[i].path.string());
-      seq.scans_.push_back({scans[i].path.string(), p.pose, times[i], true});
-    }
-  } else {
-    const std::vector<double> listed = fs::exists(dir / "times.txt") ? scan_times(dir, scans) : std::vector<double>{};
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-      const Found& s = scans[i];
-      const PoseEntry& p = pose_by_index(poses, s.number, s.path.string());
-      ScanEntry e{s.path.string(), p.pose, static_cast<double>(i), false};
-      if (!listed.empty()) e.time = listed[i], e.has_time = true;
-      else if (p.has_time) e.time = p.time, e.has_time = true;
-      seq.scans_.push_back(e);
-    }
-  }
+  seq.tolerance_s_ = options.time_tolerance_s;
+  if (fs::exists(dir / "times.txt")) seq.listed_ = listed_times(dir / "times.txt", seq.size());
+
+  const std::string pose_path = options.poses.empty() ? discover_poses(dir, options.poses_optional) : options.poses;
+  if (pose_path.empty()) return seq;
+  seq.poses_ = PoseIndex::open(pose_path, options.format);
+  for (std::size_t i = 0; i < seq.size(); ++i) seq.pose_of(i);  // every scan has its pose, or the error is now
   return seq;
+}
+
+std::string Sequence::name(std::size_t i) const { return patterned_ ? prefix_ + padded(numbers_[i], width_) + ext_ : names_[i]; }
+
+std::uint64_t Sequence::number(std::size_t i) const { return numbers_[i]; }
+
+double Sequence::name_time(std::size_t i) const {
+  const std::string file = name(i), stem = fs::path(file).stem().string();
+  double t;
+  if (!parse_number(stem, &t))
+    throw std::runtime_error(path(i) + ": a TUM pose file pairs by time, but the file name is not a time and there is no times.txt");
+  const bool nanoseconds = stem.size() >= 16 && stem.find_first_not_of("0123456789") == std::string::npos;
+  return nanoseconds ? static_cast<double>(number(i)) * 1e-9 : t;
+}
+
+std::size_t Sequence::pose_of(std::size_t i) const {
+  if (poses_->format() == PoseFormat::Tum)
+    return pose_by_time(*poses_, listed_.empty() ? name_time(i) : listed_[i], tolerance_s_, path(i));
+  return pose_by_index(*poses_, number(i), path(i));
+}
+
+const std::string& Sequence::pose_path() const {
+  static const std::string none;
+  return poses_ ? poses_->path() : none;
+}
+
+std::string Sequence::path(std::size_t i) const { return (fs::path(dir_) / name(i)).string(); }
+
+ScanEntry Sequence::scan(std::size_t i) const {
+  ScanEntry e{path(i), Pose3::Identity(), static_cast<double>(i), false};
+  if (!listed_.empty()) e.time = listed_.at(i), e.has_time = true;
+  if (!poses_) return e;
+  const PoseEntry p = poses_->at(pose_of(i));
+  e.pose = p.pose;
+  if (poses_->format() == PoseFormat::Tum) {
+    if (listed_.empty()) e.time = name_time(i);
+    e.has_time = true;
+  } else if (listed_.empty() && p.has_time) {
+    e.time = p.time, e.has_time = true;
+  }
+  return e;
 }
 
 std::vector<Pose3> Sequence::poses() const {
   std::vector<Pose3> out;
-  out.reserve(scans_.size());
-  for (const auto& s : scans_) out.push_back(s.pose);
+  out.reserve(size());
+  for (std::size_t i = 0; i < size(); ++i) out.push_back(scan(i).pose);
   return out;
 }
 
-std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scans_.at(i).path); }
+std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scan(i).path); }
 
-void Sequence::load(std::size_t i, std::vector<float>& xyz) const { read_scan(scans_.at(i).path, xyz); }
+void Sequence::load(std::size_t i, std::vector<float>& xyz) const { read_scan(path(i), xyz); }
 
 std::vector<float> read_scan(const std::string& path) {
   std::vector<float> xyz;

@@ -8,6 +8,8 @@
 // from its file name (seconds, or nanoseconds for an integer of 16+ digits).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,18 +35,23 @@ struct ScanEntry {
   bool has_time = false;
 };
 
+// Opened lazily: the folder is listed once (the scans' numbers kept, 8 bytes
+// a scan, when their names follow one pattern such as 000042.bin; else
+// their names), the pose file is checked and indexed (PoseIndex), and a
+// scan's path, pose and time are made when it is asked for.
 class Sequence {
  public:
   // Discovers the scans and pairs every one with a pose; throws naming the
   // file (and the pose line) at fault.
   static Sequence open(const std::string& dir, const SequenceOptions& options = {});
 
-  std::size_t size() const { return scans_.size(); }
-  const ScanEntry& scan(std::size_t i) const { return scans_[i]; }
+  std::size_t size() const { return patterned_ ? numbers_.size() : names_.size(); }
+  ScanEntry scan(std::size_t i) const;
+  std::string path(std::size_t i) const;  // the scan's file, without reading its pose
   std::vector<Pose3> poses() const;  // every scan's pose, in scan order
-  const std::string& pose_path() const { return pose_path_; }  // empty: no poses
-  bool has_poses() const { return !pose_path_.empty(); }
-  PoseFormat pose_format() const { return format_; }
+  const std::string& pose_path() const;  // empty: no poses
+  bool has_poses() const { return poses_.has_value(); }
+  PoseFormat pose_format() const { return poses_ ? poses_->format() : PoseFormat::Kitti; }
 
   // The scan's points, packed xyz in the LiDAR frame.
   std::vector<float> load(std::size_t i) const;
@@ -52,9 +59,20 @@ class Sequence {
   void load(std::size_t i, std::vector<float>& xyz) const;
 
  private:
-  std::vector<ScanEntry> scans_;
-  std::string pose_path_;
-  PoseFormat format_ = PoseFormat::Kitti;
+  std::string name(std::size_t i) const;   // the scan's file name
+  std::uint64_t number(std::size_t i) const;  // the number in it
+  double name_time(std::size_t i) const;    // its name as a time (TUM pairing without times.txt)
+  std::size_t pose_of(std::size_t i) const;  // its place in the pose file
+
+  std::string dir_, ext_;
+  bool patterned_ = true;  // every name is prefix_ + number (zero-padded to width_) + ext_
+  std::string prefix_;
+  std::size_t width_ = 0;
+  std::vector<std::uint64_t> numbers_;
+  std::vector<std::string> names_;  // when not patterned
+  std::vector<double> listed_;      // times.txt, when there is one
+  std::optional<PoseIndex> poses_;
+  double tolerance_s_ = 0.05;
 };
 
 // Packed xyz of a .bin or .pcd scan, by its extension.
