@@ -1,5 +1,6 @@
 // Scan-to-map registration (docs/registration.md): the same systems and
 // poses on both backends, what it recovers, and where it holds to the prior.
+#include <cmath>
 #include <cstring>
 
 #include "quality.hpp"
@@ -193,6 +194,77 @@ struct RealisticLoop {
     return {eval::assess(m, surface, m, {}).error_share, used};
   }
 };
+
+// Scans and odometry a robot can send when something is wrong: an empty
+// scan, one point, all NaN, one point a thousand times (no structure), a
+// bare wall, a scan of somewhere else (kidnapped), and odometry that jumps
+// 10 m and stays off. Each bad scan falls back to the prior and says why,
+// the jump is ignored and counted, and the run goes on; both backends agree
+// bit for bit.
+struct FaultRun {
+  std::vector<ScanRecord> records;
+  std::vector<Pose3> truth;
+};
+
+FaultRun run_with_faults(const RealisticLoop& loop, const std::string& backend, bool with_odometry) {
+  sim::World corridor;
+  corridor.room = Eigen::Vector3d(40, 2, 2.5);
+  Pipeline pipeline = make_pipeline(backend, reg_params());
+  FaultRun run;
+  for (std::size_t i = 0; i < 70; ++i) {
+    std::vector<float> scan = loop.scans[i];
+    if (i == 20) scan.clear();
+    if (i == 21) scan = {1.0f, 0.5f, 0.2f};
+    if (i == 22) scan.assign(3000, std::nanf(""));
+    if (i == 23)
+      for (std::size_t k = 0; k < scan.size(); ++k) scan[k] = k % 3 == 0 ? 1.0f : 0.3f;
+    if (i == 24) {  // a wall 1.5 m ahead, nothing else
+      scan.clear();
+      for (int y = -20; y <= 20; ++y)
+        for (int z = 0; z <= 20; ++z) scan.insert(scan.end(), {1.5f, 0.05f * y, 0.05f * z});
+    }
+    if (i == 45) scan = scan_at(corridor, moved(start(), 15, -0.5, 0, 0), 5);
+    Pose3 odometry = loop.truth[i];
+    if (i >= 30) odometry.translation().x() += 10;  // a wheel-odometry reset
+    run.truth.push_back(loop.truth[i]);
+    run.records.push_back(pipeline.process(i, scan, with_odometry ? std::optional<Pose3>(odometry) : std::nullopt));
+  }
+  return run;
+}
+
+TEST(Registration, BadScansAndAnOdometryJumpFallBackAndAreCounted) {
+  const RealisticLoop loop;
+  for (const bool with_odometry : {true, false}) {
+    const FaultRun ref = run_with_faults(loop, "reference", with_odometry),
+                   cl = run_with_faults(loop, "opencl", with_odometry);
+    ASSERT_EQ(ref.records.size(), cl.records.size());
+    for (std::size_t i = 0; i < ref.records.size(); ++i) {
+      const ScanRecord &r = ref.records[i], &c = cl.records[i];
+      EXPECT_TRUE(same_pose_bits(r.pose, c.pose)) << i;
+      EXPECT_EQ(r.counters, c.counters) << i;
+      EXPECT_EQ(r.outcome, c.outcome) << i;
+      EXPECT_EQ(r.registration.fallback == nullptr, c.registration.fallback == nullptr) << i;
+      EXPECT_TRUE(r.pose.matrix().allFinite()) << i;
+    }
+    for (const std::size_t i : {20, 21, 22, 23, 24, 45}) {
+      const ScanRecord& r = ref.records[i];
+      ASSERT_TRUE(r.registration.ran) << i;
+      EXPECT_NE(r.registration.fallback, nullptr) << "scan " << i << " (odometry " << with_odometry << ")";
+    }
+    // The jump: the prior ignores that one odometry step and the steps after
+    // it are motion again, so the run stays on the map it made (not 10 m off).
+    for (std::size_t i = 0; i < ref.records.size(); ++i) {
+      EXPECT_EQ(ref.records[i].registration.odometry_jump, with_odometry && i == 30) << i;
+      // Without odometry the map is in the first scan's frame.
+      const Pose3 truth = with_odometry ? ref.truth[i] : ref.truth.front().inverse() * ref.truth[i];
+      if (i >= 25) EXPECT_LT((ref.records[i].pose.translation() - truth.translation()).norm(), 0.05) << i;
+    }
+    std::printf("[ faults ] odometry %s: fallbacks", with_odometry ? "given" : "none");
+    for (std::size_t i = 0; i < ref.records.size(); ++i)
+      if (ref.records[i].registration.fallback) std::printf(" %zu:%s", i, ref.records[i].registration.fallback);
+    std::printf("\n");
+  }
+}
 
 TEST(Registration, TheRealisticLoopsMapIsAtLeastFiveTimesBetter) {
   const RealisticLoop loop;

@@ -27,9 +27,14 @@ Pose3 planar_part(const Pose3& motion) {
 
 }  // namespace
 
-Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry) const {
+Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped) const {
+  if (jumped) *jumped = false;
   if (!last_) return odometry ? *odometry : Pose3::Identity();
-  if (odometry && last_odometry_) return orthonormal(*last_ * (last_odometry_->inverse() * *odometry));
+  if (odometry && last_odometry_) {
+    const Pose3 step = last_odometry_->inverse() * *odometry;
+    if (step.translation().norm() <= jump_m_) return orthonormal(*last_ * step);
+    if (jumped) *jumped = true;
+  }
   if (before_last_) return orthonormal(*last_ * planar_part(before_last_->inverse() * *last_));
   return *last_;
 }

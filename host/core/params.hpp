@@ -48,6 +48,9 @@ struct Params {
   std::uint32_t registration_points = 2048;
   std::uint32_t registration_iterations = 10;
   double registration_distance_m = 0.10;
+  // An odometry step longer than this between two scans is a reset or a
+  // fault, not motion: the prior ignores it for that scan (counted).
+  double odometry_jump_m = 1.0;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;

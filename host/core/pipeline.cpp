@@ -6,7 +6,7 @@
 namespace esoc {
 
 Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
-    : params_(params), engine_(std::move(engine)), gate_(params) {
+    : params_(params), engine_(std::move(engine)), gate_(params), prior_(params.odometry_jump_m) {
   params_.validate();
 }
 
@@ -24,7 +24,10 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   // The gate decides on the registered pose (every scan is registered).
   if (engine_->registers()) {
-    r.registration = engine_->align(xyz, prior_.predict(odometry));
+    bool jumped = false;
+    const Pose3 prior = prior_.predict(odometry, &jumped);
+    r.registration = engine_->align(xyz, prior);
+    r.registration.odometry_jump = jumped;
     r.pose = r.registration.pose;
     prior_.update(r.pose, odometry);
   } else {

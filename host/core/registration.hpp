@@ -22,6 +22,7 @@ struct RegistrationResult {
   bool ran = false;              // registration was on for this scan
   Pose3 pose = Pose3::Identity();  // registered, or the prior when it fell back
   const char* fallback = nullptr;  // why the prior was kept; nullptr when aligned
+  bool odometry_jump = false;      // the prior ignored the odometry's step (longer than --odometry-jump)
   std::uint32_t points = 0;       // scan points aligned (registration_points)
   std::uint32_t iterations = 0;
   std::uint32_t correspondences = 0;  // at the last iteration

@@ -41,6 +41,7 @@ void SummaryBuilder::add(const ScanRecord& r) {
   t.correction_deg += g.correction_deg;
   t.residual_sum_m += g.residual_m;
   if (g.fallback) ++t.fallbacks[g.fallback];
+  t.odometry_jumps += g.odometry_jump;
 }
 
 Summary SummaryBuilder::summary() const {

@@ -33,7 +33,8 @@ Json registration(const RegistrationResult& g) {
           {"max_distance_m", number(g.max_distance_m)},
           {"correction_m", number(g.correction_m)},
           {"correction_deg", number(g.correction_deg)},
-          {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)}};
+          {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)},
+          {"odometry_jump", g.odometry_jump}};
 }
 
 Json registration_totals(const RegistrationTotals& t) {
@@ -46,6 +47,7 @@ Json registration_totals(const RegistrationTotals& t) {
           {"correction_m", number(t.correction_m)},
           {"correction_deg", number(t.correction_deg)},
           {"mean_residual_m", number(t.residual_sum_m / n)},
+          {"odometry_jumps", t.odometry_jumps},
           {"fallbacks", fallbacks}};
 }
 

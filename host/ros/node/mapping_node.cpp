@@ -265,6 +265,11 @@ void MappingNode::map_one(PendingScan& scan) {
   const auto d = drop_counts(r.counters);
   for (std::size_t i = 0; i < d.size(); ++i) drops_[i] += d[i].second;
   if (r.registration.ran && r.registration.fallback) ++fallbacks_;
+  if (r.registration.odometry_jump) {
+    ++odometry_jumps_;
+    ROS_WARN("esoc_lam: %s: the odometry stepped more than %.2f m since the last scan; predicted without it",
+             scan.name.c_str(), options_.params.odometry_jump_m);
+  }
   if (pipeline_.started()) publish_pose(r.pose, stamp);  // registered, or the odometry's
   const bool integrated = r.outcome == Outcome::Init || r.outcome == Outcome::Integrated;
   if (integrated && ++integrated_ % options_.publish_every == 0) publish_map(stamp);
@@ -348,6 +353,7 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     s.values.push_back(kv("registration_iterations", n(r->registration.iterations)));
     s.values.push_back(kv("registration_fallback", r->registration.fallback ? r->registration.fallback : "no"));
     s.values.push_back(kv("registration_fallbacks", n(fallbacks_)));
+    s.values.push_back(kv("odometry_jumps", n(odometry_jumps_)));
   }
   static const auto names = drop_counts(Counters{});
   for (std::size_t i = 0; i < drops_.size(); ++i) s.values.push_back(kv("drops_" + names[i].first, n(drops_[i])));

@@ -80,7 +80,7 @@ class MappingNode {
 
   // The worker's own (no lock).
   std::optional<Pose3> mount_;
-  std::size_t processed_ = 0, integrated_ = 0, no_mount_ = 0, failed_ = 0, fallbacks_ = 0;
+  std::size_t processed_ = 0, integrated_ = 0, no_mount_ = 0, failed_ = 0, fallbacks_ = 0, odometry_jumps_ = 0;
   std::vector<std::uint64_t> drops_;
   // The last kLatencyWindow scans, rings: subscription to publication, and
   // the pipeline's share of it (the rest is waiting for the odometry after
