@@ -137,7 +137,7 @@ install(TARGETS esoc-lam)
 
 # The live mapping node (ROS 1), when ROS is found.
 if(ESOC_ROS)
-  add_executable(esoc_lam_node ros/node/main.cpp ros/node/mapping_node.cpp)
+  add_executable(esoc_lam_node ros/node/main.cpp ros/node/mapping_node.cpp ros/node/master_watch.cpp)
   target_include_directories(esoc_lam_node PRIVATE ros/node)
   target_link_libraries(esoc_lam_node PRIVATE esoc::ros esoc::opencl esoc::cli_support esoc_ros::node Threads::Threads)
   install(TARGETS esoc_lam_node)

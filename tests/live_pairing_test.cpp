@@ -79,6 +79,32 @@ TEST(LivePairing, StampsThatDoNotIncreaseAreCountedAndRefused) {
   EXPECT_EQ(p.queued(), 1u);
 }
 
+TEST(LivePairing, AClockThatGoesBackStartsPairingAgainAndIsCounted) {
+  // A clock set back 10 s (a simulation restarted): without the reset every
+  // later scan would be refused as out of order.
+  LivePairing p(4, 5, true, false);
+  for (int pass = 0; pass < 2; ++pass) {
+    const double t0 = 100 - 10 * pass;
+    for (int i = 0; i < 10; ++i) p.add_odometry(t0 + 0.1 * i, at_x(i));
+    for (int i = 1; i < 9; ++i) EXPECT_TRUE(p.add_scan(scan(t0 + 0.05 + 0.1 * i, 20 * pass + i))) << pass << " " << i;
+    if (pass == 0) EXPECT_NE(p.next(20), std::nullopt);  // one paired, the rest still queued at the reset
+  }
+  EXPECT_EQ(p.counts().time_resets, 1u);
+  EXPECT_EQ(p.counts().dropped_reset, 3u);  // of the 4 the queue holds, one was taken
+  EXPECT_EQ(p.counts().out_of_order, 0u);
+  std::size_t paired = 0;
+  while (const auto s = p.next(40)) {
+    ASSERT_TRUE(s->pose);
+    EXPECT_NEAR(s->pose->translation().x(), (s->stamp - 90) * 10, 1e-9);  // the new clock's odometry
+    ++paired;
+  }
+  EXPECT_EQ(paired, 4u);
+  // A step back under a second is a message out of order, not a new clock.
+  EXPECT_FALSE(p.add_scan(scan(90.5, 41)));
+  EXPECT_EQ(p.counts().out_of_order, 1u);
+  EXPECT_EQ(p.counts().time_resets, 1u);
+}
+
 TEST(LivePairing, WithoutOdometryScansAreReadyAtOnce) {
   LivePairing p(4, 0.5, false, false);
   p.add_scan(scan(1.0, 0));

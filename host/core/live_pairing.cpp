@@ -19,8 +19,18 @@ LivePairing::LivePairing(std::size_t queue_size, double max_wait_s, bool odometr
     : queue_size_(queue_size < 1 ? 1 : queue_size), max_wait_s_(max_wait_s), need_odometry_(odometry),
       need_imu_(imu) {}
 
+void LivePairing::reset() {
+  ++counts_.time_resets;
+  counts_.dropped_reset += queue_.size();
+  queue_.clear();
+  odometry_ = PoseTrack{};
+  imu_ = PoseTrack{};
+  last_stamp_.reset();
+}
+
 bool LivePairing::add_scan(PendingScan scan) {
   ++counts_.received;
+  if (last_stamp_ && scan.stamp < *last_stamp_ - kTimeResetS) reset();
   if (last_stamp_ && !(scan.stamp > *last_stamp_)) {
     ++counts_.out_of_order;
     return false;
@@ -43,6 +53,7 @@ bool LivePairing::add_imu(double stamp, const Pose3& orientation) {
 }
 
 bool LivePairing::add_to(PoseTrack& track, std::size_t& refused, double stamp, const Pose3& pose) {
+  if (!track.empty() && stamp < track.last_time() - kTimeResetS) reset();
   if (!track.add(stamp, pose)) {
     ++refused;
     return false;

@@ -3,8 +3,12 @@
 // queue until that message comes (or `max_wait_s` passes: then it is
 // skipped and counted); when scans arrive faster than they are mapped the
 // oldest is dropped and counted, never buffered without limit. The
-// odometry (and IMU) history kept is bounded too. No ROS here: the node
-// feeds it, the tests drive it with made-up clocks.
+// odometry (and IMU) history kept is bounded too. A stamp more than a
+// second before its stream's newest is the clock going back (a bag played
+// again, a simulation reset): the queue and the histories are cleared
+// (counted) and pairing starts again, where a smaller step back is a
+// message out of order (refused, counted). No ROS here: the node feeds it,
+// the tests drive it with made-up clocks.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +35,8 @@ struct PairingCounts {
   std::size_t dropped_queue = 0;   // the oldest, pushed out by a newer scan
   std::size_t unbracketed = 0;     // no odometry (or IMU) on both sides in time
   std::size_t out_of_order = 0;    // a stamp not after the previous scan's
+  std::size_t time_resets = 0;     // the clock went back: history cleared
+  std::size_t dropped_reset = 0;   // queued scans of the old clock, dropped by a reset
   std::size_t odometry_out_of_order = 0, imu_out_of_order = 0;
 };
 
@@ -55,7 +61,9 @@ class LivePairing {
  private:
   // Kept behind the newest message: a scan older than this is stale anyway.
   static constexpr double kHistoryS = 10.0;
+  static constexpr double kTimeResetS = 1.0;
 
+  void reset();
   bool add_to(PoseTrack& track, std::size_t& refused, double stamp, const Pose3& pose);
 
   std::size_t queue_size_;

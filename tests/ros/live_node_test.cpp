@@ -43,7 +43,8 @@ class Live : public ::testing::Test {
     dir_ = new std::string((fs::temp_directory_path() / "esoc-lam-tests" / "live").string());
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
-    const std::string uri = "http://127.0.0.1:" + std::to_string(free_port());
+    uri_ = new std::string("http://127.0.0.1:" + std::to_string(free_port()));
+    const std::string& uri = *uri_;
     env_ = new std::vector<std::string>{"ROS_MASTER_URI=" + uri, "ROS_IP=127.0.0.1", "ROS_HOME=" + *dir_,
                                         "ROS_LOG_DIR=" + *dir_ + "/log"};
     master_ = new Process({"rosmaster", "--core", "-p", uri.substr(uri.rfind(':') + 1)}, *env_, *dir_ + "/master.log");
@@ -56,6 +57,32 @@ class Live : public ::testing::Test {
     spinner_ = new ros::AsyncSpinner(1);
     spinner_->start();
   }
+  // Stops the master and starts a new one at the same address.
+  static void restart_master() {
+    delete master_;
+    master_ = new Process({"rosmaster", "--core", "-p", uri_->substr(uri_->rfind(':') + 1)}, *env_,
+                          *dir_ + "/master-again.log");
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!ros::master::check() && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(ros::master::check()) << "the master did not come back within 30 s: " << read_log(master_->log());
+  }
+
+  // Plays `bag` to the running node and waits until it has processed `expected` scans in all.
+  void play_more(const std::string& name, const std::string& bag, std::size_t expected) {
+    Process play({"rosbag", "play", "--wait-for-subscribers", "-q", bag}, *env_, *dir_ + "/" + name + ".play.log");
+    ASSERT_EQ(play.wait(120), 0) << "rosbag play: " << read_log(play.log());
+    wait_for("scans_processed", std::to_string(expected), 20);
+  }
+
+  // Waits up to `seconds` for the node's diagnostics to say `key` is `value`.
+  void wait_for(const std::string& key, const std::string& value, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end && heard(key) != value)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(heard(key), value) << key << "\n" << read_log(node_->log());
+  }
+
   static void TearDownTestSuite() {
     delete spinner_;
     ros::shutdown();
@@ -85,12 +112,7 @@ class Live : public ::testing::Test {
     node_ = std::make_unique<Process>(argv, *env_, *dir_ + "/" + name + ".node.log");
     ASSERT_TRUE(ros::service::waitForService("/esoc_lam/publish_map", ros::Duration(30)))
         << "the node did not come up: " << read_log(node_->log());
-    Process play({"rosbag", "play", "--wait-for-subscribers", "-q", bag}, *env_, *dir_ + "/" + name + ".play.log");
-    ASSERT_EQ(play.wait(120), 0) << "rosbag play: " << read_log(play.log());
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (std::chrono::steady_clock::now() < end && heard("scans_processed") != std::to_string(expected))
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    EXPECT_EQ(heard("scans_processed"), std::to_string(expected)) << read_log(node_->log());
+    play_more(name, bag, expected);
     EXPECT_TRUE(node_->running()) << read_log(node_->log());
   }
 
@@ -126,14 +148,14 @@ class Live : public ::testing::Test {
     return v == heard_.diagnostics.end() ? "" : v->second;
   }
 
-  static std::string read_log(const std::string& path) {
+  static std::string read_log(const std::string& path, std::size_t tail = 4000) {
     std::string s;
     if (FILE* f = std::fopen(path.c_str(), "r")) {
       char b[4096];
       for (std::size_t n; (n = std::fread(b, 1, sizeof(b), f)) > 0;) s.append(b, n);
       std::fclose(f);
     }
-    return s.size() > 4000 ? s.substr(s.size() - 4000) : s;
+    return s.size() > tail ? s.substr(s.size() - tail) : s;
   }
 
   static std::string bag_of(const std::string& name, std::size_t scans, const BagWriting& w,
@@ -148,6 +170,7 @@ class Live : public ::testing::Test {
   }
 
   static std::string* dir_;
+  static std::string* uri_;
   static std::vector<std::string>* env_;
   static Process* master_;
   static ros::AsyncSpinner* spinner_;
@@ -157,6 +180,7 @@ class Live : public ::testing::Test {
 };
 
 std::string* Live::dir_ = nullptr;
+std::string* Live::uri_ = nullptr;
 std::vector<std::string>* Live::env_ = nullptr;
 Process* Live::master_ = nullptr;
 ros::AsyncSpinner* Live::spinner_ = nullptr;
@@ -210,6 +234,46 @@ TEST_F(Live, MalformedMessagesAreCountedAndSkippedAndTheNodeKeepsMapping) {
       << log;
   EXPECT_NE(log.find("/odom message 25 (stamp 1002.500000000): position.y is nan"), std::string::npos) << log;
   node_->stop();
+}
+
+TEST_F(Live, ABagPlayedAgainIsMappedAgainAndADuplicatedStampIsSkipped) {
+  BagWriting w;  // cloud 10 carries cloud 9's stamp
+  w.edit_cloud = [](std::size_t i, sensor_msgs::PointCloud2& c) {
+    if (i == 10) c.header.stamp.fromSec(c.header.stamp.toSec() - 0.1);
+  };
+  const std::string bag = bag_of("again", 40, w);
+  run_live("again", bag, {"_backend:=reference", "_engine:=hash"}, 39);
+  EXPECT_EQ(heard("skipped_stamp_order"), "1");
+  // The second play starts 4 s before the first one's end: the clock went
+  // back, and every scan of it is mapped again, not refused as out of order.
+  play_more("again-2", bag, 78);
+  EXPECT_EQ(heard("time_resets"), "1");
+  EXPECT_EQ(heard("skipped_stamp_order"), "2");
+  const std::string log = read_log(node_->log(), 1 << 20);
+  EXPECT_NE(log.find("/odom message 40 (stamp 1000.000000000): the clock went back more than a second"),
+            std::string::npos) << log;
+  EXPECT_EQ(log.find("TF_REPEATED_DATA"), std::string::npos);  // the node's TF history was cleared with it
+  EXPECT_FALSE(requested_map().empty());
+  node_->stop();
+  EXPECT_EQ(node_->wait(0), 0) << read_log(node_->log());
+}
+
+// Last: the suite's master is replaced.
+TEST_F(Live, TheNodeKeepsMappingAcrossAMasterRestart) {
+  const std::string before = bag_of("before", 30, BagWriting{});
+  const std::string after = bag_of("after", 30, BagWriting{}, [](auto& s) {
+    for (auto& scan : s) scan.time += 100;  // recorded later
+  });
+  run_live("restart", before, {"_backend:=reference"}, 30);
+  restart_master();
+  // The node notices within a second or two and registers again: then a new
+  // publisher reaches it and its service is found through the new master.
+  wait_for("master_reconnections", "1", 20);
+  play_more("restart-after", after, 60);
+  EXPECT_FALSE(requested_map().empty());
+  EXPECT_TRUE(node_->running());
+  node_->stop();
+  EXPECT_EQ(node_->wait(0), 0) << read_log(node_->log());
 }
 
 }  // namespace

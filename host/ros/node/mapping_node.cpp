@@ -101,7 +101,8 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
 }
 
 MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options)
-    : options_(options),
+    : private_nh_(private_nh),
+      options_(options),
       pipeline_(options.params, make_engine(options.backend, options.params, [&] {
                   OpenClOptions cl;
                   cl.device = options.device;
@@ -117,6 +118,10 @@ MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const
   if (!options.imu_topic.empty()) imu_ = nh.subscribe(options.imu_topic, 400, &MappingNode::on_imu, this);
   clouds_ = nh.subscribe(options.cloud_topic, 10, &MappingNode::on_cloud, this);
   publish_service_ = private_nh.advertiseService("publish_map", &MappingNode::on_publish_map, this);
+  master_watch_ = std::make_unique<MasterWatch>([this] {
+    publish_service_.shutdown();
+    publish_service_ = private_nh_.advertiseService("publish_map", &MappingNode::on_publish_map, this);
+  });
   worker_ = std::thread(&MappingNode::work, this);
   ROS_INFO("esoc_lam: %s; clouds %s, odometry %s%s%s; map on %s every %zu integrated scans", pipeline_.engine().describe().c_str(),
            options.cloud_topic.c_str(), options.odom_topic.empty() ? "none (registration alone)" : options.odom_topic.c_str(),
@@ -131,6 +136,13 @@ MappingNode::~MappingNode() {
   }
   wake_.notify_all();
   worker_.join();
+}
+
+void MappingNode::warn_if_reset(std::size_t resets_before, const std::string& name) {
+  if (pairing_.counts().time_resets == resets_before) return;
+  tf_buffer_.clear();  // as tf2_ros does when ROS time jumps back; static transforms stay
+  ROS_WARN("esoc_lam: %s: the clock went back more than a second (a bag played again?); the queued scans and "
+             "the odometry history are cleared, mapping goes on into the same map", name.c_str());
 }
 
 void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -151,7 +163,10 @@ void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   scan.frame = msg->header.frame_id;
   lock.lock();
   const std::string name = scan.name;
-  if (!pairing_.add_scan(std::move(scan))) {
+  const std::size_t resets = pairing_.counts().time_resets;
+  const bool added = pairing_.add_scan(std::move(scan));
+  warn_if_reset(resets, name);
+  if (!added) {
     ROS_WARN("esoc_lam: %s: its stamp is not after the previous cloud's; skipped", name.c_str());
     return;
   }
@@ -162,9 +177,11 @@ void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 void MappingNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string name = message_name(options_.odom_topic, odometry_index_++, msg->header.stamp);
+  const std::size_t resets = pairing_.counts().time_resets;
   try {
     if (!pairing_.add_odometry(msg->header.stamp.toSec(), pose_of(msg->pose.pose)))
       ROS_WARN("esoc_lam: %s: its stamp is not after the previous odometry's; skipped", name.c_str());
+    warn_if_reset(resets, name);
   } catch (const std::invalid_argument& e) {
     ++malformed_odometry_;
     ROS_WARN("esoc_lam: %s: %s; skipped", name.c_str(), e.what());
@@ -175,9 +192,11 @@ void MappingNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
 void MappingNode::on_imu(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string name = message_name(options_.imu_topic, imu_index_++, msg->header.stamp);
+  const std::size_t resets = pairing_.counts().time_resets;
   try {
     if (!pairing_.add_imu(msg->header.stamp.toSec(), orientation_of(*msg)))
       ROS_WARN("esoc_lam: %s: its stamp is not after the previous IMU message's; skipped", name.c_str());
+    warn_if_reset(resets, name);
   } catch (const std::invalid_argument& e) {
     ++malformed_imu_;
     ROS_WARN("esoc_lam: %s: %s; skipped", name.c_str(), e.what());
@@ -318,7 +337,8 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     malformed = malformed_clouds_ + malformed_odometry_ + malformed_imu_;
     queued = pairing_.queued();
   }
-  const std::size_t lost = c.dropped_queue + c.unbracketed + c.out_of_order + malformed + no_mount_ + failed_;
+  const std::size_t lost =
+      c.dropped_queue + c.unbracketed + c.out_of_order + c.dropped_reset + malformed + no_mount_ + failed_;
   s.level = lost ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
   s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)" : "mapping";
   const LatencyStats l = latency_stats(recent_latency_ms_), p = latency_stats(recent_pipeline_ms_);
@@ -348,7 +368,10 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
               kv("malformed_clouds", n(malformed_clouds_)),
               kv("malformed_odometry", n(malformed_odometry_)),
               kv("malformed_imu", n(malformed_imu_)),
-              kv("odometry_stamp_order", n(c.odometry_out_of_order))};
+              kv("odometry_stamp_order", n(c.odometry_out_of_order)),
+              kv("time_resets", n(c.time_resets)),
+              kv("dropped_time_reset", n(c.dropped_reset)),
+              kv("master_reconnections", n(master_watch_ ? master_watch_->reconnections() : 0))};
   if (r && r->registration.ran) {
     s.values.push_back(kv("registration_iterations", n(r->registration.iterations)));
     s.values.push_back(kv("registration_fallback", r->registration.fallback ? r->registration.fallback : "no"));

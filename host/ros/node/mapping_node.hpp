@@ -26,6 +26,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "live_pairing.hpp"
+#include "master_watch.hpp"
 #include "pipeline.hpp"
 
 namespace esoc::ros1 {
@@ -61,7 +62,11 @@ class MappingNode {
   void publish_map(const ros::Time& stamp);
   void publish_pose(const Pose3& lidar, const ros::Time& stamp);
   void publish_diagnostics(const ScanRecord* r, double latency_ms);
+  // After adding a message: when it reset the pairing (the clock went back),
+  // the TF history is cleared too and a warning names the message.
+  void warn_if_reset(std::size_t resets_before, const std::string& name);
 
+  ros::NodeHandle private_nh_;
   NodeOptions options_;
   Pipeline pipeline_;
   ros::Subscriber clouds_, odometry_, imu_;
@@ -89,6 +94,8 @@ class MappingNode {
   std::size_t latency_at_ = 0;
   ros::Time last_stamp_;
   std::thread worker_;
+  // Last: stopped first, before what it re-advertises.
+  std::unique_ptr<MasterWatch> master_watch_;
 };
 
 }  // namespace esoc::ros1
