@@ -8,6 +8,7 @@ else()
   set(ESOC_MAIN_PROJECT OFF)
 endif()
 option(ESOC_BUILD_TESTS "Build the esoc-lam tests" ${ESOC_MAIN_PROJECT})
+option(ESOC_FUZZ "Build the libFuzzer targets (tests/fuzz; clang only)" OFF)
 # The recorded data the tests, the benchmarks and the accuracy script read.
 set(ESOC_TEST_DATA "${PROJECT_SOURCE_DIR}/tests/data")
 

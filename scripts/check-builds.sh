@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # CI's other build: the whole suite built with Clang under AddressSanitizer +
 # UndefinedBehaviorSanitizer, warnings as errors (GCC's warnings and the
-# suite under GCC are scripts/test.sh's). One build for both concerns: a
-# build of the suite takes most of CI's time on two cores. Build tree:
-# build-asan/. Installs clang when missing.
+# suite under GCC are scripts/test.sh's), with the fuzz targets, which then
+# run for a minute each (scripts/fuzz.sh). One build for all three
+# concerns: a build of the suite takes most of CI's time on two cores.
+# Build tree: build-asan/. Installs clang when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh clang
@@ -22,4 +23,5 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame
 # PoCL's compiler and its work threads allocate for the process's lifetime:
 # leaks are not what this run looks for.
 CC=clang CXX=clang++ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  variant asan "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize"
+  variant asan -DESOC_FUZZ=ON "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize"
+BUILD=build-asan scripts/fuzz.sh 60

@@ -66,3 +66,12 @@ if(ESOC_ROS)
   add_executable(esoc-write-bag ros/write_bag_main.cpp)
   target_link_libraries(esoc-write-bag PRIVATE esoc_test_bags esoc::cli_support)
 endif()
+
+# The fuzz targets (tests/fuzz), when asked for and the compiler is clang.
+if(ESOC_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_subdirectory(fuzz)
+  else()
+    message(STATUS "ESOC_FUZZ: libFuzzer needs clang; the fuzz targets are not built")
+  endif()
+endif()

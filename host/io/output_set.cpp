@@ -116,12 +116,6 @@ OutputSet::~OutputSet() {
   }
 }
 
-bool OutputSet::staged(const std::string& path) const {
-  for (const auto& s : staged_)
-    if (s.target == path) return true;
-  return false;
-}
-
 OutputSet::Staged& OutputSet::find(const std::string& path) {
   for (auto& s : staged_)
     if (s.target == path) return s;
@@ -131,7 +125,6 @@ OutputSet::Staged& OutputSet::find(const std::string& path) {
 std::ostream& OutputSet::open(const std::string& path) {
   if (journaled_) throw std::logic_error(path + ": the run's outputs are already committed");
   if (path.find('\n') != std::string::npos) throw std::runtime_error(path + ": a file name with a line break");
-  if (staged(path)) throw std::logic_error(path + ": opened twice");
   Staged s{path, temporary_for(path), nullptr};
   s.out = std::make_unique<std::ofstream>(s.temporary, std::ios::binary | std::ios::trunc);
   if (!*s.out) throw std::runtime_error(path + ": cannot create " + s.temporary);
@@ -139,8 +132,10 @@ std::ostream& OutputSet::open(const std::string& path) {
   return *staged_.back().out;
 }
 
-void OutputSet::close(const std::string& path) {
-  Staged& s = find(path);
+void OutputSet::close(const std::string& path) { close(find(path)); }
+
+void OutputSet::close(Staged& s) {
+  const std::string& path = s.target;
   if (!s.out) return;
   s.out->flush();
   const bool good = static_cast<bool>(*s.out);
@@ -155,7 +150,7 @@ void OutputSet::close(const std::string& path) {
 
 void OutputSet::write(const std::string& path, const std::function<void(std::ostream&)>& write) {
   write(open(path));
-  close(path);
+  close(staged_.back());  // the one just opened (a run may stage thousands of snapshots)
 }
 
 void OutputSet::remove_at_commit(const std::string& path) { removals_.push_back(path); }
@@ -164,7 +159,7 @@ void OutputSet::write_journal() {
   Journal j;
   std::set<std::string> folders;
   for (auto& s : staged_) {
-    close(s.target);
+    close(s);
     j.renames.emplace_back(fs::absolute(s.temporary).string(), fs::absolute(s.target).string());
     folders.insert(folder_of(s.temporary));
   }

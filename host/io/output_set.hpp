@@ -36,7 +36,6 @@ class OutputSet {
   void write(const std::string& path, const std::function<void(std::ostream&)>& write);
   // `path` (a previous run's file that this run does not make) goes at commit.
   void remove_at_commit(const std::string& path);
-  bool staged(const std::string& path) const;
 
   // Makes every output visible, as one step.
   void commit();
@@ -50,6 +49,7 @@ class OutputSet {
     std::unique_ptr<std::ofstream> out;  // null once closed
   };
   Staged& find(const std::string& path);
+  void close(Staged& s);
   std::string journal_;
   std::vector<Staged> staged_;
   std::vector<std::string> removals_;
