@@ -87,7 +87,9 @@ TEST(LivePairing, AClockThatGoesBackStartsPairingAgainAndIsCounted) {
     const double t0 = 100 - 10 * pass;
     for (int i = 0; i < 10; ++i) p.add_odometry(t0 + 0.1 * i, at_x(i));
     for (int i = 1; i < 9; ++i) EXPECT_TRUE(p.add_scan(scan(t0 + 0.05 + 0.1 * i, 20 * pass + i))) << pass << " " << i;
-    if (pass == 0) EXPECT_NE(p.next(20), std::nullopt);  // one paired, the rest still queued at the reset
+    if (pass == 0) {
+      EXPECT_NE(p.next(20), std::nullopt);  // one paired, the rest still queued at the reset
+    }
   }
   EXPECT_EQ(p.counts().time_resets, 1u);
   EXPECT_EQ(p.counts().dropped_reset, 3u);  // of the 4 the queue holds, one was taken

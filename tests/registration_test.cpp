@@ -257,7 +257,9 @@ TEST(Registration, BadScansAndAnOdometryJumpFallBackAndAreCounted) {
       EXPECT_EQ(ref.records[i].registration.odometry_jump, with_odometry && i == 30) << i;
       // Without odometry the map is in the first scan's frame.
       const Pose3 truth = with_odometry ? ref.truth[i] : ref.truth.front().inverse() * ref.truth[i];
-      if (i >= 25) EXPECT_LT((ref.records[i].pose.translation() - truth.translation()).norm(), 0.05) << i;
+      if (i >= 25) {
+        EXPECT_LT((ref.records[i].pose.translation() - truth.translation()).norm(), 0.05) << i;
+      }
     }
     std::printf("[ faults ] odometry %s: fallbacks", with_odometry ? "given" : "none");
     for (std::size_t i = 0; i < ref.records.size(); ++i)

@@ -1,9 +1,6 @@
 // The run record: a map's header says how it was made, `evaluate` and
 // `render` reproduce the run from it, and `--trajectory` writes the pose of
 // every scan.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -19,13 +16,9 @@ namespace esoc::test {
 namespace {
 
 std::string run(const std::string& args, int* code = nullptr) {
-  FILE* p = ::popen((std::string(ESOC_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), p)) > 0;) out.append(buf, n);
-  const int status = ::pclose(p);
-  if (code) *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  const CliResult r = run_cli(args);
+  if (code) *code = r.exit_code;
+  return r.output;
 }
 
 TEST(RunRecord, ReadsBackWhatItWrote) {

@@ -166,7 +166,7 @@ int run_map(const std::vector<std::string>& tokens) {
     record.trajectory = std::filesystem::absolute(trajectory).string();
     record.trajectory_format = trajectory_format;
   }
-  if (report_out) report_out->finish(summary);
+  if (report_out) report_out->finish(summary, source.skipped());
   outputs.write(out, [&](std::ostream& o) { write_pcd(o, map, record_comments(record)); });
   if (!snapshot_dir.empty())  // the previous run's snapshots go with its set
     for (const auto& old : previous_snapshots(snapshot_dir))

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pose.hpp"
@@ -30,6 +31,8 @@ class ScanSource {
   // The next scan into `scan`, reusing its memory; false after the last.
   // Throws naming the scan (file, or topic and message) when it is bad.
   virtual bool next(Scan& scan) = 0;
+  // The inputs it skipped so far, by reason (counted, never guessed at).
+  virtual std::vector<std::pair<std::string, std::size_t>> skipped() const { return {}; }
 };
 
 // Scans already in memory, with their poses (tests, benchmarks).

@@ -96,8 +96,10 @@ void ReportWriter::add(const ScanRecord& r) {
   out_ << (scans_++ ? ",\n    " : "\n    ") << record(r).dump();
 }
 
-void ReportWriter::finish(const Summary& s) {
+void ReportWriter::finish(const Summary& s, const std::vector<std::pair<std::string, std::size_t>>& skipped) {
   Json totals = {{"scans", s.scans()}, {"points_in", s.points_in}, {"map_size", s.map_size}};
+  totals["skipped_inputs"] = Json::object();
+  for (const auto& [why, n] : skipped) totals["skipped_inputs"][why] = n;
   for (const auto& [o, n] : s.outcomes) totals["outcomes"][o] = n;
   for (const auto& [name, n] : s.drops) totals["drops"][name] = n;
   if (registration_) totals["registration"] = registration_totals(s.registration);

@@ -20,7 +20,8 @@ class ReportWriter {
  public:
   ReportWriter(std::ostream& out, const RunInfo& info);
   void add(const ScanRecord& r);
-  void finish(const Summary& summary);
+  // `skipped`: the inputs the source skipped, by reason (ScanSource::skipped).
+  void finish(const Summary& summary, const std::vector<std::pair<std::string, std::size_t>>& skipped = {});
 
  private:
   std::ostream& out_;

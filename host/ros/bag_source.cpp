@@ -179,6 +179,10 @@ std::string BagSource::describe() const {
   return d;
 }
 
+std::vector<std::pair<std::string, std::size_t>> BagSource::skipped() const {
+  return {{"no_odometry_on_both_sides", impl_->counts.unbracketed}};
+}
+
 std::optional<std::size_t> BagSource::size() const {
   const std::size_t n = impl_->clouds->size();
   return impl_->limit ? std::min(n, impl_->limit) : n;

@@ -42,6 +42,7 @@ class BagSource final : public ScanSource {
   std::string describe() const override;
   std::optional<std::size_t> size() const override;
   bool next(Scan& scan) override;
+  std::vector<std::pair<std::string, std::size_t>> skipped() const override;
 
   const BagCounts& counts() const;
   const std::string& cloud_topic() const;

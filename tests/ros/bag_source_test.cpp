@@ -174,7 +174,7 @@ TEST(BagSource, CloudsOutsideTheOdometryAreCountedAndSkipped) {
   BagWriting w;  // odometry only from the 10th cloud's stamp to the 150th's
   w.odom_begin = scans[10].time;
   w.odom_end = scans[149].time;
-  const std::string bag = temp_dir("bag_outside") + "/seq.bag";
+  const std::string dir = temp_dir("bag_outside"), bag = dir + "/seq.bag";
   write_bag(bag, scans, w);
   ros1::BagSource source({bag, "", "", "", std::nullopt, false});
   std::vector<double> times;
@@ -185,6 +185,12 @@ TEST(BagSource, CloudsOutsideTheOdometryAreCountedAndSkipped) {
   EXPECT_NE(source.describe().find("skipped (no odometry on both sides) " + std::to_string(scans.size() - 140)),
             std::string::npos)
       << source.describe();
+  // And in the run's report, beside the drops.
+  const std::string report = dir + "/r.json";
+  const CliResult r = run_cli("map --bag " + bag + " --backend reference --out " + dir + "/m.pcd --report " + report);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(read_file(report)).at("totals").at("skipped_inputs").at("no_odometry_on_both_sides"),
+            scans.size() - 140);
 }
 
 TEST(BagSource, BalmScansInABagMapLikeThePcdFolder) {
