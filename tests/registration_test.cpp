@@ -196,9 +196,9 @@ struct RealisticLoop {
 };
 
 // Scans and odometry a robot can send when something is wrong: an empty
-// scan, one point, all NaN, one point a thousand times (no structure), a
-// bare wall, a scan of somewhere else (kidnapped), and odometry that jumps
-// 10 m and stays off. Each bad scan falls back to the prior and says why,
+// scan, one point, all NaN, one point repeated over a whole scan (no
+// structure), a bare wall, a scan of somewhere else (kidnapped), and
+// odometry that jumps 10 m and stays off. Each bad scan falls back to the prior and says why,
 // the jump is ignored and counted, and the run goes on; both backends agree
 // bit for bit.
 struct FaultRun {

@@ -197,6 +197,7 @@ bool recover_outputs(const std::string& first) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return false;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 && errno == ENOENT) return false;  // its run finished it meanwhile
   if (fd < 0) throw failed(path, "cannot open the journal");
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);

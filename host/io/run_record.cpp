@@ -1,7 +1,9 @@
 #include "run_record.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -161,9 +163,12 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
         while (j < value.size() && std::isdigit(static_cast<unsigned char>(value[j]))) ++j;
         std::size_t n = 1;
         if (j > i + 1) {
-          if (j - i - 1 > 12 || value[i + 1] == '0')
-            throw bad(path, key, "count '" + value.substr(i + 1, j - i - 1) + "' after '" + l + "' is not 1 to 10^12");
-          n = std::stoull(value.substr(i + 1, j - i - 1));
+          const unsigned long long most = std::min<unsigned long long>(1000000000000ULL, SIZE_MAX);
+          const unsigned long long c = j - i - 1 > 13 ? most + 1 : std::stoull(value.substr(i + 1, j - i - 1));
+          if (value[i + 1] == '0' || c > most)
+            throw bad(path, key, "count '" + value.substr(i + 1, j - i - 1) + "' after '" + l + "' is not 1 to " +
+                                     std::to_string(most));
+          n = static_cast<std::size_t>(c);
         }
         const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped};
         r.outcomes.add(all[letters.find(l)], n);
