@@ -86,8 +86,11 @@ void Input::collect() const {
   if (poses_) return;
   poses_.emplace();
   if (sequence_) {
-    *poses_ = sequence_->poses();
-    for (std::size_t i = 0; i < sequence_->size(); ++i) times_.push_back(sequence_->scan(i).time);
+    for (std::size_t i = 0; i < sequence_->size(); ++i) {  // one read of each pose
+      const ScanEntry e = sequence_->scan(i);
+      poses_->push_back(e.pose);
+      times_.push_back(e.time);
+    }
     return;
   }
   const auto source = scans();

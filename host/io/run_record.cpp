@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <stdexcept>
 
 #include "param_table.hpp"
@@ -25,6 +26,32 @@ char outcome_letter(Outcome o) {
     case Outcome::Skipped: return 's';
   }
   return '?';
+}
+
+// Calls `each` with every run of a log's text ("ims3m"); throws
+// std::invalid_argument at a letter or count that is not one.
+void for_each_run(const std::string& text, const std::function<void(Outcome, std::size_t)>& each) {
+  const std::string letters = "imrs";
+  const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped};
+  for (std::size_t i = 0; i < text.size();) {
+    const char l = text[i];
+    if (letters.find(l) == std::string::npos)
+      throw std::invalid_argument(std::string("expected the letters i, m, r and s, each with an optional count, found '") +
+                                  l + "'");
+    std::size_t j = i + 1;
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+    std::size_t n = 1;
+    if (j > i + 1) {
+      const unsigned long long most = std::min<unsigned long long>(1000000000000ULL, SIZE_MAX);
+      const unsigned long long c = j - i - 1 > 13 ? most + 1 : std::stoull(text.substr(i + 1, j - i - 1));
+      if (text[i + 1] == '0' || c > most)
+        throw std::invalid_argument("count '" + text.substr(i + 1, j - i - 1) + "' after '" + l + "' is not 1 to " +
+                                    std::to_string(most));
+      n = static_cast<std::size_t>(c);
+    }
+    each(all[letters.find(l)], n);
+    i = j;
+  }
 }
 
 std::runtime_error bad(const std::string& path, const std::string& key, const std::string& what) {
@@ -65,16 +92,14 @@ std::string OutcomeLog::text() const {
 std::vector<Outcome> OutcomeLog::expand() const {
   std::vector<Outcome> out;
   out.reserve(size_);
-  const std::string t = text();
-  for (std::size_t i = 0; i < t.size();) {
-    const Outcome o = t[i] == 'i' ? Outcome::Init : t[i] == 'm' ? Outcome::Integrated : t[i] == 'r' ? Outcome::Revisit
-                                                                                                  : Outcome::Skipped;
-    std::size_t n = 0, j = i + 1;
-    for (; j < t.size() && std::isdigit(static_cast<unsigned char>(t[j])); ++j) n = 10 * n + (t[j] - '0');
-    out.insert(out.end(), j > i + 1 ? n : 1, o);
-    i = j;
-  }
+  for_each_run(text(), [&](Outcome o, std::size_t n) { out.insert(out.end(), n, o); });
   return out;
+}
+
+OutcomeLog OutcomeLog::parse(const std::string& text) {
+  OutcomeLog log;
+  for_each_run(text, [&](Outcome o, std::size_t n) { log.add(o, n); });
+  return log;
 }
 
 std::vector<std::pair<std::string, std::string>> record_params(const Params& p) {
@@ -153,26 +178,10 @@ std::optional<RunRecord> parse_record(const std::vector<std::string>& comments, 
       r.params.emplace_back(value.substr(0, sep), value.substr(sep + 1));
     } else if (key == "outcomes") {
       have_outcomes = true;
-      for (std::size_t i = 0; i < value.size();) {
-        const char l = value[i];
-        const std::string letters = "imrs";
-        if (letters.find(l) == std::string::npos)
-          throw bad(path, key, std::string("expected the letters i, m, r and s, each with an optional count, found '") +
-                                   l + "'");
-        std::size_t j = i + 1;
-        while (j < value.size() && std::isdigit(static_cast<unsigned char>(value[j]))) ++j;
-        std::size_t n = 1;
-        if (j > i + 1) {
-          const unsigned long long most = std::min<unsigned long long>(1000000000000ULL, SIZE_MAX);
-          const unsigned long long c = j - i - 1 > 13 ? most + 1 : std::stoull(value.substr(i + 1, j - i - 1));
-          if (value[i + 1] == '0' || c > most)
-            throw bad(path, key, "count '" + value.substr(i + 1, j - i - 1) + "' after '" + l + "' is not 1 to " +
-                                     std::to_string(most));
-          n = static_cast<std::size_t>(c);
-        }
-        const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped};
-        r.outcomes.add(all[letters.find(l)], n);
-        i = j;
+      try {
+        r.outcomes = OutcomeLog::parse(value);
+      } catch (const std::invalid_argument& e) {
+        throw bad(path, key, e.what());
       }
     } else if (key == "trajectory") {
       r.trajectory = value;

@@ -27,6 +27,8 @@ class OutcomeLog {
   std::size_t size() const { return size_; }
   std::string text() const;
   std::vector<Outcome> expand() const;
+  // The log of `text()`; throws std::invalid_argument naming a bad letter or count.
+  static OutcomeLog parse(const std::string& text);
   bool operator==(const OutcomeLog& other) const { return text() == other.text(); }
 
  private:
