@@ -101,7 +101,7 @@ target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::n
 # ROS 1 (when found, cmake/FindRosPackages.cmake): the bag source and the
 # message conversions the live node shares.
 if(ESOC_ROS)
-  add_library(esoc_ros STATIC ros/bag_source.cpp ros/ros_messages.cpp)
+  add_library(esoc_ros STATIC ros/bag_check.cpp ros/bag_source.cpp ros/ros_messages.cpp ros/serialized_check.cpp)
   add_library(esoc::ros ALIAS esoc_ros)
   target_include_directories(esoc_ros PUBLIC ros)
   target_link_libraries(esoc_ros PUBLIC esoc::core esoc_ros::bag PRIVATE esoc::io)

@@ -5,22 +5,33 @@
 # and exits 1 naming the input of any crash (saved in
 # BUILD/fuzz/crashes/). Corpora grow in BUILD/fuzz/corpus/TARGET between
 # runs. BUILD (default build-asan) is configured with clang, ASan + UBSan
-# and -DESOC_FUZZ=ON when it has no fuzz targets yet.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (default 60, all seven)
+# and -DESOC_FUZZ=ON when it has no fuzz targets yet. RUNS=N runs each
+# target for N executions instead of SECONDS; JOBS (default: the cores)
+# targets run at a time.
+# Usage: [RUNS=N] [JOBS=N] scripts/fuzz.sh [SECONDS] [TARGET ...]   (default 60, all;
+# the bag reader's when built with ROS)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(pcd kitti_bin poses world program_file cloud_layout cli_flags)
 build=${BUILD:-build-asan}
+jobs=${JOBS:-$(nproc)}
+if [[ -n ${RUNS:-} ]]; then limit=-runs=$RUNS; else limit=-max_total_time=$seconds; fi
 if [[ ! -x $build/tests/fuzz/fuzz_pcd ]]; then
   scripts/install-deps.sh clang
   sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESOC_FUZZ=ON \
     -DESOC_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize" > /dev/null
 fi
-cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" > "$build/fuzz-build.log" 2>&1 ||
+tools=(esoc-lam)
+ros=$(cmake --build "$build" --target help | grep -c ' fuzz_bag$' || true)
+((ros)) && tools+=(esoc-write-bag)  # for the bag seeds
+if [[ ${#targets[@]} -eq 0 ]]; then
+  targets=(pcd kitti_bin poses world program_file cloud_layout cli_flags)
+  ((ros)) && targets+=(bag bag_check ros_message)  # the build has ROS
+fi
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" "${tools[@]}" > "$build/fuzz-build.log" 2>&1 ||
   { tail -30 "$build/fuzz-build.log"; exit 1; }
 work=$build/fuzz
 mkdir -p "$work/crashes"
@@ -29,7 +40,7 @@ mkdir -p "$work/crashes"
 # real recordings, the simulator's files, the command's flags.
 seeds=$work/seeds
 if [[ ! -f $seeds/.made ]]; then
-  rm -rf "$seeds" && mkdir -p "$seeds"/{pcd,kitti_bin,poses,world,cloud_layout,cli_flags}
+  rm -rf "$seeds" && mkdir -p "$seeds"/{pcd,kitti_bin,poses,world,cloud_layout,cli_flags,bag}
   cli=$build/host/esoc-lam
   $cli simulate --out "$seeds/sim" --scans 3 --seed 9 > /dev/null
   $cli map --backend reference --input "$seeds/sim" --out "$seeds/sim.pcd" --trajectory "$seeds/sim.tum" \
@@ -95,7 +106,53 @@ open(os.path.join(out, "poses", "sim-tum.txt"), "wb").write(b"\x02" + b"".join(t
 csv = open(data + "/balm_indoor_5m/alidarPose.csv", "rb").read().splitlines(True)
 open(os.path.join(out, "poses", "balm-csv.txt"), "wb").write(b"\x03" + b"".join(csv[:8]))
 open(os.path.join(out, "world", "sim.txt"), "wb").write(open(sim + "/world.txt", "rb").read())
+# a folder of three 64-point scans, for the bags below
+os.makedirs(os.path.join(out, "small", "velodyne"))
+open(os.path.join(out, "small", "poses.txt"), "wb").write(b"".join(poses[:3]))
+for i in range(3):
+    b = open(os.path.join(out, "kitti_bin", "sim%d.bin" % i), "rb").read()
+    open(os.path.join(out, "small", "velodyne", "%06d.bin" % i), "wb").write(b)
 PY
+  # Bags of those scans, each compression; the first byte is the options'.
+  # The bag structure's seeds are the bags; the messages' are those in the
+  # uncompressed one, each after a byte for its type.
+  if [[ -x $build/tests/esoc-write-bag ]]; then
+    mkdir -p "$seeds"/{bag_check,ros_message}
+    for c in none bz2 lz4; do
+      $build/tests/esoc-write-bag --input "$seeds/small" --out "$seeds/bag_check/$c.bag" --compression $c > /dev/null
+      { printf '\x00'; cat "$seeds/bag_check/$c.bag"; } > "$seeds/bag/$c.bin"
+      { printf '\x0f'; cat "$seeds/bag_check/$c.bag"; } > "$seeds/bag/$c-options.bin"
+    done
+    /usr/bin/python3 - "$seeds/bag_check/none.bag" "$seeds/ros_message" <<'PY'
+import struct, sys
+b, out = open(sys.argv[1], "rb").read(), sys.argv[2]
+def fields(h):
+    f, at = {}, 0
+    while at < len(h):
+        n = struct.unpack_from("<I", h, at)[0]
+        k, _, v = h[at + 4:at + 4 + n].partition(b"=")
+        f[k], at = v, at + 4 + n
+    return f
+def records(buf, at=0):
+    while at + 8 <= len(buf):
+        hl = struct.unpack_from("<I", buf, at)[0]
+        h = fields(buf[at + 4:at + 4 + hl])
+        dl = struct.unpack_from("<I", buf, at + 4 + hl)[0]
+        yield h, buf[at + 8 + hl:at + 8 + hl + dl]
+        at += 8 + hl + dl
+kind = {b"sensor_msgs/PointCloud2": 0, b"nav_msgs/Odometry": 1, b"sensor_msgs/Imu": 2, b"tf2_msgs/TFMessage": 3}
+types, n = {}, 0
+for h, data in records(b, 13):
+    if h[b"op"] != b"\x05":
+        continue
+    for ih, idata in records(data):
+        if ih[b"op"] == b"\x07":
+            types[ih[b"conn"]] = fields(idata)[b"type"]
+        elif ih[b"op"] == b"\x02" and types.get(ih[b"conn"]) in kind:
+            open("%s/msg%d.bin" % (out, n), "wb").write(bytes([kind[types[ih[b"conn"]]]]) + idata)
+            n += 1
+PY
+  fi
   # The command's flags: its dictionary and a seed per command line of the usage text.
   $cli help 2>&1 | grep -o -- '--[a-z0-9-]*' | sort -u | sed 's/.*/"&"/' > "$work/cli.dict"
   for word in paper hash off planar 6dof reference opencl device zero-copy kitti tum csv auto world lidar; do
@@ -112,6 +169,7 @@ dict_of() {
     pcd) echo tests/fuzz/pcd.dict ;;
     poses) echo tests/fuzz/poses.dict ;;
     world) echo tests/fuzz/world.dict ;;
+    bag | bag_check) echo tests/fuzz/bag.dict ;;
     cli_flags) echo "$work/cli.dict" ;;
   esac
 }
@@ -119,28 +177,29 @@ run_one() {
   local t=$1 corpus=$work/corpus/$1 dict
   mkdir -p "$corpus"
   dict=$(dict_of "$t")
-  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix="$work/crashes/$t-" ${dict:+-dict=$dict} "$corpus" "tests/fuzz/seeds/$t" \
-    ${seeds:+$( [[ -d $seeds/$t ]] && echo "$seeds/$t")} > "$work/$t.log" 2>&1
+  "$build/tests/fuzz/fuzz_$t" "$limit" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$work/crashes/$t-" ${dict:+-dict=$dict} "$corpus" \
+    $(for d in "tests/fuzz/seeds/$t" "$seeds/$t"; do [[ -d $d ]] && echo "$d"; done) > "$work/$t.log" 2>&1
 }
 status=0
 pids=()
 for t in "${targets[@]}"; do
   run_one "$t" & pids+=($!)
-  if ((${#pids[@]} == $(nproc))); then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
+  if ((${#pids[@]} == jobs)); then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
 done
 wait || true
 for t in "${targets[@]}"; do
   log=$work/$t.log
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  took=$(grep -o 'runs in [0-9]* second' "$log" | grep -o '[0-9]*' || echo "?")
   corpus=$(find "$work/corpus/$t" -type f | wc -l)
   if grep -qE '^==[0-9]+==ERROR|^SUMMARY: |Test unit written to' "$log"; then
     status=1
     printf '%-13s CRASH: %s\n' "$t" "$(grep -o 'Test unit written to .*' "$log" | head -1)"
     grep -E 'ERROR|SUMMARY' "$log" | head -3
   else
-    printf '%-13s %10s executions in %s s (%s/s), corpus %s inputs, no crash\n' "$t" "$runs" "$seconds" "$speed" "$corpus"
+    printf '%-13s %10s executions in %s s (%s/s), corpus %s inputs, no crash\n' "$t" "$runs" "$took" "$speed" "$corpus"
   fi
 done
 exit $status

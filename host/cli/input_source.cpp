@@ -63,9 +63,10 @@ Input::Input(const InputFlags& flags, bool poses_optional) : flags_(flags), pose
     return;
   }
 #ifdef ESOC_HAVE_ROS
-  const ros1::BagSource bag(bag_options(flags, poses_optional));  // checks the bag and its topics
-  cloud_topic_ = bag.cloud_topic();
-  odom_topic_ = bag.odom_topic();
+  auto bag = std::make_unique<ros1::BagSource>(bag_options(flags, poses_optional));  // checks the bag and its topics
+  cloud_topic_ = bag->cloud_topic();
+  odom_topic_ = bag->odom_topic();
+  opened_ = std::move(bag);
 #else
   no_ros();
 #endif
@@ -74,6 +75,10 @@ Input::Input(const InputFlags& flags, bool poses_optional) : flags_(flags), pose
 std::unique_ptr<ScanSource> Input::scans(std::size_t limit) const {
   if (sequence_) return std::make_unique<FolderSource>(*sequence_, limit);
 #ifdef ESOC_HAVE_ROS
+  if (opened_) {
+    static_cast<ros1::BagSource&>(*opened_).limit_to(limit);
+    return std::move(opened_);
+  }
   return std::make_unique<ros1::BagSource>(bag_options(flags_, poses_optional_), limit);
 #else
   no_ros();

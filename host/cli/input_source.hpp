@@ -46,6 +46,9 @@ class Input {
   bool poses_optional_;
   std::unique_ptr<Sequence> sequence_;
   std::string cloud_topic_, odom_topic_;  // a bag's, as resolved
+  // The bag as opening it checked it and read its odometry: the first pass
+  // over the scans, so that a bag is checked and its tracks read once.
+  mutable std::unique_ptr<ScanSource> opened_;
   mutable std::optional<std::vector<Pose3>> poses_;
   mutable std::vector<double> times_;
 };

@@ -1,17 +1,21 @@
 #include "bag_source.hpp"
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
 
+#include <boost/make_shared.hpp>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "bag_check.hpp"
 #include "frame_tree.hpp"
 #include "pose_track.hpp"
 #include "ros_messages.hpp"
+#include "serialized_check.hpp"
 
 namespace esoc::ros1 {
 namespace {
@@ -58,23 +62,40 @@ std::string pick(const std::map<std::string, std::string>& topics, const std::st
                            ". Its topics:" + listing(topics));
 }
 
+// The message's type and lengths checked (serialized_check), then
+// deserialized; `bytes` holds its serialized form (reused between calls).
 template <class Message>
-boost::shared_ptr<Message> instantiate(const rosbag::MessageInstance& m, std::size_t index) {
-  auto msg = m.instantiate<Message>();
-  if (!msg)
-    throw std::runtime_error(message_name(m.getTopic(), index, m.getTime()) + ": type " + m.getDataType() +
-                             ", expected " + ros::message_traits::DataType<Message>::value());
+boost::shared_ptr<Message> instantiate(const rosbag::MessageInstance& m, std::size_t index,
+                                       void (*check)(const std::uint8_t*, std::size_t),
+                                       std::vector<std::uint8_t>& bytes) {
+  const std::string type = ros::message_traits::DataType<Message>::value();
+  const std::string md5 = ros::message_traits::MD5Sum<Message>::value();
+  if (m.getDataType() != type || (m.getMD5Sum() != "*" && m.getMD5Sum() != md5))
+    throw std::runtime_error(message_name(m.getTopic(), index, m.getTime()) + ": type " + m.getDataType() + " (" +
+                             m.getMD5Sum() + "), expected " + type + " (" + md5 + ")");
+  bytes.resize(m.size());
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(out);
+  try {
+    check(bytes.data(), bytes.size());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(message_name(m.getTopic(), index, m.getTime()) + ": " + e.what());
+  }
+  auto msg = boost::make_shared<Message>();
+  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, *msg);
   return msg;
 }
 
 // Reads a stream of stamped poses into `track`; throws naming the message.
 template <class Message, class PoseOf>
 std::size_t read_track(rosbag::Bag& bag, const std::string& topic, PoseTrack& track, std::string* child_frame,
-                       PoseOf pose_of_message) {
+                       void (*check)(const std::uint8_t*, std::size_t), PoseOf pose_of_message) {
   rosbag::View view(bag, rosbag::TopicQuery(topic));
   std::size_t index = 0;
+  std::vector<std::uint8_t> bytes;
   for (const rosbag::MessageInstance& m : view) {
-    const auto msg = instantiate<Message>(m, index);
+    const auto msg = instantiate<Message>(m, index, check, bytes);
     const std::string name = message_name(topic, index, msg->header.stamp);
     Pose3 pose;
     try {
@@ -108,6 +129,7 @@ struct BagSource::Impl {
   rosbag::View::iterator at;
   std::size_t yielded = 0;
   double last_stamp = 0;
+  std::vector<std::uint8_t> bytes;  // the cloud message being read
 
   Pose3 resolve_mount(const std::string& frame, const std::string& name) {
     if (options.mount) {
@@ -131,6 +153,7 @@ BagSource::BagSource(const BagOptions& options, std::size_t limit) : impl_(std::
   Impl& s = *impl_;
   s.options = options;
   s.limit = limit;
+  check_bag(options.path);  // before rosbag, which trusts the file's lengths
   try {
     s.bag.open(options.path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
@@ -142,16 +165,18 @@ BagSource::BagSource(const BagOptions& options, std::size_t limit) : impl_(std::
   if (!options.imu_topic.empty())
     s.imu_topic = pick(topics, options.imu_topic, kImuType, "--imu-topic", false, options.path);
   if (!s.odom_topic.empty())
-    s.counts.odometry = read_track<nav_msgs::Odometry>(s.bag, s.odom_topic, s.odometry, &s.base_frame,
-                                                        [](const nav_msgs::Odometry& o) { return pose_of(o.pose.pose); });
+    s.counts.odometry =
+        read_track<nav_msgs::Odometry>(s.bag, s.odom_topic, s.odometry, &s.base_frame, check_serialized_odometry,
+                                       [](const nav_msgs::Odometry& o) { return pose_of(o.pose.pose); });
   if (!s.imu_topic.empty())
-    s.counts.imu = read_track<sensor_msgs::Imu>(s.bag, s.imu_topic, s.imu, nullptr,
+    s.counts.imu = read_track<sensor_msgs::Imu>(s.bag, s.imu_topic, s.imu, nullptr, check_serialized_imu,
                                                 [](const sensor_msgs::Imu& m) { return orientation_of(m); });
   if (topics.count("/tf_static")) {
     rosbag::View view(s.bag, rosbag::TopicQuery("/tf_static"));
     std::size_t index = 0;
+    std::vector<std::uint8_t> bytes;
     for (const rosbag::MessageInstance& m : view) {
-      const auto msg = instantiate<tf2_msgs::TFMessage>(m, index);
+      const auto msg = instantiate<tf2_msgs::TFMessage>(m, index, check_serialized_tf, bytes);
       for (const auto& t : msg->transforms) {
         try {
           s.frames.add(t.header.frame_id, t.child_frame_id, pose_of(t.transform));
@@ -167,6 +192,8 @@ BagSource::BagSource(const BagOptions& options, std::size_t limit) : impl_(std::
 }
 
 BagSource::~BagSource() = default;
+
+void BagSource::limit_to(std::size_t limit) { impl_->limit = limit; }
 
 std::string BagSource::describe() const {
   const Impl& s = *impl_;
@@ -193,7 +220,7 @@ bool BagSource::next(Scan& scan) {
   while (s.at != s.clouds->end() && !(s.limit && s.yielded == s.limit)) {
     const rosbag::MessageInstance& m = *s.at;
     const std::size_t index = s.counts.clouds++;
-    const auto cloud = instantiate<sensor_msgs::PointCloud2>(m, index);
+    const auto cloud = instantiate<sensor_msgs::PointCloud2>(m, index, check_serialized_cloud, s.bytes);
     ++s.at;
     const std::string name = message_name(s.cloud_topic, index, cloud->header.stamp);
     const double t = cloud->header.stamp.toSec();

@@ -5,7 +5,8 @@
 // module takes it), through the LiDAR's mounting on the robot (REP 105:
 // odom -> base_link -> the cloud's frame, from /tf_static or given).
 // A scan that no odometry brackets is counted and skipped, never guessed.
-// A malformed message is an error naming its topic, index and stamp.
+// A malformed message is an error naming its topic, index and stamp; a
+// malformed bag one naming the byte (bag_check, before rosbag reads it).
 #pragma once
 
 #include <memory>
@@ -38,6 +39,9 @@ class BagSource final : public ScanSource {
   // cannot be picked) or the message at fault. At most `limit` scans (0: all).
   explicit BagSource(const BagOptions& options, std::size_t limit = 0);
   ~BagSource() override;
+
+  // At most `limit` scans (0: all) from here; before the first next().
+  void limit_to(std::size_t limit);
 
   std::string describe() const override;
   std::optional<std::size_t> size() const override;

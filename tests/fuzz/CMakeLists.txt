@@ -11,7 +11,13 @@ endif()
 # Coverage for libFuzzer where inputs are parsed (the I/O and command-line
 # libraries, the parameter table, the program envelope), not in the
 # algorithm the other tests run.
-foreach(lib esoc_io esoc_cli_support)
+set(targets pcd kitti_bin poses world program_file cloud_layout cli_flags)
+set(instrumented esoc_io esoc_cli_support)
+if(TARGET esoc_ros)  # the bag reader, when built with ROS
+  list(APPEND targets bag bag_check ros_message)
+  list(APPEND instrumented esoc_ros)
+endif()
+foreach(lib ${instrumented})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 set_property(SOURCE core/param_table.cpp opencl/program_file.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/host
@@ -20,14 +26,17 @@ set_property(SOURCE core/param_table.cpp opencl/program_file.cpp DIRECTORY ${PRO
 add_library(esoc_pcd_mutator STATIC pcd_mutator.cpp)
 target_compile_features(esoc_pcd_mutator PUBLIC cxx_std_17)
 
-foreach(target pcd kitti_bin poses world program_file cloud_layout cli_flags)
+foreach(target ${targets})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_include_directories(fuzz_${target} PRIVATE .)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
-  add_test(NAME fuzz_${target}_regressions
-           COMMAND fuzz_${target} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  # The bags' seeds are made by scripts/fuzz.sh, not committed (16 KB and up).
+  set(corpora ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
+    list(PREPEND corpora ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
+  endif()
+  add_test(NAME fuzz_${target}_regressions COMMAND fuzz_${target} -runs=0 ${corpora})
 endforeach()
 target_link_libraries(fuzz_pcd PRIVATE esoc::io esoc_pcd_mutator)
 target_link_libraries(fuzz_kitti_bin PRIVATE esoc::io)
@@ -36,3 +45,8 @@ target_link_libraries(fuzz_world PRIVATE esoc::io)
 target_link_libraries(fuzz_program_file PRIVATE esoc::opencl)
 target_link_libraries(fuzz_cloud_layout PRIVATE esoc::io)
 target_link_libraries(fuzz_cli_flags PRIVATE esoc::cli_support)
+if(TARGET esoc_ros)
+  target_link_libraries(fuzz_bag PRIVATE esoc::ros)
+  target_link_libraries(fuzz_bag_check PRIVATE esoc::ros)
+  target_link_libraries(fuzz_ros_message PRIVATE esoc::ros)
+endif()

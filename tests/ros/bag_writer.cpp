@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -81,6 +82,9 @@ Pose3 pose_between_scans(const std::vector<BagScan>& scans, double time) {
 
 void write_bag(const std::string& path, const std::vector<BagScan>& scans, const BagWriting& w) {
   rosbag::Bag bag(path, rosbag::bagmode::Write);
+  if (w.compression == "bz2") bag.setCompression(rosbag::compression::BZ2);
+  else if (w.compression == "lz4") bag.setCompression(rosbag::compression::LZ4);
+  else if (w.compression != "none") throw std::invalid_argument("compression " + w.compression + ": none, bz2 or lz4");
   const ros::Time start = ros::Time().fromSec(scans.front().time - 1);
   tf2_msgs::TFMessage tf;
   geometry_msgs::TransformStamped mount;

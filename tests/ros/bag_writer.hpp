@@ -33,6 +33,7 @@ struct BagWriting {
   bool imu = false;                 // an IMU at the odometry's stamps with the true heading
   double odom_yaw_bias_deg_per_s = 0;  // the odometry's heading drifts by this (the IMU's does not)
   std::string cloud_topic = "/rslidar_points", odom_topic = "/odom", imu_topic = "/imu";
+  std::string compression = "none";  // of the bag's chunks: none, bz2 or lz4
   // Applied to each cloud message before it is written (malformed inputs).
   std::function<void(std::size_t, sensor_msgs::PointCloud2&)> edit_cloud;
 };

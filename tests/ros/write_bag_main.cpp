@@ -1,7 +1,8 @@
 // esoc-write-bag: a folder sequence (see io/sequence.hpp) as a ROS 1 bag,
 // through tests/ros/bag_writer: float32 clouds with intensity and ring
 // fields on /rslidar_points, odometry on /odom at the clouds' stamps (or
-// --odom-rate), an identity mount in /tf_static. For the scripts that need
+// --odom-rate), an identity mount in /tf_static, chunks compressed with
+// --compression (none, bz2, lz4). For the scripts that need
 // a bag (the RViz picture, the bag-against-folder timing). Scans without a
 // time are stamped at 10 Hz; times that start before 1 s (a simulated
 // sequence's) are moved 1000 s on: a bag's stamps must be positive.
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     const std::string input = args.required("input"), out = args.required("out");
     test::BagWriting w;
     w.odom_rate_hz = args.number("odom-rate", 0);
+    w.compression = args.text("compression", "none");
     args.finish();
     const Sequence seq = Sequence::open(input);
     std::vector<test::BagScan> scans;
