@@ -9,19 +9,23 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh clang
 
-variant() {  # name, then cmake arguments
-  local dir="build-$1"
-  shift
+variant() {  # name, ctest's -E pattern (or ""), then cmake arguments
+  local dir="build-$1" exclude="$2"
+  shift 2
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESOC_WERROR=ON -DESOC_BUILD_BENCHMARKS=OFF "$@" \
     > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
   cmake --build "$dir" -j "$(nproc)" >> "$dir.log" 2>&1 || { grep -E "error|warning" "$dir.log" | head -50; exit 1; }
-  ctest --test-dir "$dir" -j "$(nproc)" > "$dir-test.log" 2>&1 || { grep -E "Failed|\*\*\*|ERROR" "$dir-test.log"; exit 1; }
+  ctest --test-dir "$dir" -j "$(nproc)" ${exclude:+-E "$exclude"} > "$dir-test.log" 2>&1 || { grep -E "Failed|\*\*\*|ERROR" "$dir-test.log"; exit 1; }
   echo "$dir: $(grep 'tests passed' "$dir-test.log")"
 }
 
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # PoCL's compiler and its work threads allocate for the process's lifetime:
-# leaks are not what this run looks for.
+# leaks are not what this run looks for. The accuracy suite (map error and
+# coverage over whole simulated loops: the engines' code, which the
+# pipeline and engine tests run here on shorter sequences) runs under GCC
+# only (scripts/test.sh): under the sanitizers its 3 cases took 141 s (70 s
+# of the run on two cores).
 CC=clang CXX=clang++ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  variant asan -DESOC_FUZZ=ON "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize"
+  variant asan '^Accuracy\.' -DESOC_FUZZ=ON "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize"
 BUILD=build-asan scripts/fuzz.sh 60

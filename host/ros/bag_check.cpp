@@ -27,15 +27,19 @@ constexpr std::uint32_t kMaxField = 1000000;
 std::uint32_t u32_at(const std::uint8_t* p) {
   std::uint32_t v;
   std::memcpy(&v, p, 4);
-  return v;  // the format is little-endian, as every host rosbag runs on
+  return v;  // the format's byte order, little-endian, is the host's (x86-64, Cortex-A9)
 }
 
 // The bag file, read by offset; every read inside it or an error at that offset.
 class BagFile {
  public:
   explicit BagFile(const std::string& path) : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
     struct stat st {};
-    if (fd_ < 0 || ::fstat(fd_, &st) != 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      throw std::runtime_error(path + ": cannot read: not a regular file");
+    }
     size_ = static_cast<std::uint64_t>(st.st_size);
   }
   ~BagFile() { ::close(fd_); }
@@ -96,7 +100,6 @@ class Fields {
     if (v == values_.end()) file_.fail(at_, std::string("the record has no '") + name + "' field");
     return v->second;
   }
-  bool has(const char* name) const { return values_.count(name) > 0; }
 
   template <class T>
   T number(const char* name) const {
@@ -184,8 +187,8 @@ std::vector<std::uint8_t> chunk_data(const BagFile& file, const Record& chunk) {
   const std::string& compression = chunk.fields->text("compression");
   const std::uint32_t size = chunk.fields->number<std::uint32_t>("size");
   if (size > kMaxBagChunkBytes)
-    file.fail(chunk.at, "a chunk of " + std::to_string(size) + " bytes decompressed, more than the " +
-                            std::to_string(kMaxBagChunkBytes) + " read");
+    file.fail(chunk.at, "a chunk that decompresses to " + std::to_string(size) + " bytes, more than the " +
+                            std::to_string(kMaxBagChunkBytes) + " this reads");
   std::vector<std::uint8_t> stored = file.read(chunk.data_at, chunk.data_len, "chunk data");
   if (compression == "none") {
     if (size != chunk.data_len)

@@ -120,7 +120,7 @@ TEST(BagCheck, EachCorruptionIsRefusedNamingTheBagAndTheByte) {
                           [&](std::string& b) {
                             put_u32(b, find(b, "size=", find(b, std::string("op=\x05", 4))) + 5, 0xffffffffu);
                           }),
-                   "decompressed, more than the 268435456 read"});
+                   "a chunk that decompresses to 4294967295 bytes, more than the 268435456"});
   cases.push_back({"lz4 data",
                    edited(lz4,
                           [&](std::string& b) {
