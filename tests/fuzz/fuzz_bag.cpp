@@ -1,4 +1,4 @@
-// ROS 1 bags through BagSource, as `esoc-lam map --input X.bag` reads them:
+// ROS 1 bags through BagSource, as `esoc-lam map --bag X.bag` reads them:
 // rosbag_storage parses the records (chunks plain, bz2 or lz4), then the
 // topics are picked and the odometry, IMU, /tf_static and cloud messages
 // decoded. The first byte picks the options (bit 0: poses optional, 1: an
@@ -6,18 +6,21 @@
 #include <rosbag/bag.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <exception>
 #include <string>
 
 #include "bag_source.hpp"
 #include "fuzz_input.hpp"
 
-// rosbag loads its encryption plugin (pluginlib: an XML scan and a dlopen)
-// for every Bag and unloads it with the last one: 20 ms an input. A bag
-// kept open for the whole run keeps the plugin loaded, which is what a
-// long-running reader does too.
+// rosbag loads its encryption plugin (pluginlib: a package crawl and a
+// dlopen) for every Bag and unloads it with the last one: 21 inputs a
+// second here. A bag kept open for the whole run keeps the plugin loaded
+// (about 450 a second; the crawl stays, 1.8 ms a Bag under ASan).
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  static rosbag::Bag keep("/dev/shm/esoc-fuzz-keep-" + std::to_string(::getpid()) + ".bag", rosbag::bagmode::Write);
+  const std::string path = esoc::fuzz::scratch_dir() + "/esoc-fuzz-keep-" + std::to_string(::getpid()) + ".bag";
+  static rosbag::Bag keep(path, rosbag::bagmode::Write);
+  std::remove(path.c_str());  // open until the process ends, then gone
   return 0;
 }
 
