@@ -11,6 +11,8 @@ packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers 
           ros-core libroscpp-dev librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-ros-dev
           libdiagnostic-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-nav-msgs python3-std-srvs
           python3-diagnostic-msgs
+          # rosbag_storage's decompressors, which the bag check calls too
+          libbz2-dev libroslz4-dev
           "$@")
 missing=()
 for p in "${packages[@]}"; do
