@@ -74,6 +74,17 @@ TEST(CloudLayout, AnEmptyCloudDecodesToNoPoints) {
   EXPECT_TRUE(out.empty());
 }
 
+// A billion rows of no points (row_step 0 needs no data): no points, at
+// once, not a loop over every empty row (found by fuzz_ros_message).
+TEST(CloudLayout, ABillionEmptyRowsDecodeToNoPoints) {
+  Built b = build({}, 4, 0, 0, 1, 0, false);
+  b.layout.height = 1u << 30;
+  b.layout.row_step = 0;
+  std::vector<float> out = {1, 2, 3};
+  decode_xyz(b.layout, b.data.data(), b.data.size(), out);
+  EXPECT_TRUE(out.empty());
+}
+
 TEST(CloudLayout, DataShorterThanRowsTimesHeightIsRefused) {
   Built b = build(random_cloud(1, 10, 5), 4, 0, 0, 2, 0, false);
   b.data.pop_back();

@@ -79,6 +79,7 @@ void decode_xyz(const CloudLayout& layout, const std::uint8_t* data, std::size_t
   const bool packed_floats = !swap && c[0].bytes == 4 && c[1].bytes == 4 && c[2].bytes == 4 &&
                              c[1].offset == c[0].offset + 4 && c[2].offset == c[0].offset + 8;
   xyz.resize(std::size_t(3) * layout.width * layout.height);
+  if (xyz.empty()) return;  // no points: not a billion empty rows either
   float* out = xyz.data();
   for (std::uint32_t row = 0; row < layout.height; ++row) {
     const std::uint8_t* p = data + std::size_t(row) * layout.row_step;
