@@ -98,11 +98,17 @@ void Input::collect() const {
     }
     return;
   }
-  const auto source = scans();
-  for (Scan scan; source->next(scan);) {
+#ifdef ESOC_HAVE_ROS
+  // The bag as opened, when no pass has taken it yet, rewound after.
+  auto* bag = static_cast<ros1::BagSource*>(opened_.get());
+  const std::unique_ptr<ScanSource> fresh = bag ? nullptr : scans();
+  ScanSource& source = bag ? *bag : *fresh;
+  for (Scan scan; source.next(scan);) {
     poses_->push_back(scan.pose.value_or(Pose3::Identity()));
     times_.push_back(scan.time);
   }
+  if (bag) bag->rewind();
+#endif
 }
 
 const std::vector<Pose3>& Input::poses() const {

@@ -195,6 +195,13 @@ BagSource::~BagSource() = default;
 
 void BagSource::limit_to(std::size_t limit) { impl_->limit = limit; }
 
+void BagSource::rewind() {
+  Impl& s = *impl_;
+  s.at = s.clouds->begin();
+  s.counts.clouds = s.counts.unbracketed = s.yielded = 0;
+  s.last_stamp = 0;
+}
+
 std::string BagSource::describe() const {
   const Impl& s = *impl_;
   std::string d = "bag, " + std::to_string(s.counts.clouds) + " clouds on " + s.cloud_topic;

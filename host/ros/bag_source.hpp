@@ -42,6 +42,9 @@ class BagSource final : public ScanSource {
 
   // At most `limit` scans (0: all) from here; before the first next().
   void limit_to(std::size_t limit);
+  // Back to the first cloud, for another pass without opening (and
+  // checking) the bag again; the counts of clouds and skips start over.
+  void rewind();
 
   std::string describe() const override;
   std::optional<std::size_t> size() const override;

@@ -30,7 +30,7 @@ class Walk {
   // byte, so a false count runs out of bytes, not of time).
   template <class Element>
   void array(const char* field, Element element) {
-    for (std::uint32_t i = length(field), n = 0; n < i; ++n) element(*this);
+    for (std::uint32_t n = length(field), i = 0; i < n; ++i) element(*this);
   }
   void header() {  // std_msgs/Header: seq, stamp, frame_id
     fixed(12, "header.seq and stamp");

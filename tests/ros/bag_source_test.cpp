@@ -193,6 +193,43 @@ TEST(BagSource, CloudsOutsideTheOdometryAreCountedAndSkipped) {
             scans.size() - 140);
 }
 
+TEST(BagSource, ARewoundBagYieldsTheSameScansAndCountsAgain) {
+  const std::vector<BagScan> scans = scans_of_folder(simulated(), kT0);
+  BagWriting w;  // some clouds outside the odometry, so that skips count too
+  w.odom_begin = scans[5].time;
+  w.odom_end = scans[59].time;
+  const std::string bag = temp_dir("bag_rewind") + "/seq.bag";
+  write_bag(bag, {scans.begin(), scans.begin() + 70}, w);
+  ros1::BagSource source({bag, "", "", "", std::nullopt, false});
+  const auto pass = [&] {
+    std::vector<Scan> out;
+    for (Scan scan; source.next(scan);) out.push_back(scan);
+    return out;
+  };
+  const std::vector<Scan> first = pass();
+  const ros1::BagCounts counts = source.counts();
+  ASSERT_EQ(first.size(), 55u);
+  for (const bool partly : {false, true}) {
+    source.rewind();
+    Scan scan;
+    if (partly) {  // a pass stopped part way, then rewound
+      ASSERT_TRUE(source.next(scan));
+      source.rewind();
+    }
+    const std::vector<Scan> again = pass();
+    ASSERT_EQ(again.size(), first.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(again[i].index, first[i].index);
+      EXPECT_EQ(again[i].time, first[i].time);
+      EXPECT_EQ(again[i].xyz, first[i].xyz);
+      EXPECT_TRUE(again[i].pose->matrix() == first[i].pose->matrix()) << i;
+      EXPECT_EQ(again[i].name, first[i].name);
+    }
+    EXPECT_EQ(source.counts().clouds, counts.clouds);
+    EXPECT_EQ(source.counts().unbracketed, counts.unbracketed);
+  }
+}
+
 TEST(BagSource, BalmScansInABagMapLikeThePcdFolder) {
   // The BALM poses as odometry at each scan's time (the CSV's), the LiDAR
   // frame the odometry's child. A message carries a quaternion, and BALM's
