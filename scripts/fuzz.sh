@@ -22,7 +22,8 @@ if [[ ! -x $build/tests/fuzz/fuzz_pcd ]]; then
   scripts/install-deps.sh clang
   sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESOC_FUZZ=ON \
-    -DESOC_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize" > /dev/null
+    -DESOC_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize" \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" > /dev/null
 fi
 tools=(esoc-lam)
 ros=$(cmake --build "$build" --target help | grep -c ' fuzz_bag$' || true)

@@ -64,7 +64,9 @@ if(ESOC_ROS)
   add_dependencies(ros_live_test esoc-lam esoc_lam_node)
   # One master for the binary: the cases run in one process, in order.
   add_test(NAME ros_live_test COMMAND ros_live_test)
-  set_tests_properties(ros_live_test PROPERTIES TIMEOUT 600)
+  # COST: the suite's longest test (its waits are real time) starts first on
+  # a fresh build, which has no timings, instead of last, alone on a core.
+  set_tests_properties(ros_live_test PROPERTIES TIMEOUT 600 COST 100)
 endif()
 if(ESOC_ROS)
   add_executable(esoc-write-bag ros/write_bag_main.cpp)
