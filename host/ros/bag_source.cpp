@@ -16,6 +16,7 @@
 #include "pose_track.hpp"
 #include "ros_messages.hpp"
 #include "serialized_check.hpp"
+#include "serialized_message.hpp"
 
 namespace esoc::ros1 {
 namespace {
@@ -77,14 +78,10 @@ boost::shared_ptr<Message> instantiate(const rosbag::MessageInstance& m, std::si
   ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   m.write(out);
   try {
-    check(bytes.data(), bytes.size());
+    return boost::make_shared<Message>(deserialize_checked<Message>(bytes, check));
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(message_name(m.getTopic(), index, m.getTime()) + ": " + e.what());
   }
-  auto msg = boost::make_shared<Message>();
-  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-  ros::serialization::deserialize(in, *msg);
-  return msg;
 }
 
 // Reads a stream of stamped poses into `track`; throws naming the message.

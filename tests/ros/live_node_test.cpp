@@ -4,6 +4,7 @@
 // messages are counted and skipped while the node keeps mapping.
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
@@ -21,6 +23,7 @@
 #include "pcd.hpp"
 #include "ros_messages.hpp"
 #include "ros_processes.hpp"
+#include "serialized_message.hpp"
 #include "support.hpp"
 
 namespace esoc::test {
@@ -254,6 +257,60 @@ TEST_F(Live, ABagPlayedAgainIsMappedAgainAndADuplicatedStampIsSkipped) {
             std::string::npos) << log;
   EXPECT_EQ(log.find("TF_REPEATED_DATA"), std::string::npos);  // the node's TF history was cleared with it
   EXPECT_FALSE(requested_map().empty());
+  node_->stop();
+  EXPECT_EQ(node_->wait(0), 0) << read_log(node_->log());
+}
+
+// The bytes of `m` as roscpp sends it, with the four at `at` set to `n`.
+template <class M>
+std::vector<std::uint8_t> lying(const M& m, std::size_t at, std::uint32_t n) {
+  std::vector<std::uint8_t> b(ros::serialization::serializationLength(m));
+  ros::serialization::OStream out(b.data(), static_cast<std::uint32_t>(b.size()));
+  ros::serialization::serialize(out, m);
+  std::memcpy(b.data() + at, &n, 4);
+  return b;
+}
+
+TEST_F(Live, MessagesWhoseLengthsLieAreCountedBeforeAnyIsDeserialized) {
+  run_live("lengths", bag_of("lengths", 10, BagWriting{}), {"_backend:=reference"}, 10);
+  ros::NodeHandle nh;
+  auto clouds = nh.advertise<ros1::Serialized<sensor_msgs::PointCloud2>>("/rslidar_points", 10);
+  auto odometry = nh.advertise<ros1::Serialized<nav_msgs::Odometry>>("/odom", 10);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((!clouds.getNumSubscribers() || !odometry.getNumSubscribers()) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(clouds.getNumSubscribers() && odometry.getNumSubscribers()) << "the node did not subscribe in 20 s";
+  // A cloud of no points (frame "rslidar": its header is 23 bytes, then
+  // height and width, the fields' count at 31), an odometry message
+  // (frame "odom": its child_frame_id's length at 20).
+  sensor_msgs::PointCloud2 cloud;
+  cloud.header.stamp = ros::Time(2000, 0);
+  cloud.header.frame_id = "rslidar";
+  nav_msgs::Odometry odom;
+  odom.header = cloud.header;
+  odom.header.frame_id = "odom";
+  odom.child_frame_id = "base_link";
+  const std::size_t data_length_at = ros::serialization::serializationLength(cloud) - 5;
+  for (const auto& bytes : {lying(cloud, data_length_at, 0xfffffff0u), lying(cloud, 31, 1000000000u),
+                            std::vector<std::uint8_t>(10, 0)}) {
+    ros1::Serialized<sensor_msgs::PointCloud2> m;
+    m.bytes = bytes;
+    clouds.publish(m);
+  }
+  ros1::Serialized<nav_msgs::Odometry> o;
+  o.bytes = lying(odom, 20, 0xffffffffu);
+  odometry.publish(o);
+  wait_for("malformed_clouds", "3", 20);
+  wait_for("malformed_odometry", "1", 20);
+  const std::string log = read_log(node_->log());
+  for (const char* line : {"/rslidar_points message 10 (stamp 2000.000000000): data needs 4294967280 bytes at byte",
+                           "/rslidar_points message 11 (stamp 2000.000000000): fields[].name needs",
+                           "/rslidar_points message 12 (stamp 0.000000000): header.seq and stamp needs 12 bytes",
+                           "/odom message 10 (stamp 2000.000000000): child_frame_id needs 4294967295 bytes"}) {
+    EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+  }
+  EXPECT_FALSE(requested_map().empty());
+  EXPECT_TRUE(node_->running());
   node_->stop();
   EXPECT_EQ(node_->wait(0), 0) << read_log(node_->log());
 }

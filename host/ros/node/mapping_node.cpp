@@ -13,6 +13,7 @@
 #include "param_table.hpp"
 #include "params_flags.hpp"
 #include "ros_messages.hpp"
+#include "serialized_check.hpp"
 #include "summary.hpp"
 
 namespace esoc::ros1 {
@@ -145,22 +146,24 @@ void MappingNode::warn_if_reset(std::size_t resets_before, const std::string& na
              "the odometry history are cleared, mapping goes on into the same map", name.c_str());
 }
 
-void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+void MappingNode::on_cloud(const Serialized<sensor_msgs::PointCloud2>::ConstPtr& raw) {
   PendingScan scan;
   scan.arrived = steady_now();
-  scan.stamp = msg->header.stamp.toSec();
+  const ros::Time stamp = header_stamp(raw->bytes);
   std::unique_lock<std::mutex> lock(mutex_);
-  scan.name = message_name(options_.cloud_topic, cloud_index_++, msg->header.stamp);
+  scan.name = message_name(options_.cloud_topic, cloud_index_++, stamp);
   lock.unlock();
   try {
-    decode_cloud(*msg, scan.xyz);
+    const auto msg = deserialize_checked<sensor_msgs::PointCloud2>(raw->bytes, check_serialized_cloud);
+    decode_cloud(msg, scan.xyz);
+    scan.frame = msg.header.frame_id;
+    scan.stamp = msg.header.stamp.toSec();
   } catch (const std::invalid_argument& e) {
     lock.lock();
     ++malformed_clouds_;
     ROS_WARN("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
     return;
   }
-  scan.frame = msg->header.frame_id;
   lock.lock();
   const std::string name = scan.name;
   const std::size_t resets = pairing_.counts().time_resets;
@@ -174,12 +177,14 @@ void MappingNode::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   wake_.notify_one();
 }
 
-void MappingNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
+void MappingNode::on_odometry(const Serialized<nav_msgs::Odometry>::ConstPtr& raw) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const std::string name = message_name(options_.odom_topic, odometry_index_++, msg->header.stamp);
+  const ros::Time stamp = header_stamp(raw->bytes);
+  const std::string name = message_name(options_.odom_topic, odometry_index_++, stamp);
   const std::size_t resets = pairing_.counts().time_resets;
   try {
-    if (!pairing_.add_odometry(msg->header.stamp.toSec(), pose_of(msg->pose.pose)))
+    const auto msg = deserialize_checked<nav_msgs::Odometry>(raw->bytes, check_serialized_odometry);
+    if (!pairing_.add_odometry(msg.header.stamp.toSec(), pose_of(msg.pose.pose)))
       ROS_WARN("esoc_lam: %s: its stamp is not after the previous odometry's; skipped", name.c_str());
     warn_if_reset(resets, name);
   } catch (const std::invalid_argument& e) {
@@ -189,12 +194,14 @@ void MappingNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   wake_.notify_one();
 }
 
-void MappingNode::on_imu(const sensor_msgs::Imu::ConstPtr& msg) {
+void MappingNode::on_imu(const Serialized<sensor_msgs::Imu>::ConstPtr& raw) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const std::string name = message_name(options_.imu_topic, imu_index_++, msg->header.stamp);
+  const ros::Time stamp = header_stamp(raw->bytes);
+  const std::string name = message_name(options_.imu_topic, imu_index_++, stamp);
   const std::size_t resets = pairing_.counts().time_resets;
   try {
-    if (!pairing_.add_imu(msg->header.stamp.toSec(), orientation_of(*msg)))
+    const auto msg = deserialize_checked<sensor_msgs::Imu>(raw->bytes, check_serialized_imu);
+    if (!pairing_.add_imu(msg.header.stamp.toSec(), orientation_of(msg)))
       ROS_WARN("esoc_lam: %s: its stamp is not after the previous IMU message's; skipped", name.c_str());
     warn_if_reset(resets, name);
   } catch (const std::invalid_argument& e) {

@@ -28,6 +28,7 @@
 #include "live_pairing.hpp"
 #include "master_watch.hpp"
 #include "pipeline.hpp"
+#include "serialized_message.hpp"
 
 namespace esoc::ros1 {
 
@@ -52,9 +53,10 @@ class MappingNode {
   ~MappingNode();  // stops the worker
 
  private:
-  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
-  void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
-  void on_imu(const sensor_msgs::Imu::ConstPtr& msg);
+  // Each message as its bytes, checked before they are deserialized.
+  void on_cloud(const Serialized<sensor_msgs::PointCloud2>::ConstPtr& raw);
+  void on_odometry(const Serialized<nav_msgs::Odometry>::ConstPtr& raw);
+  void on_imu(const Serialized<sensor_msgs::Imu>::ConstPtr& raw);
   bool on_publish_map(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void work();
   void map_one(PendingScan& scan);
