@@ -19,16 +19,13 @@ variant() {  # name, ctest's -E pattern (or ""), then cmake arguments
   echo "$dir: $(grep 'tests passed' "$dir-test.log")"
 }
 
-sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # PoCL's compiler and its work threads allocate for the process's lifetime:
 # leaks are not what this run looks for. The accuracy suite (map error and
 # coverage over whole simulated loops: the engines' code, which the
 # pipeline and engine tests run here on shorter sequences) runs under GCC
 # only (scripts/test.sh): under the sanitizers its 3 cases took 141 s (70 s
 # of the run on two cores).
-# Line tables are all the sanitizers' reports need: a tenth off each
-# compile, and lighter objects to link, than full debug information.
+source scripts/sanitizer-build.sh
 CC=clang CXX=clang++ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  variant asan '^Accuracy\.' -DESOC_FUZZ=ON "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize" \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
+  variant asan '^Accuracy\.' "${sanitizer_build[@]}"
 BUILD=build-asan scripts/fuzz.sh 60

@@ -20,10 +20,8 @@ jobs=${JOBS:-$(nproc)}
 if [[ -n ${RUNS:-} ]]; then limit=-runs=$RUNS; else limit=-max_total_time=$seconds; fi
 if [[ ! -x $build/tests/fuzz/fuzz_pcd ]]; then
   scripts/install-deps.sh clang
-  sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-  CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESOC_FUZZ=ON \
-    -DESOC_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_EXE_LINKER_FLAGS=$sanitize" \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" > /dev/null
+  source scripts/sanitizer-build.sh
+  CC=clang CXX=clang++ cmake -S . -B "$build" "${sanitizer_build[@]}" > /dev/null
 fi
 tools=(esoc-lam)
 ros=$(cmake --build "$build" --target help | grep -c ' fuzz_bag$' || true)
