@@ -253,8 +253,13 @@ TEST_F(Live, ABagPlayedAgainIsMappedAgainAndADuplicatedStampIsSkipped) {
   EXPECT_EQ(heard("time_resets"), "1");
   EXPECT_EQ(heard("skipped_stamp_order"), "2");
   const std::string log = read_log(node_->log(), 1 << 20);
-  EXPECT_NE(log.find("/odom message 40 (stamp 1000.000000000): the clock went back more than a second"),
-            std::string::npos) << log;
+  // Named by the second play's first message to arrive: its odometry and
+  // its cloud come on two connections, in either order.
+  const bool by_odometry = log.find("/odom message 40 (stamp 1000.000000000): the clock went back more than a "
+                                    "second") != std::string::npos;
+  const bool by_cloud = log.find("/rslidar_points message 40 (stamp 1000.000000000): the clock went back more "
+                                 "than a second") != std::string::npos;
+  EXPECT_TRUE(by_odometry != by_cloud) << log;
   EXPECT_EQ(log.find("TF_REPEATED_DATA"), std::string::npos);  // the node's TF history was cleared with it
   EXPECT_FALSE(requested_map().empty());
   node_->stop();
