@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian packages esoc-lam needs, and any named as arguments
 # (the benchmarks' peers, the RViz picture's), only those missing (a quick
-# no-op when all are present). Runs apt-get as root, or through sudo.
+# no-op when all are present). A name without an architecture means this
+# machine's (an armhf library installed for the cross build does not count
+# for the native build). Runs apt-get as root, or through sudo.
 set -euo pipefail
+
+native=$(dpkg --print-architecture)
+installed() {
+  local name=${1%%:*} arch=$native
+  [[ $1 == *:* ]] && arch=${1#*:}
+  dpkg-query -W -f='${Status} ${Architecture}\n' "$name" 2>/dev/null | grep -Eqx "install ok installed ($arch|all)"
+}
 
 packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd
           libeigen3-dev libgtest-dev libnanoflann-dev libpng-dev nlohmann-json3-dev
@@ -16,7 +25,7 @@ packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers 
           "$@")
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Cross-builds the host for the DE1-SoC's Cortex-A9 (armhf), runs the
 # reference backend under qemu-user on a simulated sequence, and checks that
-# its maps (planar and 6-DoF) equal the x86 maps bit for bit. Installs the
-# cross compiler, qemu-user and the armhf libraries when missing.
+# its maps (planar and 6-DoF) equal the x86 maps bit for bit. Installs what
+# the native build needs, the cross compiler, qemu-user and the armhf
+# libraries when missing (CI runs this first, on a bare machine).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -11,16 +12,8 @@ as_root=()
 if ! dpkg --print-foreign-architectures | grep -qx armhf; then
   "${as_root[@]}" dpkg --add-architecture armhf
 fi
-packages=(g++-arm-linux-gnueabihf qemu-user ocl-icd-opencl-dev:armhf libpng-dev:armhf liblzf-dev:armhf libstdc++6:armhf)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing: ${missing[*]}"
-  "${as_root[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install-deps.sh g++-arm-linux-gnueabihf qemu-user ocl-icd-opencl-dev:armhf libpng-dev:armhf liblzf-dev:armhf \
+  libstdc++6:armhf
 
 scripts/build.sh --target esoc-lam
 cmake -S . -B build-arm -DCMAKE_TOOLCHAIN_FILE=board/de1soc/arm-linux-gnueabihf.cmake \
