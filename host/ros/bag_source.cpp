@@ -113,9 +113,19 @@ std::size_t read_track(rosbag::Bag& bag, const std::string& topic, PoseTrack& tr
 }  // namespace
 
 struct BagSource::Impl {
+  explicit Impl(rosbag::Bag* reuse) : own(reuse ? nullptr : std::make_unique<rosbag::Bag>()), bag(reuse ? *reuse : *own) {}
+  ~Impl() {
+    at = rosbag::View::iterator();  // the views first: they point into the bag
+    clouds.reset();
+    bag.close();
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
   BagOptions options;
   std::size_t limit = 0;
-  rosbag::Bag bag;
+  std::unique_ptr<rosbag::Bag> own;
+  rosbag::Bag& bag;
   std::string cloud_topic, odom_topic, imu_topic, base_frame;
   PoseTrack odometry, imu;
   FrameTree frames;
@@ -146,7 +156,8 @@ struct BagSource::Impl {
   }
 };
 
-BagSource::BagSource(const BagOptions& options, std::size_t limit) : impl_(std::make_unique<Impl>()) {
+BagSource::BagSource(const BagOptions& options, std::size_t limit, rosbag::Bag* reuse)
+    : impl_(std::make_unique<Impl>(reuse)) {
   Impl& s = *impl_;
   s.options = options;
   s.limit = limit;

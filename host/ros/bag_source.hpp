@@ -15,6 +15,10 @@
 
 #include "scan_source.hpp"
 
+namespace rosbag {
+class Bag;
+}
+
 namespace esoc::ros1 {
 
 struct BagOptions {
@@ -37,7 +41,12 @@ class BagSource final : public ScanSource {
   // Opens the bag, resolves the topics and reads the odometry, IMU and
   // static transforms; throws naming the bag (listing its topics when one
   // cannot be picked) or the message at fault. At most `limit` scans (0: all).
-  explicit BagSource(const BagOptions& options, std::size_t limit = 0);
+  // `reuse`, when given, is a closed rosbag::Bag to read through (closed
+  // again when this source ends) instead of a new one: rosbag's constructor
+  // looks its encryption plugins up (a package crawl) and allocates a 4 MB
+  // LZ4 buffer, which a caller opening bag after bag (the fuzzer) then pays
+  // once.
+  explicit BagSource(const BagOptions& options, std::size_t limit = 0, rosbag::Bag* reuse = nullptr);
   ~BagSource() override;
 
   // At most `limit` scans (0: all) from here; before the first next().

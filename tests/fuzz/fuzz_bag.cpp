@@ -4,25 +4,22 @@
 // decoded. The first byte picks the options (bit 0: poses optional, 1: an
 // IMU topic, 2: a given mount, 3: a given cloud topic); the rest is the bag.
 #include <rosbag/bag.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <exception>
-#include <string>
 
 #include "bag_source.hpp"
 #include "fuzz_input.hpp"
 
-// rosbag loads its encryption plugin (pluginlib: a package crawl and a
-// dlopen) for every Bag and unloads it with the last one: 21 inputs a
-// second here. A bag kept open for the whole run keeps the plugin loaded
-// (about 450 a second; the crawl stays, 1.8 ms a Bag under ASan).
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const std::string path = esoc::fuzz::scratch_dir() + "/esoc-fuzz-keep-" + std::to_string(::getpid()) + ".bag";
-  static rosbag::Bag keep(path, rosbag::bagmode::Write);
-  std::remove(path.c_str());  // open until the process ends, then gone
-  return 0;
+// One rosbag::Bag reopened for every input: a new one looks rosbag's
+// encryption plugins up (a package crawl, 41 % of the time here) and
+// allocates and frees a 4 MB LZ4 buffer (23 %). BagSource closes it on
+// every path (BagSource.AReusedRosbagBagReadsEachBagAsANewOneDoes).
+namespace {
+rosbag::Bag& reused_bag() {
+  static rosbag::Bag bag;
+  return bag;
 }
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -33,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (data[0] & 4) options.mount = esoc::Pose3::Identity();
   if (data[0] & 8) options.cloud_topic = "/rslidar_points";
   try {
-    esoc::ros1::BagSource bag(options);
+    esoc::ros1::BagSource bag(options, 0, &reused_bag());
     esoc::Scan scan;
     while (bag.next(scan)) {
     }

@@ -1,6 +1,7 @@
 // Bags in: a bag written from a simulated sequence or from the BALM scans
 // maps to the same map as the folder; odometry is interpolated between the
 // messages around each scan's stamp; bad messages name themselves.
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 
@@ -228,6 +229,76 @@ TEST(BagSource, ARewoundBagYieldsTheSameScansAndCountsAgain) {
     EXPECT_EQ(source.counts().clouds, counts.clouds);
     EXPECT_EQ(source.counts().unbracketed, counts.unbracketed);
   }
+}
+
+// What a BagSource yields from `options`: its scans and counts, or the
+// error that stopped it (reading or opening).
+struct Read {
+  std::vector<Scan> scans;
+  ros1::BagCounts counts;
+  std::string error;
+};
+
+Read read_bag(const ros1::BagOptions& options, rosbag::Bag* reuse) {
+  Read r;
+  try {
+    ros1::BagSource source(options, 0, reuse);
+    for (Scan scan; source.next(scan);) r.scans.push_back(scan);
+    r.counts = source.counts();
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+TEST(BagSource, AReusedRosbagBagReadsEachBagAsANewOneDoes) {
+  const std::vector<BagScan> scans = scans_of_folder(simulated(), kT0);
+  const std::string dir = temp_dir("bag_reuse");
+  BagWriting lz4;  // chunks compressed, an IMU, clouds outside the odometry
+  lz4.compression = "lz4";
+  lz4.imu = true;
+  lz4.odom_begin = scans[3].time;
+  write_bag(dir + "/lz4.bag", {scans.begin(), scans.begin() + 12}, lz4);
+  BagWriting bz2;
+  bz2.compression = "bz2";
+  write_bag(dir + "/bz2.bag", {scans.begin() + 12, scans.begin() + 20}, bz2);
+  BagWriting bad;  // fails at its 5th cloud, part way through
+  bad.edit_cloud = [](std::size_t i, sensor_msgs::PointCloud2& c) {
+    if (i == 5) c.data.resize(c.data.size() - 5);
+  };
+  write_bag(dir + "/bad.bag", {scans.begin(), scans.begin() + 8}, bad);
+  const std::string lz4_bag = read_file(dir + "/lz4.bag");
+  write_atomically(dir + "/cut.bag", [&](std::ostream& o) { o << lz4_bag.substr(0, lz4_bag.size() / 2); });
+  const auto options = [&](const char* name, bool imu) {
+    return ros1::BagOptions{dir + "/" + name, "", "", imu ? "/imu" : "", std::nullopt, false};
+  };
+  // Each after each: a failure part way, a bag refused before rosbag opens it.
+  const std::vector<ros1::BagOptions> order = {options("lz4.bag", true), options("bad.bag", false),
+                                               options("bz2.bag", false), options("cut.bag", true),
+                                               options("lz4.bag", false), options("bz2.bag", false)};
+  rosbag::Bag reused;
+  std::vector<Read> fresh_reads;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Read& fresh = fresh_reads.emplace_back(read_bag(order[k], nullptr));
+    const Read again = read_bag(order[k], &reused);
+    EXPECT_FALSE(reused.isOpen()) << k;
+    EXPECT_EQ(again.error, fresh.error) << k;
+    EXPECT_EQ(again.counts.clouds, fresh.counts.clouds) << k;
+    EXPECT_EQ(again.counts.unbracketed, fresh.counts.unbracketed) << k;
+    EXPECT_EQ(again.counts.imu, fresh.counts.imu) << k;
+    ASSERT_EQ(again.scans.size(), fresh.scans.size()) << k;
+    for (std::size_t i = 0; i < fresh.scans.size(); ++i) {
+      EXPECT_EQ(again.scans[i].xyz, fresh.scans[i].xyz) << k << " " << i;
+      EXPECT_TRUE(again.scans[i].pose->matrix() == fresh.scans[i].pose->matrix()) << k << " " << i;
+      EXPECT_EQ(again.scans[i].name, fresh.scans[i].name) << k << " " << i;
+    }
+  }
+  // The cases are what they say: two whole bags, one that stops part way, one refused.
+  EXPECT_EQ(fresh_reads[0].scans.size(), 9u);
+  EXPECT_EQ(fresh_reads[0].counts.unbracketed, 3u);
+  EXPECT_EQ(fresh_reads[2].scans.size(), 8u);
+  EXPECT_NE(fresh_reads[1].error.find("/rslidar_points message 5"), std::string::npos) << fresh_reads[1].error;
+  EXPECT_NE(fresh_reads[3].error.find("not a readable ROS bag: byte"), std::string::npos) << fresh_reads[3].error;
 }
 
 TEST(BagSource, BalmScansInABagMapLikeThePcdFolder) {
