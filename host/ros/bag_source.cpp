@@ -113,7 +113,8 @@ std::size_t read_track(rosbag::Bag& bag, const std::string& topic, PoseTrack& tr
 }  // namespace
 
 struct BagSource::Impl {
-  explicit Impl(rosbag::Bag* reuse) : own(reuse ? nullptr : std::make_unique<rosbag::Bag>()), bag(reuse ? *reuse : *own) {}
+  explicit Impl(rosbag::Bag* reuse)
+      : own(reuse ? nullptr : std::make_unique<rosbag::Bag>()), bag(reuse ? *reuse : *own) {}
   ~Impl() {
     at = rosbag::View::iterator();  // the views first: they point into the bag
     clouds.reset();
