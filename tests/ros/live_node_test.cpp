@@ -255,11 +255,11 @@ TEST_F(Live, ABagPlayedAgainIsMappedAgainAndADuplicatedStampIsSkipped) {
   const std::string log = read_log(node_->log(), 1 << 20);
   // Named by the second play's first message to arrive: its odometry and
   // its cloud come on two connections, in either order.
-  const bool by_odometry = log.find("/odom message 40 (stamp 1000.000000000): the clock went back more than a "
-                                    "second") != std::string::npos;
-  const bool by_cloud = log.find("/rslidar_points message 40 (stamp 1000.000000000): the clock went back more "
-                                 "than a second") != std::string::npos;
-  EXPECT_TRUE(by_odometry != by_cloud) << log;
+  const auto reset_named_by = [&](const std::string& topic) {
+    return log.find(topic + " message 40 (stamp 1000.000000000): the clock went back more than a second") !=
+           std::string::npos;
+  };
+  EXPECT_TRUE(reset_named_by("/odom") != reset_named_by("/rslidar_points")) << log;
   EXPECT_EQ(log.find("TF_REPEATED_DATA"), std::string::npos);  // the node's TF history was cleared with it
   EXPECT_FALSE(requested_map().empty());
   node_->stop();
