@@ -111,9 +111,9 @@ TEST(Registration, AKnownOffsetBetweenTwoScansIsRecovered) {
   const RegistrationResult r = engine->align(scan_at(world, b, 9), prior);
   EXPECT_EQ(r.fallback, nullptr);
   EXPECT_LT((r.pose.translation() - b.translation()).norm(), 0.001) << r.pose.translation().transpose();
-  // The target was 0.01 degree; 0.037 here, one weakly seen direction being
+  // The target was 0.01 degree; 0.015 here, one weakly seen direction being
   // held at the prior (docs/registration.md, "Status").
-  EXPECT_LT(angle_deg(r.pose, b), 0.05);
+  EXPECT_LT(angle_deg(r.pose, b), 0.02);
   EXPECT_GT(r.correction_m, 0.03);
 }
 

@@ -23,13 +23,22 @@ constexpr double kMinCorrespondenceShare = 0.05;
 // 0.05 and 0.1, 0.05 did best on the simulated loop at 2 m, whose scans
 // often see one wall and a table (registration on exact odometry: 18.4,
 // 0.00, 0.00, 0.00 % of the map off the surface; planar 27.6, 0.05, 0.00,
-// 0.00 %).
+// 0.00 %). Lower bounds solve roll and pitch from the walls' height spread
+// and the box tops at 5 m: in the peers benchmark 0.005 took the rotation
+// error from 0.33 to 0.24 degrees p50, but the realistic loops at 5 m
+// (seeds 1-5) went from 0.03-0.18 % of the map off the surface to
+// 0.35-4.33 %: those weak directions carry the planes' bias more than
+// their information.
 constexpr double kDegenerateEigenvalue = 0.05;
-// Converged once a step moves less than this. Against 0.1 mm and 1e-5 rad,
-// the realistic loop took 2011 iterations instead of 4673 for the same map
-// error (0.07 % / 0.09 %) and ATE (0.003 m).
-constexpr double kStepTranslation = 1e-3;  // m
-constexpr double kStepRotation = 1e-4;     // rad
+// Converged once a step moves the sensor, and a point at the lever arm by
+// its rotation, less than this.
+constexpr double kStepDisplacement = 1e-3;  // m
+// Successive Gauss-Newton steps shrink about twofold (the correspondences
+// are voxels' planes, re-chosen at every pose, and the kernel re-weighs
+// them): each step is taken this much longer. On an exact quadratic the
+// error then flips sign at half its size, no worse than the twofold; at
+// the twofold it falls fourfold.
+constexpr double kStepGain = 1.5;
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
 constexpr double kJumpDistances = 3.0;  // registration distances
@@ -156,8 +165,10 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
       res.fallback = "degenerate";
       break;
     }
-    pose = apply_step(pose, step.delta);
-    if (step.delta.head<3>().norm() < kStepTranslation && step.delta.tail<3>().norm() < kStepRotation) break;
+    pose = apply_step(pose, kStepGain * step.delta);
+    if (step.delta.head<3>().norm() < kStepDisplacement &&
+        lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement)
+      break;
   }
   const Pose3 correction = prior.inverse() * pose;
   res.correction_m = correction.translation().norm();
