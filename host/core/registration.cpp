@@ -30,8 +30,8 @@ constexpr double kMinCorrespondenceShare = 0.05;
 // 0.35-4.33 %: those weak directions carry the planes' bias more than
 // their information.
 constexpr double kDegenerateEigenvalue = 0.05;
-// Converged once a step moves the sensor, and a point at the lever arm by
-// its rotation, less than this.
+// Converged once the solved step (before kStepGain) moves the sensor, and
+// a point at the lever arm by its rotation, less than this.
 constexpr double kStepDisplacement = 1e-3;  // m
 // Successive Gauss-Newton steps shrink about twofold (the correspondences
 // are voxels' planes, re-chosen at every pose, and the kernel re-weighs
