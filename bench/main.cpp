@@ -81,7 +81,10 @@ void write_registration(std::ostringstream& md, const std::map<std::string, Resu
         "registration points, at most 2048 of the scan) to the same map (the hash engine's points) from the "
         "same priors; a peer's target (search tree, covariances, normals) is set up once outside the timing, "
         "correspondences up to 0.2 m, at most 30 iterations (esoc-lam: 10). Errors against the true poses over "
-        "every query; `registration/prior` is where every method starts.\n\n"
+        "every query; `registration/prior` is where every method starts. `"
+     << esoc::bench::kLowDegeneracyName + 1 << "`: esoc-lam with `--registration-degeneracy "
+     << fmt(esoc::bench::kLowDegeneracy, "%g")
+     << "` (priors off in all six directions, as these are; the default suits a ground robot's).\n\n"
      << "| method | ms per scan | translation error p50 / p95 (mm) | rotation error p50 / p95 (deg) |\n"
         "|---|---|---|---|\n";
   for (const auto& [name, res] : r)
@@ -105,13 +108,13 @@ void write_registration(std::ostringstream& md, const std::map<std::string, Resu
   md << "\n| peer | peer ms / esoc-lam reference ms | esoc-lam's error no worse (p50 translation and rotation) |\n"
         "|---|---|---|\n";
   // esoc-lam's median errors, translation and rotation, no worse than the peer's.
-  auto no_worse_than = [&](const Result& peer) {
-    return counter(*esoc, "t_err_mm_p50") <= counter(peer, "t_err_mm_p50") &&
-           counter(*esoc, "r_err_deg_p50") <= counter(peer, "r_err_deg_p50");
+  auto no_worse_than = [&](const Result& mine, const Result& peer) {
+    return counter(mine, "t_err_mm_p50") <= counter(peer, "t_err_mm_p50") &&
+           counter(mine, "r_err_deg_p50") <= counter(peer, "r_err_deg_p50");
   };
   for (const auto& [name, res] : r) {
     if (name.rfind("registration/peer/", 0) != 0 || !esoc) continue;
-    md << "| " << name << " | " << fmt(res.ms / esoc->ms, "%.1fx") << " | " << (no_worse_than(res) ? "yes" : "**no**")
+    md << "| " << name << " | " << fmt(res.ms / esoc->ms, "%.1fx") << " | " << (no_worse_than(*esoc, res) ? "yes" : "**no**")
        << " |\n";
     if (!fastest || res.ms < fastest->ms) {
       fastest = &res;
@@ -125,12 +128,15 @@ void write_registration(std::ostringstream& md, const std::map<std::string, Resu
       md << "- " << (whole->ms <= limit ? "met" : "**missed**") << ": registration plus the hash engine on "
          << backend << " <= " << fmt(limit, "%.0f") << " ms per scan (measured " << fmt(whole->ms) << " ms)\n";
   }
-  if (esoc && fastest) {
-    const bool no_worse = no_worse_than(*fastest);
-    const bool met = no_worse && fastest->ms >= 5 * esoc->ms;
+  const std::string low = std::string("registration/esoc/reference") + esoc::bench::kLowDegeneracyName;
+  for (const std::string& name : {std::string("registration/esoc/reference"), low}) {
+    const Result* mine = find(r, name);
+    if (!mine || !fastest) continue;
+    const bool no_worse = no_worse_than(*mine, *fastest);
+    const bool met = no_worse && fastest->ms >= 5 * mine->ms;
     md << "- " << (met ? "met" : "**missed**") << ": >= 5x faster than the fastest peer (" << fastest_name
-       << ") at equal or better error (measured " << fmt(fastest->ms / esoc->ms, "%.1fx") << ", error "
-       << (no_worse ? "no worse" : "worse") << ")\n";
+       << ") at equal or better error, " << name << " (measured " << fmt(fastest->ms / mine->ms, "%.1fx")
+       << ", error " << (no_worse ? "no worse" : "worse") << ")\n";
   }
 }
 

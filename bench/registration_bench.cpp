@@ -64,16 +64,20 @@ void priors(benchmark::State& state) {
 }
 
 // A stepper whose map holds the local map's scans at their true poses.
-Stepper local_map(const std::string& backend) {
+Stepper local_map(const std::string& backend, const Params& params) {
   const RegistrationCases& c = registration_cases();
-  Stepper s(backend, c.params);
+  Stepper s(backend, params);
   for (std::size_t i = 0; i < c.map_scans.scans.size(); ++i) s.step(c.map_scans.scans[i], c.map_scans.poses[i]);
   return s;
 }
 
-void esoc_align(benchmark::State& state, std::string backend) {
+// `degeneracy`: the bound on weakly seen directions (the default, and one
+// for priors off in every direction, as these are).
+void esoc_align(benchmark::State& state, std::string backend, double degeneracy) {
   const RegistrationCases& c = registration_cases();
-  Stepper s = local_map(backend);
+  Params params = c.params;
+  params.registration_degeneracy = degeneracy;
+  Stepper s = local_map(backend, params);
   std::vector<Pose3> got;
   double fallbacks = 0, iterations = 0;
   for (std::size_t i = 0; i < c.queries.scans.size(); ++i) {
@@ -99,7 +103,7 @@ void esoc_align(benchmark::State& state, std::string backend) {
 // the map grows by what the queries add).
 void esoc_registered_step(benchmark::State& state, std::string backend) {
   const RegistrationCases& c = registration_cases();
-  Stepper s = local_map(backend);
+  Stepper s = local_map(backend, c.params);
   run_steps(state, s, c.queries.scans.size(),
             [&](std::size_t i) { s.step_registered(c.queries.scans[i], c.priors[i]); });
 }
@@ -127,7 +131,7 @@ struct PeerInput {
   static PeerInput in = [] {
     const RegistrationCases& c = registration_cases();
     PeerInput p;
-    p.map = local_map("reference").map();
+    p.map = local_map("reference", c.params).map();
     for (const auto& scan : c.queries.scans) p.points.push_back(registration_points(c.params, scan));
     return p;
   }();
@@ -216,7 +220,10 @@ Register open3d_point_to_plane() {
 void register_registration_benchmarks() {
   benchmark::RegisterBenchmark("registration/prior", priors)->Iterations(1);
   for (const char* backend : {"reference", "opencl"}) {
-    benchmark::RegisterBenchmark((std::string("registration/esoc/") + backend).c_str(), esoc_align, backend)
+    const std::string name = std::string("registration/esoc/") + backend;
+    benchmark::RegisterBenchmark(name.c_str(), esoc_align, backend, Params{}.registration_degeneracy)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((name + kLowDegeneracyName).c_str(), esoc_align, backend, kLowDegeneracy)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("registered_scan/hash/") + backend).c_str(), esoc_registered_step,
                                  backend)

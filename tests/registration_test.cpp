@@ -1,6 +1,7 @@
 // Scan-to-map registration (docs/registration.md): the same systems and
 // poses on both backends, what it recovers, and where it holds to the prior.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "quality.hpp"
@@ -111,8 +112,8 @@ TEST(Registration, AKnownOffsetBetweenTwoScansIsRecovered) {
   const RegistrationResult r = engine->align(scan_at(world, b, 9), prior);
   EXPECT_EQ(r.fallback, nullptr);
   EXPECT_LT((r.pose.translation() - b.translation()).norm(), 0.001) << r.pose.translation().transpose();
-  // The target was 0.01 degree; 0.015 here, one weakly seen direction being
-  // held at the prior (docs/registration.md, "Status").
+  // The target was 0.01 degree; 0.015 here, from points on edges and corners
+  // whose planes are not theirs (docs/registration.md, "Status").
   EXPECT_LT(angle_deg(r.pose, b), 0.02);
   EXPECT_GT(r.correction_m, 0.03);
 }
@@ -312,6 +313,32 @@ std::vector<Pose3> drifted(const std::vector<Pose3>& truth, std::uint64_t seed) 
   return out;
 }
 
+// A BALM folder's scans and poses, and the poses a pipeline uses on them
+// from a prior.
+struct Balm {
+  explicit Balm(const std::string& folder) {
+    const Sequence seq = Sequence::open(test_data(folder));
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      truth.push_back(seq.scan(i).pose);
+      scans.push_back(seq.load(i));
+    }
+  }
+  std::vector<ScanRecord> run(const Params& p, const std::vector<Pose3>& odometry) const {
+    Pipeline pipeline = make_pipeline("reference", p);
+    std::vector<ScanRecord> out;
+    for (std::size_t i = 0; i < scans.size(); ++i) out.push_back(pipeline.process(i, scans[i], odometry[i]));
+    return out;
+  }
+  std::vector<Pose3> truth;
+  std::vector<std::vector<float>> scans;  // read by the engine until finish()
+};
+
+std::vector<Pose3> poses_of(const std::vector<ScanRecord>& records) {
+  std::vector<Pose3> out;
+  for (const ScanRecord& r : records) out.push_back(r.pose);
+  return out;
+}
+
 // Within 5 m, BALM's scans see only the floor 1.5 m below the hand-held
 // sensor (99 % of the points): height, roll and pitch are observable, x, y
 // and yaw are not. Registration holds the latter at the prior, saying so,
@@ -319,34 +346,68 @@ std::vector<Pose3> drifted(const std::vector<Pose3>& truth, std::uint64_t seed) 
 // scan, drifts in tilt itself (nothing else fixes it), so neither height nor
 // tilt come back to the truth (docs/registration.md has the figures).
 TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
-  const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
-  std::vector<Pose3> truth;
-  std::vector<std::vector<float>> scans;  // read by the engine until finish()
-  for (std::size_t i = 0; i < seq.size(); ++i) {
-    truth.push_back(seq.scan(i).pose);
-    scans.push_back(seq.load(i));
-  }
+  const Balm balm("balm_indoor_5m");
   auto height_rms = [&](const std::vector<Pose3>& poses) {
     double sum = 0;
-    for (std::size_t i = 0; i < truth.size(); ++i)
-      sum += std::pow(poses[i].translation().z() - truth[i].translation().z(), 2);
-    return std::sqrt(sum / truth.size());
+    for (std::size_t i = 0; i < balm.truth.size(); ++i)
+      sum += std::pow(poses[i].translation().z() - balm.truth[i].translation().z(), 2);
+    return std::sqrt(sum / balm.truth.size());
   };
   Params p = reg_params();
   p.floor_z_m = -100;  // the sensor's frame is not level: no floor cut
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const std::vector<Pose3> odometry = drifted(truth, seed);
-    Pipeline pipeline = make_pipeline("reference", p);
-    std::vector<Pose3> used;
-    for (std::size_t i = 0; i < seq.size(); ++i) {
-      const ScanRecord r = pipeline.process(i, scans[i], odometry[i]);
-      used.push_back(r.pose);
-      if (i == 0) continue;
-      EXPECT_EQ(r.registration.fallback, nullptr) << seed << " " << i;
-      EXPECT_EQ(r.registration.held, 3u) << seed << " " << i;
+    const std::vector<Pose3> odometry = drifted(balm.truth, seed);
+    const std::vector<ScanRecord> records = balm.run(p, odometry);
+    for (std::size_t i = 1; i < records.size(); ++i) {
+      EXPECT_EQ(records[i].registration.fallback, nullptr) << seed << " " << i;
+      EXPECT_EQ(records[i].registration.held, 3u) << seed << " " << i;
     }
-    EXPECT_LT(height_rms(used) * 1.2, height_rms(odometry)) << seed;
+    EXPECT_LT(height_rms(poses_of(records)) * 1.2, height_rms(odometry)) << seed;
   }
+}
+
+// Within 15 m the hall's walls are in view, and the same drift is undone.
+// x, y and yaw are then seen by the few of the 2048 registration points on
+// walls, below the default bound on weakly seen directions (with it, 5.6 cm
+// or more ATE is left): this hand-held sensor takes the lower bound. Prints
+// the trajectory errors (docs/registration.md quotes them).
+TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
+  const Balm balm("balm_indoor_15m");
+  Params p = reg_params();
+  p.max_range_m = 15;
+  p.map_capacity = 1 << 20;
+  p.floor_z_m = -100;
+  p.registration_degeneracy = 0.005;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const std::vector<Pose3> odometry = drifted(balm.truth, seed);
+    const std::vector<ScanRecord> records = balm.run(p, odometry);
+    const eval::TrajectoryError with = eval::trajectory_error(poses_of(records), balm.truth);
+    const eval::TrajectoryError without = eval::trajectory_error(odometry, balm.truth);
+    std::printf("seed %d: ATE aligned %.4f m, from the first %.4f m, RPE per 1 m %.2f %%, %.3f deg/m "
+                "(drifted: %.4f, %.4f m, %.2f %%, %.3f deg/m)\n",
+                static_cast<int>(seed), with.ate_aligned_m, with.ate_first_m, with.relative[0].translation_pct,
+                with.relative[0].rotation_deg_per_m, without.ate_aligned_m, without.ate_first_m,
+                without.relative[0].translation_pct, without.relative[0].rotation_deg_per_m);
+    EXPECT_LT(with.ate_aligned_m, 0.02) << seed;
+    EXPECT_LT(with.ate_aligned_m * 3, without.ate_aligned_m) << seed;
+    EXPECT_LT(with.relative[0].translation_pct * 2, without.relative[0].translation_pct) << seed;
+    EXPECT_LT(with.relative[0].rotation_deg_per_m * 2, without.relative[0].rotation_deg_per_m) << seed;
+  }
+}
+
+TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
+  Params p = reg_params();
+  for (const double bad : {0.0, -0.01, 1.0, std::nan("")}) {
+    p.registration_degeneracy = bad;
+    try {
+      p.validate();
+      ADD_FAILURE() << "bound " << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("registration-degeneracy"), std::string::npos) << e.what();
+    }
+  }
+  p.registration_degeneracy = 0.005;
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(Registration, TheStepSolvesWhatTheGeometryFixesAndHoldsTheRest) {
@@ -365,12 +426,12 @@ TEST(Registration, TheStepSolvesWhatTheGeometryFixesAndHoldsTheRest) {
   set(5, 5, 100);
   s[ESOC_REG_G + 0] = static_cast<std::int64_t>(-1.0 * ESOC_REG_ONE);  // asks for +0.01 m on x
   s[ESOC_REG_G + 2] = static_cast<std::int64_t>(-5.0 * ESOC_REG_ONE);  // z: no curvature, must stay
-  const RegistrationStep step = solve_step(s, Registration::SixDof, 1.0);
+  const RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, 0.05);
   EXPECT_FALSE(step.degenerate);
   EXPECT_EQ(step.held, 1u);
   EXPECT_NEAR(step.delta(0), 0.01, 1e-9);
   EXPECT_NEAR(step.delta(2), 0.0, 1e-12);
-  EXPECT_TRUE(solve_step(RegistrationSystem{}, Registration::Planar, 1.0).degenerate);
+  EXPECT_TRUE(solve_step(RegistrationSystem{}, Registration::Planar, 1.0, 0.05).degenerate);
 }
 
 }  // namespace

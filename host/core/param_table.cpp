@@ -95,6 +95,8 @@ const std::vector<ParamField>& param_fields() {
                  "most Gauss-Newton iterations per scan"),
       ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
                   "correspondence distance; grows with the priors' errors, up to two voxel sides"),
+      ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy,
+                  "directions seen less than this (eigenvalue per unit weight) keep the prior's value"),
       ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,
                   "an odometry step longer than this between scans is ignored by the prior (a reset)"),
   };

@@ -48,6 +48,15 @@ struct Params {
   std::uint32_t registration_points = 2048;
   std::uint32_t registration_iterations = 10;
   double registration_distance_m = 0.10;
+  // A direction of the scaled normal equations whose eigenvalue per unit of
+  // weight is below this is held at the prior (docs/registration.md, step 7).
+  // The default suits a ground robot with the floor cut: its odometry errs
+  // in x, y and yaw, which the walls fix, and is right in height, roll and
+  // pitch, which only the walls' height spread and box tops see (on the
+  // simulated loops, solving those too made the maps worse). A hand-held
+  // sensor over a floor-dominated scene errs in all six, and x, y and yaw
+  // are the weakly seen ones: it needs a bound some ten times lower.
+  double registration_degeneracy = 0.05;
   // An odometry step longer than this between two scans is a reset or a
   // fault, not motion: the prior ignores it for that scan (counted).
   double odometry_jump_m = 1.0;

@@ -18,18 +18,6 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 // surface against 0.22 % without registration; with 200 they fall back.
 constexpr std::uint32_t kMinCorrespondences = 200;
 constexpr double kMinCorrespondenceShare = 0.05;
-// An eigenvalue of the scaled system, per unit of weight, below which its
-// direction counts as unconstrained and is held at the prior. Of 0.01, 0.02,
-// 0.05 and 0.1, 0.05 did best on the simulated loop at 2 m, whose scans
-// often see one wall and a table (registration on exact odometry: 18.4,
-// 0.00, 0.00, 0.00 % of the map off the surface; planar 27.6, 0.05, 0.00,
-// 0.00 %). Lower bounds solve roll and pitch from the walls' height spread
-// and the box tops at 5 m: in the peers benchmark 0.005 took the rotation
-// error from 0.33 to 0.24 degrees p50, but the realistic loops at 5 m
-// (seeds 1-5) went from 0.03-0.18 % of the map off the surface to
-// 0.35-4.33 %: those weak directions carry the planes' bias more than
-// their information.
-constexpr double kDegenerateEigenvalue = 0.05;
 // Converged once the solved step (before kStepGain) moves the sensor, and
 // a point at the lever arm by its rotation, less than this.
 constexpr double kStepDisplacement = 1e-3;  // m
@@ -64,7 +52,8 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
   return out;
 }
 
-RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m) {
+RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
+                            double degeneracy) {
   Eigen::Matrix<double, 6, 6> h;
   Vec6 g;
   int k = 0;
@@ -100,7 +89,7 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < m; ++i) {
     const double lambda = eig.eigenvalues()(i);
-    if (lambda < kDegenerateEigenvalue) {
+    if (lambda < degeneracy) {
       ++step.held;
       continue;
     }
@@ -159,7 +148,7 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
       res.fallback = "few correspondences";
       break;
     }
-    const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m);
+    const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m, params_.registration_degeneracy);
     res.held = step.held;
     if (step.degenerate) {
       res.fallback = "degenerate";

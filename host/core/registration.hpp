@@ -41,15 +41,16 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
 // sensor's position, world frame) that the summed system asks for, in the
 // mode's degrees of freedom. Directions the geometry leaves unconstrained
 // (an eigenvalue of the system, scaled per unit of weight with rotations as
-// displacements at `lever_arm_m`, below a bound: a corridor's length, the
-// height over a cut floor) are `held` at the prior, not solved; `degenerate`
-// when every direction is.
+// displacements at `lever_arm_m`, below `degeneracy`: a corridor's length,
+// the height over a cut floor) are `held` at the prior, not solved;
+// `degenerate` when every direction is.
 struct RegistrationStep {
   bool degenerate = false;
   std::uint32_t held = 0;
   Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
 };
-RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m);
+RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
+                            double degeneracy);
 
 // The pose moved by a step: R' = exp(w) R, t' = t + v.
 Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);
