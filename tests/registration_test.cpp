@@ -112,9 +112,7 @@ TEST(Registration, AKnownOffsetBetweenTwoScansIsRecovered) {
   const RegistrationResult r = engine->align(scan_at(world, b, 9), prior);
   EXPECT_EQ(r.fallback, nullptr);
   EXPECT_LT((r.pose.translation() - b.translation()).norm(), 0.001) << r.pose.translation().transpose();
-  // The target was 0.01 degree; 0.015 here, from points on edges and corners
-  // whose planes are not theirs (docs/registration.md, "Status").
-  EXPECT_LT(angle_deg(r.pose, b), 0.02);
+  EXPECT_LT(angle_deg(r.pose, b), 0.01);
   EXPECT_GT(r.correction_m, 0.03);
 }
 
@@ -368,7 +366,7 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
 
 // Within 15 m the hall's walls are in view, and the same drift is undone.
 // x, y and yaw are then seen by the few of the 2048 registration points on
-// walls, below the default bound on weakly seen directions (with it, 5.6 cm
+// walls, below the default bound on weakly seen directions (with it, 5.9 cm
 // or more ATE is left): this hand-held sensor takes the lower bound. Prints
 // the trajectory errors (docs/registration.md quotes them).
 TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {

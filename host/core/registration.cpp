@@ -27,6 +27,15 @@ constexpr double kStepDisplacement = 1e-3;  // m
 // error then flips sign at half its size, no worse than the twofold; at
 // the twofold it falls fourfold.
 constexpr double kStepGain = 1.5;
+// The robust kernel's width: a third of the correspondence distance at the
+// first iteration, then this many times the last residual's weighted RMS
+// (the inliers' spread: a robust scale), within kMinKernel and that third.
+// At the true pose, points whose plane is not theirs (box edges and
+// corners) keep residuals that pull in proportion to the width; the
+// narrower width leaves less of that bias.
+constexpr double kKernelPerResidual = 2.0;
+// Not below the map's own noise: voxels' means of the sensor's ranges.
+constexpr double kMinKernel = 0.01;  // m
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
 constexpr double kJumpDistances = 3.0;  // registration distances
@@ -132,14 +141,16 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
   res.ran = true;
   res.points = points;
   res.pose = prior;
-  const double tau = max_distance(), kernel = tau / 3.0;
+  const double tau = max_distance(), widest = tau / 3.0;
   res.max_distance_m = tau;
-  const auto max_dist_sq = static_cast<float>(tau * tau), kernel_sq = static_cast<float>(kernel * kernel);
+  const auto max_dist_sq = static_cast<float>(tau * tau);
+  double kernel = widest;
   const auto needed =
       std::max(kMinCorrespondences, static_cast<std::uint32_t>(std::ceil(kMinCorrespondenceShare * points)));
   Pose3 pose = prior;
   for (std::uint32_t it = 0; it < params_.registration_iterations; ++it) {
-    const RegistrationSystem s = backend.registration_system(rigid_of(pose), max_dist_sq, kernel_sq);
+    const RegistrationSystem s =
+        backend.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
     res.iterations = it + 1;
     res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
     const double weight = term(s, 0) + term(s, 3) + term(s, 5);  // H's translation diagonal
@@ -155,6 +166,7 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
       break;
     }
     pose = apply_step(pose, kStepGain * step.delta);
+    kernel = std::clamp(kKernelPerResidual * res.residual_m, std::min(kMinKernel, widest), widest);
     if (step.delta.head<3>().norm() < kStepDisplacement &&
         lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement)
       break;
