@@ -34,7 +34,8 @@ constexpr double kStepGain = 1.5;
 // corners) keep residuals that pull in proportion to the width; the
 // narrower width leaves less of that bias.
 constexpr double kKernelPerResidual = 2.0;
-// Not below the map's own noise: voxels' means of the sensor's ranges.
+// Not below the sensor's own noise (an RS-16's is +-2 cm): a narrower
+// width weighs down the inliers themselves.
 constexpr double kMinKernel = 0.01;  // m
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
