@@ -424,12 +424,12 @@ TEST(Registration, TheStepSolvesWhatTheGeometryFixesAndHoldsTheRest) {
   set(5, 5, 100);
   s[ESOC_REG_G + 0] = static_cast<std::int64_t>(-1.0 * ESOC_REG_ONE);  // asks for +0.01 m on x
   s[ESOC_REG_G + 2] = static_cast<std::int64_t>(-5.0 * ESOC_REG_ONE);  // z: no curvature, must stay
-  const RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, 0.05);
+  const RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, Params{}.registration_degeneracy);
   EXPECT_FALSE(step.degenerate);
   EXPECT_EQ(step.held, 1u);
   EXPECT_NEAR(step.delta(0), 0.01, 1e-9);
   EXPECT_NEAR(step.delta(2), 0.0, 1e-12);
-  EXPECT_TRUE(solve_step(RegistrationSystem{}, Registration::Planar, 1.0, 0.05).degenerate);
+  EXPECT_TRUE(solve_step(RegistrationSystem{}, Registration::Planar, 1.0, Params{}.registration_degeneracy).degenerate);
 }
 
 }  // namespace
