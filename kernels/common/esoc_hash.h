@@ -68,14 +68,26 @@ ESOC_FN esoc_u64 esoc_voxel_key(esoc_p3f w, float inv_leaf) {
   return (cx | cy | cz) < 2u * ESOC_KEY_HALF ? key : ESOC_EMPTY_KEY;
 }
 
-/* splitmix64's finaliser: every key bit reaches every slot bit. */
-ESOC_FN esoc_u64 esoc_key_hash(esoc_u64 k) {
-  k ^= k >> 30;
-  k *= ESOC_U64(0xbf58476d1ce4e5b9);
-  k ^= k >> 27;
-  k *= ESOC_U64(0x94d049bb133111eb);
-  k ^= k >> 31;
-  return k;
+/* v rotated left by r, 0 < r < 32. */
+ESOC_FN esoc_u32 esoc_rotl32(esoc_u32 v, esoc_u32 r) { return (v << r) | (v >> (32u - r)); }
+
+/* The key's slot hash: the three 21-bit cells mixed by the first four rounds
+ * of Bob Jenkins' lookup3 final(), xor, subtract and rotate only, so that a
+ * probe site takes no DSP block on the FPGA (a 64-bit multiplicative mix
+ * takes 12). Every key bit reaches every slot bit; on esoc-lam's maps its
+ * probe counts are those of a random hash (docs/de1soc.md). */
+ESOC_FN esoc_u32 esoc_key_hash(esoc_u64 key) {
+  esoc_u32 field = 2u * ESOC_KEY_HALF - 1u;
+  esoc_u32 a = (esoc_u32)(key >> 42), b = (esoc_u32)(key >> 21) & field, c = (esoc_u32)key & field;
+  c ^= b;
+  c -= esoc_rotl32(b, 14u);
+  a ^= c;
+  a -= esoc_rotl32(c, 11u);
+  b ^= a;
+  b -= esoc_rotl32(a, 25u);
+  c ^= b;
+  c -= esoc_rotl32(b, 16u);
+  return c;
 }
 
 /* What becomes of one raw point in the hash engine, decided on its own (so
@@ -170,7 +182,7 @@ ESOC_FN esoc_u32 esoc_scan_mask(esoc_u32 n, esoc_u32 input_capacity, esoc_u32 ma
 }
 
 /* Linear probing over a power-of-two table. */
-ESOC_FN esoc_u32 esoc_first_slot(esoc_u64 key, esoc_u32 mask) { return (esoc_u32)(esoc_key_hash(key) & mask); }
+ESOC_FN esoc_u32 esoc_first_slot(esoc_u64 key, esoc_u32 mask) { return esoc_key_hash(key) & mask; }
 ESOC_FN esoc_u32 esoc_next_slot(esoc_u32 slot, esoc_u32 mask) { return (slot + 1u) & mask; }
 
 /* The key of the cell at offset (dx, dy, dz), each in {-1, 0, 1}, from the
