@@ -78,14 +78,13 @@ TEST(Cycles, ARevisitOnlyTransformsTheMap) {
   EXPECT_EQ(s.total, 5000 + 100);
 }
 
-TEST(Budget, TheHashProgramNeedsMoreDspBlocksThanTheCycloneVHas) {
+TEST(Budget, TheHashProgramFitsTheCycloneVsDspBlocks) {
   const Budget b = hash_budget(0.10);
   long sum = 0;
   for (const auto& u : b.dsp_uses) sum += u.dsps;
   EXPECT_EQ(b.dsps(), sum);
-  EXPECT_GT(b.dsps(), kDspBlocks);
-  ASSERT_EQ(b.problems().size(), 1u);
-  EXPECT_NE(b.problems()[0].find("DSP blocks"), std::string::npos);
+  EXPECT_LE(b.dsps(), kDspBlocks);
+  EXPECT_TRUE(b.fits());
 }
 
 TEST(HashCycles, LinearProbingCostsTheTextbookProbes) {
@@ -111,7 +110,7 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   EXPECT_DOUBLE_EQ(s.points, 1000 * 44.0 / 32 + 100);
   EXPECT_DOUBLE_EQ(s.scan, 1000 + 100 + 800 * probes_hit(200.0 / (1 << 30)) * 2 * 40);  // two dependent reads
   EXPECT_DOUBLE_EQ(s.merge, 200 * 40 + 100);
-  EXPECT_DOUBLE_EQ(s.refit, 270 * (27 * 2 + 40 + 16 * 8) + 100);
+  EXPECT_DOUBLE_EQ(s.refit, 270 * (27 * 2 + 40 + 16 * 8 + (11 + 16 * 2) + 3 * 2 * 8) + 100);
   EXPECT_EQ(s.rows, 0);
   EXPECT_DOUBLE_EQ(s.total, s.points + s.scan + s.merge + s.refit);
   // Registration: per iteration, 8 candidate reads per point at the random
@@ -121,6 +120,10 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   const HashStageCycles r = hash_scan_cycles(w, a);
   EXPECT_DOUBLE_EQ(r.rows, 3 * (2048 * 8 * 2 + 40));
   EXPECT_DOUBLE_EQ(r.sum, 3 * (2048 * 29 * 8 / 32.0 + 100));
+  // A memory fast enough leaves the row's loop of 6 the bound.
+  HashAssumptions fast = a;
+  fast.random_interval = 0.5;
+  EXPECT_DOUBLE_EQ(hash_scan_cycles(w, fast).rows, 3 * (2048 * 6 + 40));
   // A scan the gate skips is registered, not merged.
   w.outcome = Outcome::Skipped;
   EXPECT_DOUBLE_EQ(hash_scan_cycles(w, a).total, r.rows + r.sum);

@@ -6,7 +6,7 @@
 #   esoc_aocx           aoc: the hardware bitstream esoc_lam.aocx (hours)
 # for the paper engine's program (kernels/paper/), and esoc_hash_aocx_emulator,
 # esoc_hash_aoc_report, esoc_hash_aocx (esoc_hash.aocx) for the hash engine's
-# (kernels/hash/; neither verified here, the hash one not modelled either).
+# (kernels/hash/; neither verified here).
 # The capacities are baked into a program; the host checks them when it loads it.
 
 # The resource budget and cycle model: plain C++, built and tested everywhere.
@@ -17,8 +17,10 @@ target_link_libraries(esoc_fpga_model PUBLIC esoc::core)
 add_executable(esoc-fpga-model model/main.cpp)
 target_link_libraries(esoc-fpga-model PRIVATE esoc::fpga_model esoc::cli_support esoc::io)
 if(ESOC_BUILD_TESTS)
-  # The paper's configuration must fit the Cyclone V; a doubled map must not.
+  # The paper's configuration and the hash program must fit the Cyclone V; a
+  # doubled map must not.
   add_test(NAME Board.PaperConfigurationFitsTheCycloneV COMMAND esoc-fpga-model budget)
+  add_test(NAME Board.HashProgramFitsTheCycloneV COMMAND esoc-fpga-model budget --engine hash)
   add_test(NAME Board.DoubledMapDoesNotFit COMMAND esoc-fpga-model budget --map-capacity 32768)
   set_tests_properties(Board.DoubledMapDoesNotFit PROPERTIES WILL_FAIL TRUE)
 endif()

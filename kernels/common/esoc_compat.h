@@ -42,6 +42,26 @@ typedef std::uint64_t esoc_u64;
 #endif
 #endif
 
+/* Short loops whose iterations are to share one set of multipliers on the
+ * FPGA (ESOC_ONE_AT_A_TIME) or to have a copy each (ESOC_UNROLLED): the
+ * Cyclone V has 87 DSP blocks (docs/de1soc.md), and aoc and i++ may unroll
+ * a loop of constant trip count unasked. A CPU has the multipliers, so there
+ * both unroll. The arithmetic is the same either way. */
+#if defined(INTELFPGA_CL) || defined(__INTELFPGA_COMPILER__)
+#define ESOC_ONE_AT_A_TIME _Pragma("unroll 1")
+#define ESOC_UNROLLED _Pragma("unroll")
+#elif defined(ESOC_OPENCL)
+#define ESOC_ONE_AT_A_TIME _Pragma("unroll")
+#define ESOC_UNROLLED _Pragma("unroll")
+#elif defined(__GNUC__) && !defined(__clang__)
+/* GCC leaves a loop whose body holds a condition rolled unless asked. */
+#define ESOC_ONE_AT_A_TIME _Pragma("GCC unroll 8")
+#define ESOC_UNROLLED _Pragma("GCC unroll 8")
+#else
+#define ESOC_ONE_AT_A_TIME
+#define ESOC_UNROLLED
+#endif
+
 /* semantics step 3: round half to even, for |v| < 2^31, from the truncating
  * float-to-int conversion: v minus its integer part is exact, and the tie rule
  * is a select. No libm call, no double logic on the FPGA, and no branches on

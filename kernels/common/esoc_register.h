@@ -57,14 +57,6 @@ ESOC_FN esoc_p3f esoc_sub(esoc_p3f a, esoc_p3f b) {
   return d;
 }
 
-ESOC_FN esoc_p3f esoc_cross(esoc_p3f a, esoc_p3f b) {
-  esoc_p3f c;
-  c.x = a.y * b.z - a.z * b.y;
-  c.y = a.z * b.x - a.x * b.z;
-  c.z = a.x * b.y - a.y * b.x;
-  return c;
-}
-
 ESOC_FN esoc_p3f esoc_slot_point(ESOC_GLOBAL const esoc_map_slot *s) {
   esoc_p3f p;
   p.x = s->x;
@@ -73,15 +65,31 @@ ESOC_FN esoc_p3f esoc_slot_point(ESOC_GLOBAL const esoc_map_slot *s) {
   return p;
 }
 
-/* A symmetric 3x3 matrix: xx, xy, xz, yy, yz, zz. */
-typedef struct { float xx, xy, xz, yy, yz, zz; } esoc_sym3;
+/* The products of the plane fit and of a row that run once per fit or per
+ * point, written as loops whose iterations share their multipliers on the
+ * FPGA (ESOC_ONE_AT_A_TIME; docs/de1soc.md, the DSP budget): vectors as
+ * float[3], symmetric 3x3 matrices as their six terms xx, xy, xz, yy, yz, zz.
+ * Sums run in the order the straight-line form has, from zero. */
+ESOC_FN float esoc_dot_shared(const float *a, const float *b) {
+  float s = 0.0f;
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i) s += a[i] * b[i];
+  return s;
+}
 
-ESOC_FN esoc_p3f esoc_sym3_apply(esoc_sym3 m, esoc_p3f v) {
-  esoc_p3f r;
-  r.x = m.xx * v.x + m.xy * v.y + m.xz * v.z;
-  r.y = m.xy * v.x + m.yy * v.y + m.yz * v.z;
-  r.z = m.xz * v.x + m.yz * v.y + m.zz * v.z;
-  return r;
+/* a x b, a component at a time. */
+ESOC_FN void esoc_cross_shared(const float *a, const float *b, float *out) {
+  const esoc_i32 next[3] = {1, 2, 0}, last[3] = {2, 0, 1};
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i) out[i] = a[next[i]] * b[last[i]] - a[last[i]] * b[next[i]];
+}
+
+/* m v for the symmetric m, a row at a time. */
+ESOC_FN void esoc_sym3_apply(const float *m, const float *v, float *out) {
+  const esoc_i32 term[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5}; /* (row, column) -> term */
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i)
+    out[i] = m[term[3 * i]] * v[0] + m[term[3 * i + 1]] * v[1] + m[term[3 * i + 2]] * v[2];
 }
 
 /* Fits the plane of the map voxel in slot `at`: the covariance of the voxels
@@ -91,10 +99,10 @@ ESOC_FN esoc_p3f esoc_sym3_apply(esoc_sym3 m, esoc_p3f v) {
  * step rescaled by its largest component), from the axis of least spread;
  * only +, -, *, / and one sqrt, each rounded the IEEE way on every backend. */
 ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_u32 at) {
+  const esoc_i32 row_of[6] = {0, 0, 0, 1, 1, 2}, column_of[6] = {0, 1, 2, 1, 2, 2};
   esoc_p3f c = esoc_slot_point(map + at);
   esoc_u64 key = map[at].key;
-  float n = 0.0f, sx = 0.0f, sy = 0.0f, sz = 0.0f;
-  esoc_sym3 s2 = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+  float n = 0.0f, s1[3] = {0.0f, 0.0f, 0.0f}, s2[6] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
   for (esoc_i32 d = 0; d < 27; ++d) {
     esoc_u64 other = esoc_offset_key(key, d / 9 - 1, d / 3 % 3 - 1, d % 3 - 1);
     if (other == ESOC_EMPTY_KEY) continue;
@@ -102,63 +110,66 @@ ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_
     if (map[slot].key != other) continue;
     esoc_p3f p = esoc_sub(esoc_slot_point(map + slot), c);
     n += 1.0f;
-    sx += p.x;
-    sy += p.y;
-    sz += p.z;
-    s2.xx += p.x * p.x;
-    s2.xy += p.x * p.y;
-    s2.xz += p.x * p.z;
-    s2.yy += p.y * p.y;
-    s2.yz += p.y * p.z;
-    s2.zz += p.z * p.z;
+    s1[0] += p.x;
+    s1[1] += p.y;
+    s1[2] += p.z;
+    s2[0] += p.x * p.x;
+    s2[1] += p.x * p.y;
+    s2[2] += p.x * p.z;
+    s2[3] += p.y * p.y;
+    s2[4] += p.y * p.z;
+    s2[5] += p.z * p.z;
   }
   map[at].nx = map[at].ny = map[at].nz = 0;
   map[at].planar = 0;
   if (n < (float)ESOC_PLANE_MIN_VOXELS) return;
-  float inv_n = 1.0f / n, mx = sx * inv_n, my = sy * inv_n, mz = sz * inv_n;
-  esoc_sym3 cov;
-  cov.xx = s2.xx * inv_n - mx * mx;
-  cov.xy = s2.xy * inv_n - mx * my;
-  cov.xz = s2.xz * inv_n - mx * mz;
-  cov.yy = s2.yy * inv_n - my * my;
-  cov.yz = s2.yz * inv_n - my * mz;
-  cov.zz = s2.zz * inv_n - mz * mz;
-  float trace = cov.xx + cov.yy + cov.zz;
+  float inv_n = 1.0f / n, mean[3], cov[6];
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i) mean[i] = s1[i] * inv_n;
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 e = 0; e < 6; ++e) cov[e] = s2[e] * inv_n - mean[row_of[e]] * mean[column_of[e]];
+  float trace = cov[0] + cov[3] + cov[5];
   if (!(trace > 0.0f)) return;
-  esoc_sym3 m = cov;
-  m.xx = trace - cov.xx;
-  m.yy = trace - cov.yy;
-  m.zz = trace - cov.zz;
-  m.xy = -cov.xy;
-  m.xz = -cov.xz;
-  m.yz = -cov.yz;
-  esoc_p3f v;
-  v.x = (float)((cov.xx <= cov.yy) & (cov.xx <= cov.zz));
-  v.y = (float)((v.x == 0.0f) & (cov.yy <= cov.zz));
-  v.z = (float)((v.x == 0.0f) & (v.y == 0.0f));
+  float m[6] = {trace - cov[0], -cov[1], -cov[2], trace - cov[3], -cov[4], trace - cov[5]};
+  float v[3];
+  v[0] = (float)((cov[0] <= cov[3]) & (cov[0] <= cov[5]));
+  v[1] = (float)((v[0] == 0.0f) & (cov[3] <= cov[5]));
+  v[2] = (float)((v[0] == 0.0f) & (v[1] == 0.0f));
+  ESOC_ONE_AT_A_TIME
   for (esoc_i32 k = 0; k < ESOC_POWER_STEPS; ++k) {
-    v = esoc_sym3_apply(m, v);
-    float big = esoc_fabsf(v.x) > esoc_fabsf(v.y) ? esoc_fabsf(v.x) : esoc_fabsf(v.y);
-    big = esoc_fabsf(v.z) > big ? esoc_fabsf(v.z) : big;
+    float u[3];
+    esoc_sym3_apply(m, v, u);
+    float big = esoc_fabsf(u[0]) > esoc_fabsf(u[1]) ? esoc_fabsf(u[0]) : esoc_fabsf(u[1]);
+    big = esoc_fabsf(u[2]) > big ? esoc_fabsf(u[2]) : big;
     if (!(big > 0.0f)) return;
-    v.x = v.x / big;
-    v.y = v.y / big;
-    v.z = v.z / big;
+    v[0] = u[0] / big;
+    v[1] = u[1] / big;
+    v[2] = u[2] / big;
   }
-  float len = esoc_sqrtf(esoc_dot(v, v));
-  v.x = v.x / len;
-  v.y = v.y / len;
-  v.z = v.z / len;
+  float len = esoc_sqrtf(esoc_dot_shared(v, v));
+  v[0] = v[0] / len;
+  v[1] = v[1] / len;
+  v[2] = v[2] / len;
   /* The other two eigenvalues from the trace and the trace of C^2. */
-  float least = esoc_dot(v, esoc_sym3_apply(cov, v));
-  float sum = trace - least;
-  float squares = cov.xx * cov.xx + cov.yy * cov.yy + cov.zz * cov.zz +
-                  2.0f * (cov.xy * cov.xy + cov.xz * cov.xz + cov.yz * cov.yz) - least * least;
+  float cv[3];
+  esoc_sym3_apply(cov, v, cv);
+  float least = esoc_dot_shared(v, cv);
+  float sum = trace - least, diagonal = 0.0f, off_diagonal = 0.0f;
+  const esoc_i32 diagonal_term[3] = {0, 3, 5}, off_diagonal_term[3] = {1, 2, 4};
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i) {
+    diagonal += cov[diagonal_term[i]] * cov[diagonal_term[i]];
+    off_diagonal += cov[off_diagonal_term[i]] * cov[off_diagonal_term[i]];
+  }
+  float squares = diagonal + 2.0f * off_diagonal - least * least;
   float gap_sq = 2.0f * squares - sum * sum; /* (l1 - l2)^2 */
   float middle = 0.5f * (sum - esoc_sqrtf(gap_sq > 0.0f ? gap_sq : 0.0f));
-  map[at].nx = (esoc_i16)esoc_round_to_int(v.x * ESOC_NORMAL_ONE);
-  map[at].ny = (esoc_i16)esoc_round_to_int(v.y * ESOC_NORMAL_ONE);
-  map[at].nz = (esoc_i16)esoc_round_to_int(v.z * ESOC_NORMAL_ONE);
+  esoc_i16 normal[3];
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 i = 0; i < 3; ++i) normal[i] = (esoc_i16)esoc_round_to_int(v[i] * ESOC_NORMAL_ONE);
+  map[at].nx = normal[0];
+  map[at].ny = normal[1];
+  map[at].nz = normal[2];
   map[at].planar = (esoc_u16)(least <= ESOC_PLANE_FLATNESS * middle);
 }
 
@@ -233,23 +244,24 @@ ESOC_FN void esoc_reg_row(esoc_p3f p, esoc_rigid pose, ESOC_GLOBAL const esoc_ma
   }
   float k = kernel_sq / (kernel_sq + r * r);
   float w = k * k;
-  esoc_p3f t;
-  t.x = pose.tx;
-  t.y = pose.ty;
-  t.z = pose.tz;
-  esoc_p3f arm = esoc_cross(esoc_sub(q, t), n);
-  float j[6];
+  float j[6], lever[3];
   j[0] = n.x;
   j[1] = n.y;
   j[2] = n.z;
-  j[3] = arm.x;
-  j[4] = arm.y;
-  j[5] = arm.z;
-  esoc_i32 at = 0;
+  lever[0] = q.x - pose.tx;
+  lever[1] = q.y - pose.ty;
+  lever[2] = q.z - pose.tz;
+  esoc_cross_shared(lever, j, j + 3);
+  /* A row of the upper triangle per iteration, its terms from `first`. */
+  esoc_i32 first = 0;
+  ESOC_ONE_AT_A_TIME
   for (esoc_i32 a = 0; a < 6; ++a) {
     float wa = w * j[a];
-    for (esoc_i32 b = a; b < 6; ++b) row[at++] = esoc_round_to_i64(wa * j[b] * ESOC_REG_ONE);
+    ESOC_UNROLLED
+    for (esoc_i32 b = 0; b < 6; ++b)
+      if (b >= a) row[first + b - a] = esoc_round_to_i64(wa * j[b] * ESOC_REG_ONE);
     row[ESOC_REG_G + a] = esoc_round_to_i64(wa * r * ESOC_REG_ONE);
+    first += 6 - a;
   }
   row[ESOC_REG_E] = esoc_round_to_i64(w * r * r * ESOC_REG_ONE);
   row[ESOC_REG_N] = 1;

@@ -55,8 +55,10 @@ HashStageCycles hash_scan_cycles(const HashWork& w, const HashAssumptions& a) {
     const double n = w.registration_points;
     // register_rows, data-parallel: each point's up to 8 candidate cells
     // (its own, then the 2x2x2 near its corner), independent reads the
-    // pipeline overlaps, so the memory's random rate bounds it.
-    s.rows = w.iterations * (n * 8 * probes_hit(map_load) * a.random_interval + lat);
+    // pipeline overlaps, so the memory's random rate bounds it, unless the
+    // row's loop of 6 (a row of J^T W J an iteration) is slower.
+    const double per_point = std::max(8 * probes_hit(map_load) * a.random_interval, 6 * ii);
+    s.rows = w.iterations * (n * per_point + lat);
     // register_sum: the rows stream in (29 64-bit terms each).
     s.sum = w.iterations * (std::max(ii * n, n * ESOC_REG_TERMS * 8 / a.stream_bytes_per_cycle) + fill);
   }
@@ -75,9 +77,15 @@ HashStageCycles hash_scan_cycles(const HashWork& w, const HashAssumptions& a) {
     // new voxel's slot written (the sparse-neighbour test is not counted).
     s.merge = voxels * probes_miss(map_load) * lat + fill;
     // hash_refit: per appended voxel up to 27 plane fits, each 27
-    // independent neighbour reads and the 16 dependent power-method steps.
+    // independent neighbour reads, the 16 dependent power-method steps, and
+    // what its loops that share multipliers add to the straight-line form:
+    // a cycle per further iteration of the mean (3), covariance (6), C v
+    // and normal (3 each) and of each step's rows (3), and a floating-point
+    // step per further term of its three sums of 3 (norm, least, squares).
     const double fits = 27.0 * c[ESOC_C_MAP_APPENDED];
-    s.refit = fits * (27 * probes_hit(map_load) * a.random_interval + lat + ESOC_POWER_STEPS * a.fp_latency) + fill;
+    const double shared = ii * (2 + 5 + 2 + 2 + ESOC_POWER_STEPS * 2) + 3 * 2 * a.fp_latency;
+    s.refit = fits * (27 * probes_hit(map_load) * a.random_interval + lat + ESOC_POWER_STEPS * a.fp_latency + shared) +
+              fill;
   }
   s.total = s.points + s.scan + s.merge + s.refit + s.rows + s.sum;
   return s;

@@ -84,16 +84,20 @@ Budget hash_budget(double bsp_reserve) {
   b.bsp_reserve = bsp_reserve;
   // Counted from the per-point functions each kernel calls (kernels/common/),
   // a multiplier per product the kernel computes: aoc builds each operation
-  // of a pipelined loop in its own hardware, whichever loop it is in.
+  // of a pipelined loop in its own hardware, whichever loop it is in, and a
+  // loop kept rolled (ESOC_ONE_AT_A_TIME) once for all its iterations. Index
+  // arithmetic on loop counters below 32 is taken to be logic.
   b.dsp_uses = {
       {"hash_points: scope x*x y*y z*z, floor z*scale, rotation 9, key w*inv_leaf 3, fixed w*scale 3",
        3 + 1 + 9 + 3 + 3},
-      {"hash_scan: key hash (scan table)", kDspPerKeyHash},
-      {"hash_merge: key hash (map table, scan table), centroid to metres 3", 2 * kDspPerKeyHash + 3},
-      {"hash_refit: key hash x2, covariance 6 + 15, power step 9, norm 3, eigenvalues 9 + 3 + 11",
-       2 * kDspPerKeyHash + 6 + 15 + 9 + 3 + 9 + 3 + 11},
-      {"register_rows: key hash, rotation 9, key 3, distance 3, residual 3 + 1, weight 1, lever 6, rows 6 + 21 + 6 + 1",
-       kDspPerKeyHash + 9 + 3 + 3 + 4 + 1 + 6 + 34},
+      {"hash_scan: none (the key hash is xor, subtract, rotate)", 0},
+      {"hash_merge: centroid to metres 3", 3},
+      {"hash_refit: covariance sums 6, mean 1, covariance 2, power step 3, norm 1, C v 3, least 1, "
+       "squares 2 + 1, gap 1, flatness 1, normal 1",
+       6 + 1 + 2 + 3 + 1 + 3 + 1 + 2 + 1 + 1 + 1 + 1},
+      {"register_rows: rotation 9, key 3, distance 3, residual 3 + 1, weight 1, lever 2, rows 1 + 6 + 1, "
+       "w r^2 2",
+       9 + 3 + 3 + 3 + 1 + 1 + 2 + 1 + 6 + 1 + 2},
       {"register_sum: 64-bit integer adds", 0},
   };
   return b;

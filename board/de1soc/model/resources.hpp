@@ -62,11 +62,10 @@ struct DesignOptions {
 Budget budget(const Params& params, const DesignOptions& options);
 
 // The hash engine's program (kernels/hash/): its tables live in DDR (see
-// cycles.hpp), so its cost is DSP blocks. Each 64-bit product of the key
-// hash (two per probe site) is assumed to take 6 blocks: the low 64 bits
-// from 27-bit limbs need the limb products (0,0) (0,1) (1,0) (0,2) (1,1)
-// (2,0).
-constexpr long kDspPerKeyHash = 2 * 6;
+// cycles.hpp), so its cost is DSP blocks. The key hash is xor, subtract and
+// rotate (no block); the products of a plane fit and of a registration row
+// that run once per fit or per point share their multipliers in loops
+// (ESOC_ONE_AT_A_TIME).
 Budget hash_budget(double bsp_reserve);
 
 }  // namespace esoc::fpga
