@@ -1,7 +1,9 @@
 // Real recordings from tests/data: every scan parses and both backends
 // agree on it; the BALM sequence maps to the end with equal maps.
+#include <cstdio>
 #include <filesystem>
 
+#include "esoc_hash.h"
 #include "folder_source.hpp"
 #include "pcd.hpp"
 #include "pipeline.hpp"
@@ -70,14 +72,47 @@ struct BalmRun {
   std::vector<float> map;
 };
 
-BalmRun map_balm(const std::string& backend, const Params& p) {
-  const Sequence seq = Sequence::open(test_data("balm_indoor_5m"));
+BalmRun map_balm(const std::string& backend, const Params& p, const std::string& folder = "balm_indoor_5m") {
+  const Sequence seq = Sequence::open(test_data(folder));
   Pipeline pipeline = make_pipeline(backend, p);
   BalmRun run;
   FolderSource source(seq);
   for (Scan scan; source.next(scan);) run.records.push_back(pipeline.process(scan.index, scan.xyz, *scan.pose));
   run.map = pipeline.map(Frame::World);
   return run;
+}
+
+// The key hash (four rounds of lookup3's final(), no multiplier) spreads a
+// real map's keys like a random hash: linear probing's mean probes per hit
+// within 3 % of Knuth's expectation at the load (a third here).
+TEST(RealData, BalmsMapKeysProbeLikeARandomHash) {
+  Params p = hash_engine_defaults(Params{});
+  p.max_range_m = 15.0;
+  p.floor_z_m = -100.0;
+  p.registration = Registration::Off;
+  const std::vector<float> map = map_balm("reference", p, "balm_indoor_15m").map;
+  std::uint32_t slots = 2;
+  while (slots < 2 * map.size() / 3) slots <<= 1;
+  const std::uint32_t mask = slots - 1;
+  std::vector<std::uint64_t> table(slots, ESOC_EMPTY_KEY);
+  // A key's probes when it is found equal those when it went in. A centroid
+  // rounded onto its cell's far face shares the next cell's key: once only.
+  double probes = 0;
+  std::uint32_t keys = 0;
+  for (std::size_t i = 0; i < map.size(); i += 3) {
+    const esoc_u64 key = esoc_voxel_key(esoc_p3f{map[i], map[i + 1], map[i + 2]}, p.hash_inv_leaf());
+    std::uint32_t slot = esoc_first_slot(key, mask), n = 1;
+    for (; table[slot] != ESOC_EMPTY_KEY && table[slot] != key; ++n) slot = esoc_next_slot(slot, mask);
+    if (table[slot] == key) continue;
+    table[slot] = key;
+    probes += n;
+    ++keys;
+  }
+  const double load = double(keys) / slots, knuth = 0.5 * (1 + 1 / (1 - load));
+  std::printf("BALM 15 m: %u keys, load %.3f, %.4f probes per hit (random hash %.4f)\n", keys, load, probes / keys,
+              knuth);
+  EXPECT_GT(keys, 10000u);
+  EXPECT_NEAR(probes / keys, knuth, 0.03 * knuth);
 }
 
 class Balm : public ::testing::TestWithParam<double> {};
