@@ -94,18 +94,19 @@ TEST(RealData, BalmsMapKeysProbeLikeARandomHash) {
   std::uint32_t slots = 2;
   while (slots < 2 * map.size() / 3) slots <<= 1;
   const std::uint32_t mask = slots - 1;
-  std::vector<std::uint64_t> table(slots, ESOC_EMPTY_KEY);
-  // A key's probes when it is found equal those when it went in. A centroid
-  // rounded onto its cell's far face shares the next cell's key: once only.
+  std::vector<esoc_map_slot> table(slots);
+  for (esoc_map_slot& t : table) t.key = ESOC_EMPTY_KEY;
+  // The engine's own probe (esoc_map_find); a key's probes when it is found
+  // equal those when it went in. A centroid rounded onto its cell's far face
+  // shares the next cell's key: once only.
   double probes = 0;
   std::uint32_t keys = 0;
   for (std::size_t i = 0; i < map.size(); i += 3) {
     const esoc_u64 key = esoc_voxel_key(esoc_p3f{map[i], map[i + 1], map[i + 2]}, p.hash_inv_leaf());
-    std::uint32_t slot = esoc_first_slot(key, mask), n = 1;
-    for (; table[slot] != ESOC_EMPTY_KEY && table[slot] != key; ++n) slot = esoc_next_slot(slot, mask);
-    if (table[slot] == key) continue;
-    table[slot] = key;
-    probes += n;
+    const std::uint32_t slot = esoc_map_find(table.data(), key, mask);
+    if (table[slot].key == key) continue;
+    table[slot].key = key;
+    probes += ((slot - esoc_first_slot(key, mask)) & mask) + 1;
     ++keys;
   }
   const double load = double(keys) / slots, knuth = 0.5 * (1 + 1 / (1 - load));
