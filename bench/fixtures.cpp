@@ -6,7 +6,7 @@
 
 #include "backend_factory.hpp"
 #include "param_table.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "sequence.hpp"
 #include "trajectory.hpp"
 
@@ -18,7 +18,7 @@ const ScanSet& simulated_scans(std::size_t count) {
     const sim::World world = sim::furnished_room(1);
     const std::vector<Pose3> loop = sim::loop_around_table(sim::Drive{});
     std::mt19937_64 rng(1);
-    sim::Rs16 sensor;
+    sim::Lidar sensor;
     sensor.range_noise_m = 0.01;
     for (std::size_t i = 0; i < count; ++i) {
       const Pose3& pose = loop[(5 * i) % loop.size()];
@@ -69,7 +69,7 @@ const RegistrationCases& registration_cases() {
     const sim::World world = sim::furnished_room(1);
     const std::vector<Pose3> loop = sim::loop_around_table(sim::Drive{});
     std::mt19937_64 rng(7);
-    sim::Rs16 sensor;
+    sim::Lidar sensor;
     sensor.range_noise_m = 0.02;
     std::normal_distribution<double> unit(0.0, 1.0);
     const double deg = M_PI / 180;

@@ -8,7 +8,7 @@
 #include "paper_engine.hpp"
 #include "pipeline.hpp"
 #include "pose.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
 
@@ -84,7 +84,7 @@ TEST(HlsComponents, WholeDriveMapsEqualTheReference) {
   std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   poses.resize(200);
   std::mt19937_64 rng(2);
-  sim::Rs16 sensor;
+  sim::Lidar sensor;
   sensor.range_noise_m = 0.01;
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));

@@ -75,10 +75,11 @@ target_include_directories(esoc_io PUBLIC io)
 find_package(PNG REQUIRED)
 target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG esoc::lzf nlohmann_json::nlohmann_json)
 
-# The simulated RS-16 in a furnished room.
+# The simulator: the RS-16 in a furnished room, a 64-beam LiDAR on a street.
 add_library(esoc_sim STATIC
   sim/odometry.cpp
-  sim/rs16.cpp
+  sim/lidar.cpp
+  sim/street.cpp
   sim/trajectory.cpp
   sim/world.cpp)
 add_library(esoc::sim ALIAS esoc_sim)

@@ -3,7 +3,7 @@
 #include "evaluate.hpp"
 #include "odometry.hpp"
 #include "pipeline.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
 
@@ -22,7 +22,7 @@ Simulated simulate(const sim::Drive& drive, const sim::OdometryErrors& errors, d
   s.truth = sim::loop_around_table(drive);
   s.odometry = sim::dead_reckon(s.truth, errors, 1);
   std::mt19937_64 rng(1);
-  sim::Rs16 sensor;
+  sim::Lidar sensor;
   sensor.range_noise_m = range_noise;
   for (const auto& pose : s.truth) s.scans.push_back(sim::scan(s.world, pose, sensor, rng));
   return s;

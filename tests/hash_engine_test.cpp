@@ -9,7 +9,7 @@
 #include "evaluate.hpp"
 #include "pipeline.hpp"
 #include "reference_stages.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
 
@@ -282,7 +282,7 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   const sim::World world = sim::furnished_room(1);
   const std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   std::mt19937_64 rng(1);
-  sim::Rs16 sensor;
+  sim::Lidar sensor;
   sensor.range_noise_m = 0.01;
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
@@ -319,7 +319,7 @@ TEST(HashEngine, ATiltedDriveMapsEqualOnBothBackendsAtTheDefaultCapacities) {
   poses.resize(150);
   std::mt19937_64 rng(2);
   std::vector<std::vector<float>> scans;
-  for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sim::Rs16{}, rng));
+  for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sim::Lidar{}, rng));
   Params p = hash_engine_defaults(Params{});
   auto map_with = [&](const std::string& backend) {
     Pipeline pipeline = make_pipeline(backend, p);

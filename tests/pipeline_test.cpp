@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "summary.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
@@ -27,7 +27,7 @@ MappedRun map_simulated(const std::string& backend, const Params& params, std::s
   std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   poses.resize(std::min(poses.size(), scans));
   std::mt19937_64 rng(3);
-  sim::Rs16 sensor;
+  sim::Lidar sensor;
   sensor.range_noise_m = 0.01;
   Pipeline pipeline = make_pipeline(backend, params);
   MappedRun run;
@@ -101,7 +101,7 @@ std::vector<float> map_with(const OpenClOptions& options, std::size_t scans, con
   poses.resize(scans);
   std::mt19937_64 rng(6);
   Pipeline pipeline(p, make_engine("opencl", p, options));
-  for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Rs16{}, rng), poses[i]);
+  for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Lidar{}, rng), poses[i]);
   return pipeline.map(Frame::World);
 }
 

@@ -9,8 +9,9 @@
 #include "odometry.hpp"
 #include "registration.hpp"
 #include "sequence.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
 #include "scan_source.hpp"
+#include "street.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
 #include "trajectory_error.hpp"
@@ -43,7 +44,7 @@ Pose3 moved(const Pose3& pose, double dx, double dy, double dz, double yaw_deg, 
 
 std::vector<float> scan_at(const sim::World& world, const Pose3& pose, std::uint64_t seed, double noise = 0) {
   std::mt19937_64 rng(seed);
-  sim::Rs16 sensor;
+  sim::Lidar sensor;
   sensor.range_noise_m = noise;
   return sim::scan(world, pose, sensor, rng);
 }
@@ -174,7 +175,7 @@ struct RealisticLoop {
   RealisticLoop() {
     odometry = sim::dead_reckon(truth, {0.02, 0.01, 0.002, 0.1}, 1);
     std::mt19937_64 rng(1);
-    sim::Rs16 sensor;
+    sim::Lidar sensor;
     sensor.range_noise_m = 0.02;
     for (const auto& pose : truth) scans.push_back(sim::scan(world, pose, sensor, rng));
   }
@@ -288,6 +289,42 @@ TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
   EXPECT_THROW(no_registration.process(0, loop.scans[0], std::nullopt), std::invalid_argument);
 }
 
+// A car on the simulated street, from its 64-beam scans alone (no poses),
+// mapped at 30 m with the voxels the command line takes there (range / 100)
+// and the road kept (--floor -100): the first 3 s, accelerating from 4 to
+// 10 m/s (scans 0.4-0.9 m apart), five street layouts. The first motion is
+// unknown: registration searches its whole reach, 0.6 m. On both backends,
+// the same poses.
+TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
+  Params p = hash_engine_defaults(Params{});
+  p.max_range_m = 30;
+  p.hash_leaf_m = 0.3;
+  p.floor_z_m = -100;
+  std::vector<Pose3> truth = sim::drive_down_street();
+  truth.resize(30);
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.range_noise_m = 0.02;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const sim::World street = sim::street(seed);
+    std::mt19937_64 rng(seed);
+    std::vector<std::vector<float>> scans;
+    for (const Pose3& pose : truth) scans.push_back(sim::scan(street, pose, sensor, rng));
+    std::vector<Pose3> used[2];
+    for (int b = 0; b < 2; ++b) {
+      Pipeline pipeline = make_pipeline(b == 0 ? "reference" : "opencl", p);
+      for (std::size_t i = 0; i < scans.size(); ++i) {
+        const ScanRecord r = pipeline.process(i, scans[i], std::nullopt);
+        EXPECT_EQ(r.registration.fallback, i == 0 ? "empty map" : nullptr) << seed << " " << i;
+        used[b].push_back(r.pose);
+      }
+    }
+    for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << seed << " " << i;
+    const eval::TrajectoryError t = eval::trajectory_error(used[0], truth);
+    EXPECT_LT(t.ate_aligned_m, 0.02) << seed;
+    EXPECT_LT(t.relative[1].translation_pct, 0.3) << seed;  // per 10 m
+  }
+}
+
 // BALM's poses (bundle-adjusted: the truth here) with a drift added: every
 // motion between consecutive scans gets a seeded error, its translation 3 %
 // longer plus 1 cm (sigma) per axis, and a turn of 0.5 degrees (sigma) about
@@ -394,42 +431,67 @@ TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
 }
 
 TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
-  Params p = reg_params();
-  for (const double bad : {0.0, -0.01, 1.0, std::nan("")}) {
-    p.registration_degeneracy = bad;
-    try {
-      p.validate();
-      ADD_FAILURE() << "bound " << bad << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("registration-degeneracy"), std::string::npos) << e.what();
+  for (const bool planar : {false, true}) {
+    Params p = reg_params();
+    double& bound = planar ? p.registration_degeneracy_no_odometry : p.registration_degeneracy;
+    const std::string name = planar ? "registration-degeneracy-no-odometry" : "registration-degeneracy:";
+    for (const double bad : {0.0, -0.01, 1.0, std::nan("")}) {
+      bound = bad;
+      try {
+        p.validate();
+        ADD_FAILURE() << name << " " << bad << " accepted";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      }
     }
+    bound = 0.005;
+    EXPECT_NO_THROW(p.validate());
   }
-  p.registration_degeneracy = 0.005;
-  EXPECT_NO_THROW(p.validate());
+}
+
+// The system's term (a, b), a <= b, set to v.
+void set_term(RegistrationSystem& s, int a, int b, double v) {
+  int k = 0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j, ++k)
+      if (i == a && j == b) s[k] = static_cast<std::int64_t>(v * ESOC_REG_ONE);
+}
+
+// The step with the default bounds, from an odometry prior or without one.
+RegistrationStep default_step(const RegistrationSystem& s, Registration mode, bool odometry) {
+  const Params p;
+  return solve_step(s, mode, 1.0, odometry ? p.registration_degeneracy : p.registration_degeneracy_no_odometry,
+                    p.registration_degeneracy);
 }
 
 TEST(Registration, TheStepSolvesWhatTheGeometryFixesAndHoldsTheRest) {
   // One term per direction: translation x and y seen, z not; rotations seen.
   RegistrationSystem s{};
-  auto set = [&](int a, int b, double v) {
-    int k = 0;
-    for (int i = 0; i < 6; ++i)
-      for (int j = i; j < 6; ++j, ++k)
-        if (i == a && j == b) s[k] = static_cast<std::int64_t>(v * ESOC_REG_ONE);
-  };
-  set(0, 0, 100);
-  set(1, 1, 100);
-  set(3, 3, 100);
-  set(4, 4, 100);
-  set(5, 5, 100);
+  for (const int a : {0, 1, 3, 4, 5}) set_term(s, a, a, 100);
   s[ESOC_REG_G + 0] = static_cast<std::int64_t>(-1.0 * ESOC_REG_ONE);  // asks for +0.01 m on x
   s[ESOC_REG_G + 2] = static_cast<std::int64_t>(-5.0 * ESOC_REG_ONE);  // z: no curvature, must stay
-  const RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, Params{}.registration_degeneracy);
+  const RegistrationStep step = default_step(s, Registration::SixDof, true);
   EXPECT_FALSE(step.degenerate);
   EXPECT_EQ(step.held, 1u);
   EXPECT_NEAR(step.delta(0), 0.01, 1e-9);
   EXPECT_NEAR(step.delta(2), 0.0, 1e-12);
-  EXPECT_TRUE(solve_step(RegistrationSystem{}, Registration::Planar, 1.0, Params{}.registration_degeneracy).degenerate);
+  EXPECT_TRUE(default_step(RegistrationSystem{}, Registration::Planar, true).degenerate);
+}
+
+TEST(Registration, WithoutOdometryAWeaklySeenYawIsSolvedAndAsWeakARollHeld) {
+  // Translations seen (weight 300); pitch seen; roll and yaw each seen at
+  // an eigenvalue of 0.02 per unit weight, between the two bounds.
+  RegistrationSystem s{};
+  for (const int a : {0, 1, 2, 4}) set_term(s, a, a, 100);
+  set_term(s, 3, 3, 0.02 * 300);
+  set_term(s, 5, 5, 0.02 * 300);
+  s[ESOC_REG_G + 3] = static_cast<std::int64_t>(-0.06 * ESOC_REG_ONE);  // would be 0.01 rad of roll
+  s[ESOC_REG_G + 5] = static_cast<std::int64_t>(-0.06 * ESOC_REG_ONE);  // asks for 0.01 rad of yaw
+  EXPECT_EQ(default_step(s, Registration::SixDof, true).held, 2u);  // odometry: both held
+  const RegistrationStep step = default_step(s, Registration::SixDof, false);
+  EXPECT_EQ(step.held, 1u);
+  EXPECT_NEAR(step.delta(3), 0.0, 1e-12);
+  EXPECT_NEAR(step.delta(5), 0.01, 1e-7);  // 0.06 in units of 2^-24
 }
 
 }  // namespace

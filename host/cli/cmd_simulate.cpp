@@ -12,7 +12,8 @@
 #include "odometry.hpp"
 #include "poses.hpp"
 #include "progress.hpp"
-#include "rs16.hpp"
+#include "lidar.hpp"
+#include "street.hpp"
 #include "trajectory.hpp"
 #include "world_file.hpp"
 
@@ -34,7 +35,10 @@ int run_simulate(const std::vector<std::string>& tokens) {
   // and TurtleBot-like odometry: 2 % wheel scale, 1 % gyro scale, gyro bias
   // walk 0.002 rad/s per sqrt(s). Each can be set on its own.
   const bool realistic = args.enabled("realistic");
-  sim::Rs16 sensor;
+  const std::string scene = args.text("scene", "room");
+  if (scene != "room" && scene != "street") throw UsageError("--scene: expected room or street, not '" + scene + "'");
+  const bool street = scene == "street";
+  sim::Lidar sensor = street ? sim::sixty_four_beams() : sim::Lidar{};
   sensor.range_noise_m = args.number("range-noise", realistic ? 0.02 : 0.0);
   sim::OdometryErrors odo;
   odo.wheel_scale = args.number("wheel-scale", realistic ? 0.02 : 0.0);
@@ -45,7 +49,8 @@ int run_simulate(const std::vector<std::string>& tokens) {
   if (sensor.range_noise_m < 0) throw UsageError("--range-noise: expected a non-negative standard deviation");
   if (odo.gyro_walk < 0) throw UsageError("--gyro-walk: expected a non-negative density");
   if (std::fabs(drive.mount_pitch_deg) > 60) throw UsageError("--tilt: expected at most 60 degrees");
-  std::vector<Pose3> poses = sim::loop_around_table(drive);
+  if (street && drive.mount_pitch_deg != 0) throw UsageError("--tilt: only for --scene room");
+  std::vector<Pose3> poses = street ? sim::drive_down_street() : sim::loop_around_table(drive);
   const std::uint64_t scans = args.count("scans", poses.size());
   if (scans == 0) throw UsageError("--scans: expected at least 1");
   if (scans < poses.size()) poses.resize(scans);
@@ -60,7 +65,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
   fs::remove_all(tmp);
   try {
     fs::create_directories(tmp / "velodyne");
-    const sim::World world = sim::furnished_room(seed);
+    const sim::World world = street ? sim::street(seed) : sim::furnished_room(seed);
     std::mt19937_64 rng(seed);
     Progress progress("simulate", poses.size());
     std::string times;
@@ -86,9 +91,9 @@ int run_simulate(const std::vector<std::string>& tokens) {
     fs::remove_all(tmp, ignored);
     throw;
   }
-  std::printf("simulated %zu RS-16 scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
+  std::printf("simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
               "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg)\n",
-              poses.size(), out.string().c_str(), static_cast<unsigned long long>(seed), sensor.range_noise_m,
+              poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(), static_cast<unsigned long long>(seed), sensor.range_noise_m,
               odo.wheel_scale, odo.gyro_scale, odo.gyro_walk, drive.mount_pitch_deg);
   return 0;
 }

@@ -47,10 +47,13 @@ esoc-lam map --input DIR | --bag FILE --out MAP.pcd [options]
 
 esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
   writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),
-  times.txt and world.txt of a simulated RS-16 0.40 m above the floor of a
-  furnished room, driven round a table (straight runs, turns in place).
-  Deterministic for a seed.
-  --seed N [1]  --scans N [all]  --tilt DEG [0] (sensor pitched down on its mount)
+  times.txt and world.txt of a simulated drive. Deterministic for a seed.
+  --scene room|street    room [default]: an RS-16 0.40 m above the floor of a
+                         furnished room, driven round a table (straight runs,
+                         turns in place); street: a car's 64-beam LiDAR 1.73 m
+                         above a street of buildings, parked cars, poles and
+                         trees, 83 m at 4-10 m/s with a change of lane
+  --seed N [1]  --scans N [all]  --tilt DEG [0] (room: sensor pitched down on its mount)
   --realistic            range noise 0.02, wheel scale 0.02, gyro scale 0.01,
                          gyro walk 0.002 (each overridable):
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]

@@ -14,12 +14,12 @@ void HashEngine::run(Outcome o, const std::vector<float>& xyz, const ScanPose& a
   map_empty_ = false;
 }
 
-RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3& prior) {
-  if (!registers()) return MapEngine::align(xyz, prior);
+RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3& prior, PriorSource source) {
+  if (!registers()) return MapEngine::align(xyz, prior, source);
   RegistrationResult r;
   r.ran = true;
   r.pose = prior;
-  r.max_distance_m = registrar_.max_distance();
+  r.max_distance_m = registrar_.max_distance(source);
   if (map_empty_) {
     r.fallback = "empty map";
     return r;
@@ -29,7 +29,7 @@ RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3&
   for (const float v : points) sq += static_cast<double>(v) * v;
   const auto n = static_cast<std::uint32_t>(points.size() / 3);
   backend_->set_registration_points(points);
-  return registrar_.align(*backend_, prior, n, n > 0 ? std::sqrt(sq / n) : 0.0);
+  return registrar_.align(*backend_, prior, source, n, n > 0 ? std::sqrt(sq / n) : 0.0);
 }
 
 std::vector<float> HashEngine::map(Frame frame, const Pose3& map_pose) {

@@ -16,7 +16,8 @@ class HashEngine final : public MapEngine {
   Counters finish(StageTimes* times) override { return backend_->finish(times); }
   std::vector<float> map(Frame frame, const Pose3& map_pose) override;
   bool registers() const override { return params_.registration != Registration::Off; }
-  RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior) override;
+  RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior,
+                           PriorSource source = PriorSource::Odometry) override;
 
   HashBackend& backend() { return *backend_; }
 

@@ -13,7 +13,7 @@ std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& 
   return out;
 }
 
-RegistrationResult MapEngine::align(const std::vector<float>&, const Pose3& prior) {
+RegistrationResult MapEngine::align(const std::vector<float>&, const Pose3& prior, PriorSource) {
   RegistrationResult r;
   r.pose = prior;
   return r;

@@ -37,7 +37,8 @@ class MapEngine {
   // Whether align() registers scans to the map (the hash engine with
   // registration on); otherwise it returns the prior as it is.
   virtual bool registers() const { return false; }
-  virtual RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior);
+  virtual RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior,
+                                   PriorSource source = PriorSource::Odometry);
 };
 
 // Points of a map (packed xyz) under a rigid transform, in double.

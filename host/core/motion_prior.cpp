@@ -27,15 +27,22 @@ Pose3 planar_part(const Pose3& motion) {
 
 }  // namespace
 
-Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped) const {
+Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, PriorSource* source) const {
+  PriorSource ignored;
+  PriorSource& from = source ? *source : ignored;
   if (jumped) *jumped = false;
+  from = odometry ? PriorSource::Odometry : PriorSource::None;
   if (!last_) return odometry ? *odometry : Pose3::Identity();
   if (odometry && last_odometry_) {
     const Pose3 step = last_odometry_->inverse() * *odometry;
     if (step.translation().norm() <= jump_m_) return orthonormal(*last_ * step);
     if (jumped) *jumped = true;
   }
-  if (before_last_) return orthonormal(*last_ * planar_part(before_last_->inverse() * *last_));
+  if (before_last_) {
+    from = PriorSource::Motion;
+    return orthonormal(*last_ * planar_part(before_last_->inverse() * *last_));
+  }
+  from = PriorSource::None;
   return *last_;
 }
 

@@ -13,11 +13,20 @@
 
 namespace esoc {
 
+// What a prediction rests on: it sets how far registration searches and
+// how much it trusts the prior where the geometry is weak.
+enum class PriorSource {
+  Odometry,  // the odometry's motion since the last scan
+  Motion,    // the last scan-to-scan motion again (constant velocity)
+  None,      // no motion known yet: the last pose itself
+};
+
 class MotionPrior {
  public:
   explicit MotionPrior(double jump_m) : jump_m_(jump_m) {}
-  // `jumped` (optional) says whether the odometry's step was ignored.
-  Pose3 predict(const std::optional<Pose3>& odometry, bool* jumped = nullptr) const;
+  // `jumped` (optional) says whether the odometry's step was ignored;
+  // `source` (optional) what the prediction rests on.
+  Pose3 predict(const std::optional<Pose3>& odometry, bool* jumped = nullptr, PriorSource* source = nullptr) const;
   // The pose the scan was registered at, and its odometry if any.
   void update(const Pose3& registered, const std::optional<Pose3>& odometry);
 

@@ -74,7 +74,7 @@ const std::vector<ParamField>& param_fields() {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
          p.six_dof = t == "6dof";
        }},
-      ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side"),
+      ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side; beyond 10 m of range, range / 100 unless given"),
       ESOC_COUNT("min-points", Hash, "N", hash_min_points,
                  "a new voxel of fewer points next to one of at least N is taken for range outliers"),
       {"registration", ParamGroup::Registration, "off|planar|6dof",
@@ -94,9 +94,11 @@ const std::vector<ParamField>& param_fields() {
       ESOC_COUNT("registration-iterations", Registration, "N", registration_iterations,
                  "most Gauss-Newton iterations per scan"),
       ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
-                  "correspondence distance; grows with the priors' errors, up to two voxel sides"),
+                  "correspondence distance, at least a voxel side; grows with the priors' errors, up to two"),
       ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy,
                   "directions seen less than this (eigenvalue per unit weight) keep the prior's value"),
+      ESOC_NUMBER("registration-degeneracy-no-odometry", Registration, "EIG", registration_degeneracy_no_odometry,
+                  "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
       ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,
                   "an odometry step longer than this between scans is ignored by the prior (a reset)"),
   };

@@ -49,14 +49,21 @@ struct Params {
   std::uint32_t registration_iterations = 10;
   double registration_distance_m = 0.10;
   // A direction of the scaled normal equations whose eigenvalue per unit of
-  // weight is below this is held at the prior (docs/registration.md, step 7).
-  // The default suits a ground robot with the floor cut: its odometry errs
-  // in x, y and yaw, which the walls fix, and is right in height, roll and
-  // pitch, which only the walls' height spread and box tops see (on the
-  // simulated loops, solving those too made the maps worse). A hand-held
-  // sensor over a floor-dominated scene errs in all six, and x, y and yaw
-  // are the weakly seen ones: it needs a bound some ten times lower.
+  // weight is below a bound is held at the prior (docs/registration.md,
+  // step 7). The default suits a ground robot with the floor cut: its
+  // odometry errs in x, y and yaw, which the walls fix, and is right in
+  // height, roll and pitch, which only the walls' height spread and box tops
+  // see (on the simulated loops, solving those too made the maps worse). A
+  // hand-held sensor over a floor-dominated scene errs in all six, and x, y
+  // and yaw are the weakly seen ones: it needs a bound some ten times lower.
   double registration_degeneracy = 0.05;
+  // Without odometry the prior's x, y and yaw are a constant-velocity guess,
+  // not a measurement: directions mostly of those take this bound instead.
+  // A street fixes a car's length only through poles, parked cars and the
+  // ends of blocks, weakly: held at 0.05, the guess never learns the car
+  // sped up. Height, roll and pitch keep the bound above: a ground vehicle's
+  // change little, and the guess keeps them.
+  double registration_degeneracy_no_odometry = 0.005;
   // An odometry step longer than this between two scans is a reset or a
   // fault, not motion: the prior ignores it for that scan (counted).
   double odometry_jump_m = 1.0;

@@ -25,8 +25,9 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   // The gate decides on the registered pose (every scan is registered).
   if (engine_->registers()) {
     bool jumped = false;
-    const Pose3 prior = prior_.predict(odometry, &jumped);
-    r.registration = engine_->align(xyz, prior);
+    PriorSource source = PriorSource::Odometry;
+    const Pose3 prior = prior_.predict(odometry, &jumped, &source);
+    r.registration = engine_->align(xyz, prior, source);
     r.registration.odometry_jump = jumped;
     r.pose = r.registration.pose;
     prior_.update(r.pose, odometry);

@@ -39,8 +39,10 @@ constexpr double kKernelPerResidual = 2.0;
 constexpr double kMinKernel = 0.01;  // m
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
-constexpr double kJumpDistances = 3.0;  // registration distances
+constexpr double kJumpDistances = 3.0;  // correspondence distances in use
 constexpr double kJumpDeg = 10.0;
+// An eigenvalue per unit weight this small is no information at all.
+constexpr double kUnseen = 1e-5;
 
 double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k]) / ESOC_REG_ONE; }
 
@@ -63,7 +65,7 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
 }
 
 RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
-                            double degeneracy) {
+                            double degeneracy_planar, double degeneracy_out_of_plane) {
   Eigen::Matrix<double, 6, 6> h;
   Vec6 g;
   int k = 0;
@@ -90,7 +92,8 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   // In units where a rotation is the displacement it makes at the lever
   // arm, per unit of weight: A u = -b with delta = S u. Directions of A whose
   // eigenvalue is below the bound are held at the prior (no update along
-  // them); the others are solved.
+  // them); the others are solved. A direction mostly in x, y and yaw takes
+  // the planar bound, one mostly in height, roll and pitch the other.
   Eigen::VectorXd s(m);
   for (int i = 0; i < m; ++i) s(i) = dofs[i] < 3 ? 1.0 : 1.0 / lever_arm_m;
   const Eigen::MatrixXd a = s.asDiagonal() * hs * s.asDiagonal() / weight;
@@ -99,11 +102,14 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < m; ++i) {
     const double lambda = eig.eigenvalues()(i);
-    if (lambda < degeneracy) {
+    const Eigen::VectorXd v = eig.eigenvectors().col(i);
+    double planar_share = 0;
+    for (int j = 0; j < m; ++j)
+      if (dofs[j] < 2 || dofs[j] == 5) planar_share += v(j) * v(j);
+    if (lambda < (planar_share >= 0.5 ? degeneracy_planar : degeneracy_out_of_plane)) {
       ++step.held;
       continue;
     }
-    const Eigen::VectorXd v = eig.eigenvectors().col(i);
     u -= v * (v.dot(b) / lambda);
   }
   step.degenerate = step.held == static_cast<std::uint32_t>(m);
@@ -125,24 +131,35 @@ Pose3 apply_step(const Pose3& pose, const Vec6& delta) {
 
 Registrar::Registrar(const Params& params) : params_(params) {}
 
-double Registrar::max_distance() const {
+double Registrar::max_distance(PriorSource source) const {
   // From --registration-distance up to the two cells the search reaches, as
   // the priors' errors grow (three of their standard deviations, KISS-ICP's
   // rule). Not below: on the simulated loop a bound under the default 0.10 m
-  // lost track without odometry (0.05 m: 0.35 m ATE against 0.003 m).
-  const double least = params_.registration_distance_m, most = 2.0 * params_.hash_leaf_m;
+  // lost track without odometry (0.05 m: 0.35 m ATE against 0.003 m); nor
+  // below a voxel side, the scale of the planes: on the simulated street at
+  // 30 m (0.3 m voxels, no poses) 0.15 m lost track (2.4 m ATE against
+  // 0.006 m). With
+  // no motion known (scans alone, the second scan), the whole reach: a car
+  // may have moved a metre.
+  const double least = std::max(params_.registration_distance_m, params_.hash_leaf_m), most = 2.0 * params_.hash_leaf_m;
+  if (source == PriorSource::None) return most;
   if (deviations_ == 0) return least;
   const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
   return std::clamp(3.0 * sigma, least, most);
 }
 
-RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, std::uint32_t points,
-                                    double lever_arm_m) {
+RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, PriorSource source,
+                                    std::uint32_t points, double lever_arm_m) {
   RegistrationResult res;
   res.ran = true;
   res.points = points;
   res.pose = prior;
-  const double tau = max_distance(), widest = tau / 3.0;
+  const double tau = max_distance(source), widest = tau / 3.0;
+  // With no motion known, x, y and yaw have no prior to keep: only what
+  // the geometry does not see at all is held.
+  const double planar_bound = source == PriorSource::Odometry ? params_.registration_degeneracy
+                              : source == PriorSource::Motion ? params_.registration_degeneracy_no_odometry
+                                                              : kUnseen;
   res.max_distance_m = tau;
   const auto max_dist_sq = static_cast<float>(tau * tau);
   double kernel = widest;
@@ -160,14 +177,18 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
       res.fallback = "few correspondences";
       break;
     }
-    const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m, params_.registration_degeneracy);
+    const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m, planar_bound,
+                                             params_.registration_degeneracy);
     res.held = step.held;
     if (step.degenerate) {
       res.fallback = "degenerate";
       break;
     }
     pose = apply_step(pose, kStepGain * step.delta);
-    kernel = std::clamp(kKernelPerResidual * res.residual_m, std::min(kMinKernel, widest), widest);
+    // With no motion known the points that fix the motion may be the last
+    // to come in: the width stays, or a narrowing one would drop them.
+    if (source != PriorSource::None)
+      kernel = std::clamp(kKernelPerResidual * res.residual_m, std::min(kMinKernel, widest), widest);
     if (step.delta.head<3>().norm() < kStepDisplacement &&
         lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement)
       break;
@@ -175,14 +196,14 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, st
   const Pose3 correction = prior.inverse() * pose;
   res.correction_m = correction.translation().norm();
   res.correction_deg = Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI;
-  if (!res.fallback &&
-      (res.correction_m > kJumpDistances * params_.registration_distance_m || res.correction_deg > kJumpDeg))
+  if (!res.fallback && (res.correction_m > kJumpDistances * tau || res.correction_deg > kJumpDeg))
     res.fallback = "jump";
   if (res.fallback) {
     res.correction_m = res.correction_deg = 0;
     return res;
   }
   res.pose = pose;
+  if (source == PriorSource::None) return res;  // no motion model erred
   // The motion error this scan's prior had, as the largest displacement of a
   // point at the lever arm (KISS-ICP's model deviation).
   const double deviation = res.correction_m + lever_arm_m * res.correction_deg * M_PI / 180.0;

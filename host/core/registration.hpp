@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "hash_backend.hpp"
+#include "motion_prior.hpp"
 #include "params.hpp"
 #include "pose.hpp"
 
@@ -41,8 +42,10 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
 // sensor's position, world frame) that the summed system asks for, in the
 // mode's degrees of freedom. Directions the geometry leaves unconstrained
 // (an eigenvalue of the system, scaled per unit of weight with rotations as
-// displacements at `lever_arm_m`, below `degeneracy`: a corridor's length,
-// the height over a cut floor) are `held` at the prior, not solved;
+// displacements at `lever_arm_m`, below the bound: `degeneracy_planar` for
+// a direction mostly of x, y and yaw, such as a corridor's length,
+// `degeneracy_out_of_plane` for one mostly of height, roll and pitch, such
+// as the height over a cut floor) are `held` at the prior, not solved;
 // `degenerate` when every direction is.
 struct RegistrationStep {
   bool degenerate = false;
@@ -50,7 +53,7 @@ struct RegistrationStep {
   Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
 };
 RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
-                            double degeneracy);
+                            double degeneracy_planar, double degeneracy_out_of_plane);
 
 // The pose moved by a step: R' = exp(w) R, t' = t + v.
 Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);
@@ -61,9 +64,10 @@ class Registrar {
 
   // Aligns the `points` last given to the backend (set_registration_points),
   // whose RMS range is `lever_arm_m`, to its map, from `prior`.
-  RegistrationResult align(HashBackend& backend, const Pose3& prior, std::uint32_t points, double lever_arm_m);
-  // The distance correspondences may be apart now.
-  double max_distance() const;
+  RegistrationResult align(HashBackend& backend, const Pose3& prior, PriorSource source, std::uint32_t points,
+                           double lever_arm_m);
+  // The distance correspondences may be apart now, from a prior of `source`.
+  double max_distance(PriorSource source) const;
 
  private:
   Params params_;

@@ -1,11 +1,21 @@
-#include "rs16.hpp"
+#include "lidar.hpp"
 
 #include <cmath>
 #include <vector>
 
 namespace esoc::sim {
 
-std::vector<float> scan(const World& world, const Pose3& pose, const Rs16& sensor, std::mt19937_64& rng) {
+Lidar sixty_four_beams() {
+  Lidar l;
+  l.beams = 64;
+  l.lowest_deg = -24.8;
+  l.step_deg = 26.8 / 63;
+  l.azimuth_steps = 2000;
+  l.max_range_m = 120.0;
+  return l;
+}
+
+std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0.0, sensor.range_noise_m);
   std::vector<float> xyz;
   xyz.reserve(std::size_t(3) * sensor.beams * sensor.azimuth_steps);

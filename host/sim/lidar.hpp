@@ -1,0 +1,32 @@
+// A simulated spinning LiDAR: beams at evenly spaced elevations, a fixed
+// number of azimuth steps over 360 degrees per scan. The defaults are the
+// robot's RoboSense RS-16: 16 beams from -15 to +15 degrees in 2 degree
+// steps, 1800 azimuth steps (0.2 degrees).
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "pose.hpp"
+#include "world.hpp"
+
+namespace esoc::sim {
+
+struct Lidar {
+  int beams = 16;
+  double lowest_deg = -15.0, step_deg = 2.0;
+  int azimuth_steps = 1800;
+  double max_range_m = 150.0;   // RS-16 datasheet
+  double range_noise_m = 0.0;   // standard deviation, Gaussian
+};
+
+// A car's 64-beam LiDAR (the street recordings' kind, a Velodyne HDL-64E's
+// field): 64 beams from -24.8 to +2 degrees, 2000 azimuth steps (0.18
+// degrees, its step at 10 Hz), 120 m range.
+Lidar sixty_four_beams();
+
+// One scan from `pose` (world_T_lidar), packed xyz in the LiDAR frame; rays
+// with no return within range are omitted.
+std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng);
+
+}  // namespace esoc::sim
