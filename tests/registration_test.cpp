@@ -318,7 +318,8 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
         used[b].push_back(r.pose);
       }
     }
-    for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << seed << " " << i;
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << seed << " " << i;
     const eval::TrajectoryError t = eval::trajectory_error(used[0], truth);
     EXPECT_LT(t.ate_aligned_m, 0.02) << seed;
     EXPECT_LT(t.relative[1].translation_pct, 0.3) << seed;  // per 10 m

@@ -59,8 +59,8 @@ void Params::validate() const {
           "from 1 to 100 iterations");
   require(registration_degeneracy > 0 && registration_degeneracy < 1, "registration-degeneracy",
           "an eigenvalue per unit of weight above 0 and below 1");
-  require(registration_degeneracy_no_odometry > 0 && registration_degeneracy_no_odometry < 1, "registration-degeneracy-no-odometry",
-          "an eigenvalue per unit of weight above 0 and below 1");
+  require(registration_degeneracy_no_odometry > 0 && registration_degeneracy_no_odometry < 1,
+          "registration-degeneracy-no-odometry", "an eigenvalue per unit of weight above 0 and below 1");
   require(std::isfinite(odometry_jump_m) && odometry_jump_m > 0, "odometry-jump", "a positive distance");
   require(registration == Registration::Off || (std::isfinite(registration_distance_m) && registration_distance_m > 0 &&
                                                   registration_distance_m <= 2 * hash_leaf_m),
