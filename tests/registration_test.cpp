@@ -291,20 +291,23 @@ TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
 
 // A car on the simulated street, from its 64-beam scans alone (no poses),
 // mapped at 30 m with the voxels the command line takes there (range / 100)
-// and the road kept (--floor -100): the first 3 s, accelerating from 4 to
-// 10 m/s (scans 0.4-0.9 m apart), five street layouts. The first motion is
-// unknown: registration searches its whole reach, 0.6 m. On both backends,
-// the same poses.
+// and the road kept (--floor -100), four street layouts, 3 s of driving
+// each: from the start, accelerating from 4 to 10 m/s (scans 0.4-0.9 m
+// apart), and from 3 s in, at 10 m/s (1 m apart: beyond the search's reach
+// of 0.6 m, the coarse levels' to find). On both backends, the same poses.
 TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
   Params p = hash_engine_defaults(Params{});
   p.max_range_m = 30;
   p.hash_leaf_m = 0.3;
   p.floor_z_m = -100;
-  std::vector<Pose3> truth = sim::drive_down_street();
-  truth.resize(30);
+  const std::vector<Pose3> drive = sim::drive_down_street();
   sim::Lidar sensor = sim::sixty_four_beams();
   sensor.range_noise_m = 0.02;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t run = 0; run < 8; ++run) {
+    const std::uint64_t seed = 1 + run / 2;
+    const std::ptrdiff_t start = run % 2 == 0 ? 0 : 30;
+    SCOPED_TRACE(testing::Message() << "street " << seed << " from scan " << start);
+    const std::vector<Pose3> truth(drive.begin() + start, drive.begin() + start + 30);
     const sim::World street = sim::street(seed);
     std::mt19937_64 rng(seed);
     std::vector<std::vector<float>> scans;
@@ -314,15 +317,15 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
       Pipeline pipeline = make_pipeline(b == 0 ? "reference" : "opencl", p);
       for (std::size_t i = 0; i < scans.size(); ++i) {
         const ScanRecord r = pipeline.process(i, scans[i], std::nullopt);
-        EXPECT_EQ(r.registration.fallback, i == 0 ? "empty map" : nullptr) << seed << " " << i;
+        EXPECT_STREQ(r.registration.fallback, i == 0 ? "empty map" : nullptr) << i;
         used[b].push_back(r.pose);
       }
     }
     for (std::size_t i = 0; i < truth.size(); ++i)
-      EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << seed << " " << i;
+      EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << i;
     const eval::TrajectoryError t = eval::trajectory_error(used[0], truth);
-    EXPECT_LT(t.ate_aligned_m, 0.02) << seed;
-    EXPECT_LT(t.relative[1].translation_pct, 0.3) << seed;  // per 10 m
+    EXPECT_LT(t.ate_aligned_m, 0.02);
+    EXPECT_LT(t.relative[1].translation_pct, 0.3);  // per 10 m
   }
 }
 

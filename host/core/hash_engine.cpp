@@ -1,6 +1,9 @@
 #include "hash_engine.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "reference_backend.hpp"
 
 namespace esoc {
 
@@ -28,8 +31,51 @@ RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3&
   double sq = 0;
   for (const float v : points) sq += static_cast<double>(v) * v;
   const auto n = static_cast<std::uint32_t>(points.size() / 3);
+  const double lever_arm_m = n > 0 ? std::sqrt(sq / n) : 0.0;
+  if (source != PriorSource::None) {
+    backend_->set_registration_points(points);
+    return registrar_.align(*backend_, prior, source, n, lever_arm_m);
+  }
+  const Pose3 start = coarse_start(prior, points, n, lever_arm_m);
   backend_->set_registration_points(points);
-  return registrar_.align(*backend_, prior, source, n, n > 0 ? std::sqrt(sq / n) : 0.0);
+  r = registrar_.align(*backend_, start, source, n, lever_arm_m);
+  if (r.fallback) {
+    r.pose = prior;
+    return r;
+  }
+  const Pose3 correction = prior.inverse() * r.pose;  // against the prior, not the coarse start
+  r.correction_m = correction.translation().norm();
+  r.correction_deg = Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI;
+  return r;
+}
+
+Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& points, std::uint32_t n,
+                               double lever_arm_m) {
+  // The map's points about the prior, in its frame, as a scan taken there.
+  const std::vector<float> local = transform_points(backend_->read_map(), prior.inverse());
+  const auto map_points = static_cast<std::uint32_t>(local.size() / 3);
+  Pose3 pose = prior;
+  for (const double factor : {4.0, 2.0}) {
+    Params p = params_;
+    p.hash_leaf_m = factor * params_.hash_leaf_m;
+    p.registration_distance_m = p.hash_leaf_m;
+    p.floor_z_m = -p.max_range_m;  // the map is above each scan's floor cut already
+    p.raw_capacity = p.input_capacity = std::max(map_points, 1u);
+    ReferenceHashBackend coarse(p);
+    coarse.hash_scan(local.data(), map_points, rigid_of(prior));
+    coarse.hash_merge();
+    coarse.set_registration_points(points);
+    const RegistrationResult level = Registrar(p).align(coarse, pose, PriorSource::None, n, lever_arm_m);
+    if (!level.fallback) pose = level.pose;
+  }
+  // Only a move beyond the search's reach is the coarse levels' to make:
+  // within it their larger voxels are the worse guide (on the simulated
+  // room without poses, taken always: 2.83 % of the map off the surface
+  // against 0.07 %).
+  const Pose3 move = prior.inverse() * pose;
+  const double displacement =
+      move.translation().norm() + lever_arm_m * Eigen::AngleAxisd(move.linear()).angle();
+  return displacement > 2.0 * params_.hash_leaf_m ? pose : prior;
 }
 
 std::vector<float> HashEngine::map(Frame frame, const Pose3& map_pose) {

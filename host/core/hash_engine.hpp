@@ -22,6 +22,13 @@ class HashEngine final : public MapEngine {
   HashBackend& backend() { return *backend_; }
 
  private:
+  // With no motion known (scans alone, the second scan) a car may have
+  // moved further than the search reaches, two voxel sides: the alignment
+  // starts on the map in voxels four, then two times as large, each level's
+  // pose the next one's prior. Built on the CPU from the map's points, once
+  // a run, so that every backend starts from the same pose.
+  Pose3 coarse_start(const Pose3& prior, const std::vector<float>& points, std::uint32_t n, double lever_arm_m);
+
   Params params_;
   std::unique_ptr<HashBackend> backend_;
   Registrar registrar_;
