@@ -9,6 +9,8 @@ void register_pipeline_benchmarks();
 void register_peer_benchmarks();  // PCL, OctoMap, the naive baseline
 // Scan-to-map registration and its peers (PCL GICP and NDT, Open3D ICP)
 void register_registration_benchmarks();
+// A car's scans alone on the simulated street (street_bench.cpp)
+void register_street_benchmarks();
 // esoc-lam's registration runs twice: with the default bound on weakly seen
 // directions, and (this suffix to its name) with the bound for priors off in
 // all six directions, as the benchmark's are (--registration-degeneracy).

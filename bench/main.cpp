@@ -140,6 +140,34 @@ void write_registration(std::ostringstream& md, const std::map<std::string, Resu
   }
 }
 
+// Scans alone on the simulated street, against the bar KISS-ICP sets on the
+// real street recordings (the figures; neither is on this machine).
+void write_street(std::ostringstream& md, const std::map<std::string, Result>& r) {
+  // Google Benchmark names these runs NAME/iterations:1/manual_time.
+  auto base = [](const std::string& name) { return name.substr(0, name.find("/iterations:")); };
+  const Result* ref = nullptr;
+  for (const auto& [name, res] : r)
+    if (base(name) == "scans_alone/street/reference") ref = &res;
+  if (!ref) return;
+  md << "\n## A car from its scans alone (simulated street)\n\n"
+        "The simulated street (`esoc-lam simulate --scene street --seed 1 --realistic`: a 64-beam LiDAR, 128,000 "
+        "rays, 2 cm range noise) driven "
+     << fmt(counter(*ref, "path_m"), "%.1f")
+     << " m at 4-10 m/s, mapped from its scans alone at 30 m (`--floor -100`, 0.3 m voxels); the time is the mean per scan "
+        "over the whole drive, its first scans included (one drive a repetition).\n\n"
+        "| benchmark | ms per scan | ATE aligned (m) | relative error per 10 m |\n|---|---|---|---|\n";
+  for (const auto& [name, res] : r)
+    if (name.rfind("scans_alone/", 0) == 0)
+      md << "| " << base(name) << " | " << fmt(res.ms) << " | " << fmt(counter(res, "ate_aligned_m")) << " | "
+         << fmt(counter(res, "rpe_10m_pct"), "%.2f %%") << " |\n";
+  const bool accurate = counter(*ref, "ate_aligned_m") <= 0.12 && counter(*ref, "rpe_10m_pct") <= 0.6;
+  md << "\nThe bar, KISS-ICP on the real street recordings on such a machine: 0.12 m ATE aligned over 83 m, 0.6 % "
+        "per 10 m, about 58 ms per scan single-threaded; to be at least as accurate and ten times faster:\n\n"
+     << "- " << (accurate && ref->ms <= 5.8 ? "met on the simulated street" : "**missed** on the simulated street")
+     << ", reference (measured " << fmt(ref->ms) << " ms per scan, " << fmt(counter(*ref, "ate_aligned_m"))
+     << " m ATE); **not run** on the recordings\n";
+}
+
 void write_results(const std::string& path, const std::map<std::string, Result>& r, const std::string& command) {
   std::ostringstream md;
   char date[64];
@@ -190,6 +218,7 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
     if (name.rfind("peer/", 0) == 0) md << "| " << name << " | " << fmt(res.ms) << " |\n";
 
   write_registration(md, r);
+  write_street(md, r);
 
   const Result* hash_ref = find(r, "map/hash/reference/16384");
   const Result* hash_cl = find(r, "map/hash/opencl/16384");
@@ -254,6 +283,7 @@ int main(int argc, char** argv) {
   esoc::bench::register_pipeline_benchmarks();
   esoc::bench::register_peer_benchmarks();
   esoc::bench::register_registration_benchmarks();
+  esoc::bench::register_street_benchmarks();
   Collector collector;
   try {
     benchmark::RunSpecifiedBenchmarks(&collector);

@@ -459,6 +459,27 @@ TEST(CliRegistration, ASequenceWithoutPosesMapsWithRegistrationAloneAndIsScored)
   EXPECT_LT(q.at("map_quality").at("error_share").get<double>(), 0.05) << e.output;
 }
 
+// The street recordings' case on the command line: a car's scans, no pose
+// file, mapped at 30 m, where the hash engine's voxels default to 0.3 m.
+TEST(CliRegistration, AStreetWithoutPosesMapsAtThirtyMetresInItsOwnVoxels) {
+  const std::string seq = temp_dir("street") + "/seq";
+  ASSERT_EQ(run("simulate --scene street --out " + seq + " --scans 20 --seed 3 --realistic").exit_code, 0);
+  fs::remove(seq + "/poses.txt");
+  const std::string out = fs::path(seq).parent_path().string();
+  const Result m = run("map --engine hash --backend reference --range 30 --floor -100 --input " + seq + " --out " +
+                       out + "/m.pcd --report " + out + "/r.json --trajectory " + out + "/t.txt");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  const auto report = nlohmann::json::parse(read_file(out + "/r.json"));
+  EXPECT_DOUBLE_EQ(report.at("params").at("leaf").get<double>(), 0.3);
+  EXPECT_EQ(report.at("totals").at("outcomes").at("integrated"), 19);
+  const Result e = run("evaluate " + out + "/m.pcd --out " + out + "/q.json");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const auto q = nlohmann::json::parse(read_file(out + "/q.json"));
+  EXPECT_LT(q.at("trajectory").at("ate_aligned_m").get<double>(), 0.02) << e.output;
+  EXPECT_EQ(run("simulate --scene moon --out " + out + "/x").exit_code, 2);
+  EXPECT_EQ(run("simulate --scene street --tilt 3 --out " + out + "/x").exit_code, 2);
+}
+
 TEST(CliRegistration, WithoutPosesOrRegistrationTheErrorSaysWhy) {
   const std::string seq = simulated("noposes_off", 10);
   const std::string out = fs::path(seq).parent_path().string();
