@@ -58,7 +58,6 @@ Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& poi
   for (const double factor : {4.0, 2.0}) {
     Params p = params_;
     p.hash_leaf_m = factor * params_.hash_leaf_m;
-    p.registration_distance_m = p.hash_leaf_m;
     p.floor_z_m = -p.max_range_m;  // the map is above each scan's floor cut already
     p.raw_capacity = p.input_capacity = std::max(map_points, 1u);
     ReferenceHashBackend coarse(p);
@@ -71,7 +70,7 @@ Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& poi
   // Only a move beyond the search's reach is the coarse levels' to make:
   // within it their larger voxels are the worse guide (on the simulated
   // room without poses, taken always: 2.83 % of the map off the surface
-  // against 0.07 %).
+  // against 0.13 %).
   const Pose3 move = prior.inverse() * pose;
   const double displacement =
       move.translation().norm() + lever_arm_m * Eigen::AngleAxisd(move.linear()).angle();
