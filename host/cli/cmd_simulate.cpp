@@ -93,8 +93,9 @@ int run_simulate(const std::vector<std::string>& tokens) {
   }
   std::printf("simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
               "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg)\n",
-              poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(), static_cast<unsigned long long>(seed), sensor.range_noise_m,
-              odo.wheel_scale, odo.gyro_scale, odo.gyro_walk, drive.mount_pitch_deg);
+              poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
+              static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale,
+              odo.gyro_walk, drive.mount_pitch_deg);
   return 0;
 }
 

@@ -45,7 +45,7 @@ esoc-lam map --input DIR | --bag FILE --out MAP.pcd [options]
   --snapshot-dir DIR     ... into DIR/map_NNNNNN.pcd
   and the parameters below
 
-esoc-lam simulate --out DIR [--seed N] [--scans N] [--realistic] [noise flags]
+esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--realistic] [noise flags]
   writes DIR/velodyne/NNNNNN.bin, poses.txt (odometry), gt_poses.txt (truth),
   times.txt and world.txt of a simulated drive. Deterministic for a seed.
   --scene room|street    room [default]: an RS-16 0.40 m above the floor of a
