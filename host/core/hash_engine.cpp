@@ -32,20 +32,16 @@ RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3&
   for (const float v : points) sq += static_cast<double>(v) * v;
   const auto n = static_cast<std::uint32_t>(points.size() / 3);
   const double lever_arm_m = n > 0 ? std::sqrt(sq / n) : 0.0;
-  if (source != PriorSource::None) {
-    backend_->set_registration_points(points);
-    return registrar_.align(*backend_, prior, source, n, lever_arm_m);
-  }
-  const Pose3 start = coarse_start(prior, points, n, lever_arm_m);
+  const Pose3 start = source == PriorSource::None ? coarse_start(prior, points, n, lever_arm_m) : prior;
   backend_->set_registration_points(points);
   r = registrar_.align(*backend_, start, source, n, lever_arm_m);
   if (r.fallback) {
     r.pose = prior;
-    return r;
+  } else {
+    const PoseChange correction = pose_change(prior, r.pose);  // against the prior, not the coarse start
+    r.correction_m = correction.m;
+    r.correction_deg = correction.deg;
   }
-  const Pose3 correction = prior.inverse() * r.pose;  // against the prior, not the coarse start
-  r.correction_m = correction.translation().norm();
-  r.correction_deg = Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI;
   return r;
 }
 
@@ -71,10 +67,7 @@ Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& poi
   // within it their larger voxels are the worse guide (on the simulated
   // room without poses, taken always: 2.83 % of the map off the surface
   // against 0.13 %).
-  const Pose3 move = prior.inverse() * pose;
-  const double displacement =
-      move.translation().norm() + lever_arm_m * Eigen::AngleAxisd(move.linear()).angle();
-  return displacement > 2.0 * params_.hash_leaf_m ? pose : prior;
+  return pose_change(prior, pose).displacement(lever_arm_m) > 2.0 * params_.hash_leaf_m ? pose : prior;
 }
 
 std::vector<float> HashEngine::map(Frame frame, const Pose3& map_pose) {

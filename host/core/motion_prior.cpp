@@ -31,11 +31,16 @@ Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, P
   PriorSource ignored;
   PriorSource& from = source ? *source : ignored;
   if (jumped) *jumped = false;
-  from = odometry ? PriorSource::Odometry : PriorSource::None;
-  if (!last_) return odometry ? *odometry : Pose3::Identity();
+  if (!last_) {
+    from = odometry ? PriorSource::Odometry : PriorSource::None;
+    return odometry ? *odometry : Pose3::Identity();
+  }
   if (odometry && last_odometry_) {
     const Pose3 step = last_odometry_->inverse() * *odometry;
-    if (step.translation().norm() <= jump_m_) return orthonormal(*last_ * step);
+    if (step.translation().norm() <= jump_m_) {
+      from = PriorSource::Odometry;
+      return orthonormal(*last_ * step);
+    }
     if (jumped) *jumped = true;
   }
   if (before_last_) {

@@ -129,6 +129,11 @@ Pose3 apply_step(const Pose3& pose, const Vec6& delta) {
   return out;
 }
 
+PoseChange pose_change(const Pose3& from, const Pose3& to) {
+  const Pose3 change = from.inverse() * to;
+  return {change.translation().norm(), Eigen::AngleAxisd(change.linear()).angle() * 180.0 / M_PI};
+}
+
 Registrar::Registrar(const Params& params) : params_(params) {}
 
 double Registrar::max_distance(PriorSource source) const {
@@ -193,9 +198,9 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
         lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement)
       break;
   }
-  const Pose3 correction = prior.inverse() * pose;
-  res.correction_m = correction.translation().norm();
-  res.correction_deg = Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI;
+  const PoseChange correction = pose_change(prior, pose);
+  res.correction_m = correction.m;
+  res.correction_deg = correction.deg;
   if (!res.fallback && (res.correction_m > kJumpDistances * tau || res.correction_deg > kJumpDeg))
     res.fallback = "jump";
   if (res.fallback) {
@@ -204,9 +209,8 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
   }
   res.pose = pose;
   if (source == PriorSource::None) return res;  // no motion model erred
-  // The motion error this scan's prior had, as the largest displacement of a
-  // point at the lever arm (KISS-ICP's model deviation).
-  const double deviation = res.correction_m + lever_arm_m * res.correction_deg * M_PI / 180.0;
+  // The motion error this scan's prior had.
+  const double deviation = correction.displacement(lever_arm_m);
   deviation_sq_sum_ += deviation * deviation;
   ++deviations_;
   return res;

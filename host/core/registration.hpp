@@ -7,6 +7,7 @@
 // the pose.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +58,15 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
 
 // The pose moved by a step: R' = exp(w) R, t' = t + v.
 Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);
+
+// How far `to` is from `from`: the translation, and the rotation (degrees).
+struct PoseChange {
+  double m = 0, deg = 0;
+  // The largest displacement of a point at `lever_arm_m` (KISS-ICP's model
+  // deviation, when `from` is a prior and `to` its registered pose).
+  double displacement(double lever_arm_m) const { return m + lever_arm_m * deg * M_PI / 180.0; }
+};
+PoseChange pose_change(const Pose3& from, const Pose3& to);
 
 class Registrar {
  public:

@@ -15,15 +15,18 @@ Box box(double x0, double y0, double x1, double y1, double z0, double z1) {
   return {Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)};
 }
 
+// The change of lane, 2.5 m over x = 60 to 85: how far along it x is.
+double lane_change_at(double x) { return std::clamp((x - 60.0) / 25.0, 0.0, 1.0); }
+
 // Lateral position of the car at x: the right lane, then a smooth change
-// (smoothstep) to the next lane between x = 60 and 85.
+// (smoothstep) to the next lane.
 double lane_y(double x) {
-  const double s = std::clamp((x - 60.0) / 25.0, 0.0, 1.0);
+  const double s = lane_change_at(x);
   return 16.75 + 2.5 * s * s * (3 - 2 * s);
 }
 
 double lane_slope(double x) {
-  const double s = std::clamp((x - 60.0) / 25.0, 0.0, 1.0);
+  const double s = lane_change_at(x);
   return 2.5 * 6 * s * (1 - s) / 25.0;
 }
 
