@@ -142,7 +142,7 @@ double Registrar::max_distance(PriorSource source) const {
   // rule). Not below: on the simulated loop a bound under the default 0.10 m
   // lost track without odometry (0.05 m: 0.35 m ATE against 0.003 m); nor
   // below a voxel side, the planes' scale: on the simulated street at 30 m
-  // (0.3 m voxels, no poses) 0.15 m lost track (2.4 m ATE against 0.006 m).
+  // (0.3 m voxels, no poses) 0.15 m lost track (2.4 m ATE against 0.007 m).
   // With no motion known (scans alone, the second scan), the whole reach: a
   // car may have moved a metre.
   const double least = std::max(params_.registration_distance_m, params_.hash_leaf_m);
