@@ -307,6 +307,18 @@ TEST(Cli, RunsKilledAtRandomMomentsLeaveOneWholeSetAndNoLeftovers) {
     }
     return -1;
   };
+  // For a failure's message: how the files on disk differ from run `scans`'s set.
+  auto difference = [&](int scans) {
+    const auto now = files();
+    const auto& set = sets.at(scans);
+    std::string d;
+    for (const auto& [name, bytes] : set)
+      if (!now.count(name)) d += " missing " + name + ";";
+      else if (name != "r.json" && now.at(name) != bytes) d += " differs " + name + ";";
+    for (const auto& [name, bytes] : now)
+      if (!set.count(name)) d += " extra " + name + ";";
+    return d;
+  };
   auto leftovers = [&] {
     std::size_t n = 0;
     for (const std::string& d : {dir, snaps})
@@ -320,6 +332,7 @@ TEST(Cli, RunsKilledAtRandomMomentsLeaveOneWholeSetAndNoLeftovers) {
   std::uniform_real_distribution<double> at(0, 1.2 * slowest_s);
   int last = 0, torn = 0, mixed = 0, unexpected = 0, journals = 0, whole_runs = 0;
   std::size_t left = 0;
+  std::string first_mixed;  // the first mixed state, against the killed run's set
   const int kills = 100;
   for (int kill = 0; kill < kills; ++kill) {
     const int scans = kill % 2 ? 60 : 40;
@@ -337,6 +350,8 @@ TEST(Cli, RunsKilledAtRandomMomentsLeaveOneWholeSetAndNoLeftovers) {
     const int now = set_on_disk();
     torn += now == -2;
     mixed += now == -1;
+    if (now == -1 && first_mixed.empty())
+      first_mixed = "kill " + std::to_string(kill) + " (" + std::to_string(scans) + " scans):" + difference(scans);
     unexpected += now >= 0 && now != last && now != scans;  // neither the previous set nor the killed run's
     left += leftovers();
     if (now >= 0) last = now;
@@ -345,13 +360,13 @@ TEST(Cli, RunsKilledAtRandomMomentsLeaveOneWholeSetAndNoLeftovers) {
               "other than the previous or the killed run's %d, leftovers %zu\n",
               kills, whole_runs, journals, torn, mixed, unexpected, left);
   EXPECT_EQ(torn, 0);
-  EXPECT_EQ(mixed, 0);
+  EXPECT_EQ(mixed, 0) << first_mixed;
   EXPECT_EQ(unexpected, 0);
   EXPECT_EQ(left, 0u);
   const Result r = run("map --backend reference --input " + seq + " --out " + map + " --report " + report +
                        " --trajectory " + trajectory + " --max-scans 60 --snapshot-every 1 --snapshot-dir " + snaps);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(set_on_disk(), 60);
+  EXPECT_EQ(set_on_disk(), 60) << difference(60);
   EXPECT_EQ(leftovers(), 0u);
 }
 
