@@ -5,6 +5,7 @@ target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim e
 target_compile_definitions(esoc_test_support PUBLIC
   ESOC_TEST_DATA="${ESOC_TEST_DATA}"
   ESOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ESOC_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch"
   ESOC_CLI="$<TARGET_FILE:esoc-lam>")
 
 # One executable per concern; each test is registered with ctest by name.

@@ -90,11 +90,12 @@ CliResult run_cli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+std::string scratch_root() { return ESOC_TEST_SCRATCH; }
+
 std::string temp_dir(const std::string& name) {
   namespace fs = std::filesystem;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / "esoc-lam-tests" /
-                       (std::string(info->test_suite_name()) + "." + info->name()) / name;
+  const fs::path dir = fs::path(scratch_root()) / (std::string(info->test_suite_name()) + "." + info->name()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -48,7 +48,11 @@ struct CliResult {
 };
 CliResult run_cli(const std::string& args);
 
-// A fresh empty directory under the test's temporary root.
+// The tests' scratch root: in the build tree, so that two builds' suites
+// running at once (CI's clone beside a working tree) never share files.
+std::string scratch_root();
+
+// A fresh empty directory under the scratch root, named for the test.
 std::string temp_dir(const std::string& name);
 
 // ESOC_TEST_DATA/relative (tests/data); fails the test (does not skip) when missing.

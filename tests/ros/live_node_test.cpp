@@ -43,7 +43,7 @@ struct Heard {
 class Live : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string((fs::temp_directory_path() / "esoc-lam-tests" / "live").string());
+    dir_ = new std::string(scratch_root() + "/live");
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     uri_ = new std::string("http://127.0.0.1:" + std::to_string(free_port()));
