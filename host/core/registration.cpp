@@ -52,6 +52,7 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
   const float range_sq = params.max_range_sq(), scale = params.scale_f();
   const std::int32_t floor = params.floor_fixed();
   std::vector<std::uint32_t> usable;  // decided once: the stride needs their count first
+  usable.reserve(xyz.size() / 3);     // one allocation a scan, not one per doubling
   for (std::uint32_t i = 0; i < xyz.size() / 3; ++i) {
     const esoc_p3f p{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
     if (esoc_hash_local_status(p, range_sq, scale, floor) == ESOC_POINT_VOXEL) usable.push_back(i);
