@@ -28,7 +28,7 @@ const Street& street() {
   static Street s = [] {
     Street out;
     out.params = params_for("hash", 30.0);
-    out.params.hash_leaf_m = 0.3;
+    out.params.hash_leaf_m = default_hash_leaf_m(30.0);
     out.params.floor_z_m = -100;
     const sim::World world = sim::street(1);
     sim::Lidar sensor = sim::sixty_four_beams();

@@ -298,7 +298,7 @@ TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
 TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
   Params p = hash_engine_defaults(Params{});
   p.max_range_m = 30;
-  p.hash_leaf_m = 0.3;
+  p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
   p.floor_z_m = -100;
   const std::vector<Pose3> drive = sim::drive_down_street();
   sim::Lidar sensor = sim::sixty_four_beams();

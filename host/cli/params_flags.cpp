@@ -30,9 +30,7 @@ Params read_params(Args& args) {
                        fields.front().get(p) + " does not use it");
     set(p, f, args.text(f.name, ""));
   }
-  // Sparser returns far out take larger voxels: a hundredth of the range
-  // (KISS-ICP's rule), not below the default, unless --leaf says.
-  if (p.engine == Engine::Hash && !args.has("leaf")) p.hash_leaf_m = std::max(p.hash_leaf_m, p.max_range_m / 100);
+  if (p.engine == Engine::Hash && !args.has("leaf")) p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

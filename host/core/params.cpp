@@ -1,5 +1,6 @@
 #include "params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -89,6 +90,8 @@ std::uint32_t next_pow2_at_least(std::uint64_t n) {
 
 std::uint32_t Params::hash_scan_slots() const { return next_pow2_at_least(input_capacity + 1ull); }
 std::uint32_t Params::hash_map_slots() const { return next_pow2_at_least(2ull * map_capacity); }
+
+double default_hash_leaf_m(double max_range_m) { return std::max(Params{}.hash_leaf_m, max_range_m / 100); }
 
 Params hash_engine_defaults(Params p) {
   p.engine = Engine::Hash;

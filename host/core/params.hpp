@@ -90,4 +90,9 @@ struct Params {
 // scan, and a map of 2^21 voxels: 144 MiB of tables), and 6-DoF registration.
 Params hash_engine_defaults(Params p);
 
+// The hash engine's voxel side at `max_range_m` when none is given: sparser
+// returns far out take larger voxels, a hundredth of the range (KISS-ICP's
+// rule), not below the default (0.3 m at 30 m; 0.1 m within 10 m).
+double default_hash_leaf_m(double max_range_m);
+
 }  // namespace esoc

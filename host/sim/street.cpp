@@ -15,19 +15,24 @@ Box box(double x0, double y0, double x1, double y1, double z0, double z1) {
   return {Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)};
 }
 
-// The change of lane, 2.5 m over x = 60 to 85: how far along it x is.
-double lane_change_at(double x) { return std::clamp((x - 60.0) / 25.0, 0.0, 1.0); }
+// The change of lane: kLaneShift to the left over x = kLaneChangeX to
+// kLaneChangeX + kLaneChangeLength.
+constexpr double kLaneY = 16.75, kLaneShift = 2.5, kLaneChangeX = 60.0, kLaneChangeLength = 25.0;
+
+// How far along the change of lane x is (0 to 1).
+double lane_change_at(double x) { return std::clamp((x - kLaneChangeX) / kLaneChangeLength, 0.0, 1.0); }
 
 // Lateral position of the car at x: the right lane, then a smooth change
 // (smoothstep) to the next lane.
 double lane_y(double x) {
   const double s = lane_change_at(x);
-  return 16.75 + 2.5 * s * s * (3 - 2 * s);
+  return kLaneY + kLaneShift * s * s * (3 - 2 * s);
 }
 
+// d lane_y / dx.
 double lane_slope(double x) {
   const double s = lane_change_at(x);
-  return 2.5 * 6 * s * (1 - s) / 25.0;
+  return kLaneShift * 6 * s * (1 - s) / kLaneChangeLength;
 }
 
 double speed_at(double t) {
