@@ -33,7 +33,8 @@ Params params_for(const std::string& engine, double range);
 // 5 m, 6-DoF): a local map of every 10th scan at its true pose, and query
 // scans between those, each with a prior off its true pose by a seeded error
 // (normal, sigma 3 cm in x and y, 1 cm in z, 1.5 degrees of yaw, 0.3 of roll
-// and pitch: a few gate steps of TurtleBot odometry drift).
+// and pitch: off in all six directions, as a hand-held sensor's prior is; a
+// ground robot's odometry on a flat floor errs in x, y and yaw alone).
 struct RegistrationCases {
   Params params;
   ScanSet map_scans, queries;  // queries.poses are the true poses
