@@ -18,6 +18,7 @@
 
 #include "support.hpp"
 #include "atomic_file.hpp"
+#include "kitti_bin.hpp"
 #include "output_set.hpp"
 #include "pcd.hpp"
 #include "text.hpp"
@@ -464,6 +465,9 @@ TEST(CliRegistration, ASequenceWithoutPosesMapsWithRegistrationAloneAndIsScored)
                        "/m.pcd --trajectory " + out + "/t.txt --report " + out + "/r.json");
   ASSERT_EQ(m.exit_code, 0) << m.output;
   EXPECT_NE(m.output.find("no poses"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("registration: 120 scans, 119 aligned, 1 kept the prior (empty map 1)"), std::string::npos)
+      << m.output;
+  EXPECT_EQ(m.output.find("warning"), std::string::npos) << m.output;
   const auto report = nlohmann::json::parse(read_file(out + "/r.json"));
   EXPECT_EQ(report.at("totals").at("registration").at("scans"), 120);
   EXPECT_TRUE(report.at("scans").at(1).at("registration").contains("correction_m"));
@@ -493,6 +497,39 @@ TEST(CliRegistration, AStreetWithoutPosesMapsAtThirtyMetresInItsOwnVoxels) {
   EXPECT_LT(q.at("trajectory").at("ate_aligned_m").get<double>(), 0.02) << e.output;
   EXPECT_EQ(run("simulate --scene moon --out " + out + "/x").exit_code, 2);
   EXPECT_EQ(run("simulate --scene street --tilt 3 --out " + out + "/x").exit_code, 2);
+}
+
+// Scans after the first cut to 150 points: fewer than registration needs
+// find a plane, so each keeps its prior, which without poses is a guess.
+TEST(CliRegistration, ScansThatKeepAGuessedPriorAreCountedAndWarnedOf) {
+  const std::string seq = simulated("guessed", 10);
+  const std::string out = fs::path(seq).parent_path().string();
+  fs::remove(seq + "/poses.txt");
+  for (int i = 1; i < 10; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/velodyne/%06d.bin", i);
+    const std::vector<float> xyz = read_kitti_bin(seq + name);
+    const std::size_t n = xyz.size() / 3, stride = n / 150;
+    std::vector<float> cut;
+    for (std::size_t k = 0; k < n && cut.size() < 3 * 150; k += stride) cut.insert(cut.end(), &xyz[3 * k], &xyz[3 * k + 3]);
+    write_kitti_bin(seq + name, cut, 0.0f);
+  }
+  const Result m = run("map --engine hash --backend reference --range 5 --input " + seq + " --out " + out + "/m.pcd");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_NE(m.output.find("registration: 10 scans, 0 aligned, 10 kept the prior (empty map 1, few correspondences 9)"),
+            std::string::npos)
+      << m.output;
+  EXPECT_NE(m.output.find("warning: 9 of 10 scans kept their prior, which with no poses is a constant-velocity guess"),
+            std::string::npos)
+      << m.output;
+}
+
+TEST(CliRegistration, FewerRegistrationPointsThanItNeedsIsAUsageError) {
+  const std::string seq = simulated("few_points", 3);
+  const Result r = run("map --engine hash --registration-points 199 --input " + seq + " --out " + seq + "/m.pcd");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("registration-points: expected from 200 to 32768 points"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(seq + "/m.pcd"));
 }
 
 TEST(CliRegistration, WithoutPosesOrRegistrationTheErrorSaysWhy) {

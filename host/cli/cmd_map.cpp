@@ -50,7 +50,35 @@ std::vector<std::string> previous_snapshots(const std::string& dir) {
   return out;
 }
 
-void print_summary(const Summary& s, const std::string& out, double wall_s) {
+// How many scans registration aligned and why the others kept their prior;
+// a warning on stderr when, with no poses, that prior was a guess.
+void print_registration(const RegistrationTotals& t, bool has_poses) {
+  if (t.scans == 0) return;
+  std::size_t kept = 0;
+  std::string reasons;
+  for (const auto& [reason, n] : t.fallbacks) {
+    kept += n;
+    reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+  }
+  std::printf("registration: %zu scans, %zu aligned, %zu kept the prior%s; %.1f iterations a scan, residual %.3f m",
+              t.scans, t.scans - kept, kept, reasons.empty() ? "" : (" (" + reasons + ")").c_str(),
+              static_cast<double>(t.iterations) / static_cast<double>(t.scans),
+              t.residual_sum_m / static_cast<double>(t.scans));
+  if (t.odometry_jumps > 0) std::printf(", odometry jumps %zu", t.odometry_jumps);
+  std::printf("\n");
+  // The first scan has no map to align to, and no map to be wrong against.
+  const auto first = t.fallbacks.find("empty map");
+  const std::size_t guessed = kept - (first == t.fallbacks.end() ? 0 : first->second);
+  if (has_poses || guessed == 0) return;
+  std::fflush(stdout);  // the warning after the line it explains
+  std::fprintf(stderr,
+               "esoc-lam map: warning: %zu of %zu scans kept their prior, which with no poses is a "
+               "constant-velocity guess: their poses were not measured, and the map may be wrong around them "
+               "(the report's registration.fallback says which)\n",
+               guessed, t.scans);
+}
+
+void print_summary(const Summary& s, const std::string& out, double wall_s, bool has_poses) {
   std::printf("scans: %zu in %.1f s (", s.scans(), wall_s);
   bool first = true;
   for (const auto& [o, n] : s.outcomes) {
@@ -63,7 +91,9 @@ void print_summary(const Summary& s, const std::string& out, double wall_s) {
                 l.p50, l.p95, l.max, l.count);
   std::printf("drops:");
   for (const auto& [name, n] : s.drops) std::printf(" %s %llu", name.c_str(), static_cast<unsigned long long>(n));
-  std::printf("\nmap: %u points -> %s\n", s.map_size, out.c_str());
+  std::printf("\n");
+  print_registration(s.registration, has_poses);
+  std::printf("map: %u points -> %s\n", s.map_size, out.c_str());
 }
 
 }  // namespace
@@ -174,7 +204,7 @@ int run_map(const std::vector<std::string>& tokens) {
   outputs.commit();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("input: %s (%s)\nbackend: %s\n", input.c_str(), source.describe().c_str(), device.c_str());
-  print_summary(summary, out, wall);
+  print_summary(summary, out, wall, opened.has_poses());
   return 0;
 }
 

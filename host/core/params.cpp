@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace esoc {
 namespace {
@@ -53,8 +54,11 @@ void Params::validate() const {
           "off with the paper engine (registration is the hash engine's)");
   // Each point's terms of the normal equations are at most the squared lever
   // arm (the range) in units of 2^-24: 2^15 points of 200 m sum below 2^63.
-  require(registration_points >= 1 && registration_points <= (1u << 15), "registration-points",
-          "from 1 to 32768 points");
+  // Fewer points than registration needs correspondences would keep every
+  // scan at its prior, silently.
+  require(registration_points >= kMinCorrespondences && registration_points <= (1u << 15), "registration-points",
+          "from " + std::to_string(kMinCorrespondences) +
+              " to 32768 points (registration keeps the prior when fewer find a plane)");
   require(registration == Registration::Off || max_range_m <= 200, "range", "at most 200 m with registration");
   require(registration_iterations >= 1 && registration_iterations <= 100, "registration-iterations",
           "from 1 to 100 iterations");

@@ -11,6 +11,13 @@ enum class Engine {
   Hash,   // beyond the paper: a voxel hash in the world frame, linear in the points
 };
 
+// Registration keeps the prior when fewer scan points than this (or than
+// 5 % of them) find a plane: too little of the scan sees the map. With 50,
+// BALM's sparse 5 m scans (0-210 correspondences) took a 4 cm, 0.4 degree
+// false correction that every later prior carried: 47.5 % of the map off its
+// surface against 0.22 % without registration; with 200 they fall back.
+constexpr std::uint32_t kMinCorrespondences = 200;
+
 // Scan-to-map registration (hash engine; docs/registration.md).
 enum class Registration {
   Off,     // the odometry poses as they are

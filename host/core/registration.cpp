@@ -11,12 +11,8 @@ namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-// Fewer correspondences than this (or than this share of the points) leave
-// the prior as it is: too little of the scan sees the map. With 50, BALM's
-// sparse 5 m scans (0-210 correspondences) took a 4 cm, 0.4 degree false
-// correction that every later prior carried: 47.5 % of the map off its
-// surface against 0.22 % without registration; with 200 they fall back.
-constexpr std::uint32_t kMinCorrespondences = 200;
+// With fewer correspondences than kMinCorrespondences (params.hpp) or than
+// this share of the points, the prior stays.
 constexpr double kMinCorrespondenceShare = 0.05;
 // Converged once the solved step (before kStepGain) moves the sensor, and
 // a point at the lever arm by its rotation, less than this.
