@@ -117,6 +117,22 @@ TEST(Registration, AKnownOffsetBetweenTwoScansIsRecovered) {
   EXPECT_GT(r.correction_m, 0.03);
 }
 
+// The reported residual is the weighted RMS of the point-to-plane distances:
+// a scan with 2 cm range noise, registered to a noise-free map of the same
+// place, has residuals of about that noise times the cosine of incidence.
+TEST(Registration, TheResidualIsThePointToPlaneSpreadOfTheScansNoise) {
+  const sim::World world = sim::furnished_room(2);
+  const auto loop = sim::loop_around_table(sim::Drive{});
+  const Params p = reg_params();
+  auto engine = mapped("reference", p, world, {loop[0], loop[10]});
+  for (const double noise : {0.01, 0.02}) {
+    const RegistrationResult r = engine->align(scan_at(world, loop[5], 11, noise), moved(loop[5], 0.02, 0, 0, 0.5));
+    EXPECT_EQ(r.fallback, nullptr);
+    EXPECT_GT(r.residual_m, 0.3 * noise) << noise;
+    EXPECT_LT(r.residual_m, 1.0 * noise) << noise;
+  }
+}
+
 TEST(Registration, AnEmptyMapFallsBackToThePrior) {
   const Params p = reg_params();
   HashEngine engine(p, make_hash("reference", p));
@@ -407,7 +423,7 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
 
 // Within 15 m the hall's walls are in view, and the same drift is undone.
 // x, y and yaw are then seen by the few of the 2048 registration points on
-// walls, below the default bound on weakly seen directions (with it, 5.9 cm
+// walls, below the default bound on weakly seen directions (with it, 5.8 cm
 // or more ATE is left): this hand-held sensor takes the lower bound. Prints
 // the trajectory errors (docs/registration.md quotes them).
 TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {

@@ -28,8 +28,10 @@ constexpr double kStepGain = 1.5;
 // (the inliers' spread: a robust scale), within kMinKernel and that third.
 // At the true pose, points whose plane is not theirs (box edges and
 // corners) keep residuals that pull in proportion to the width; the
-// narrower width leaves less of that bias.
-constexpr double kKernelPerResidual = 2.0;
+// narrower width leaves less of that bias. At three RMS an inlier one RMS
+// off keeps 81 % of its weight; at two (64 %) the known-offset test's
+// rotation error doubled (0.0097 degrees against 0.0047).
+constexpr double kKernelPerResidual = 3.0;
 // Not below the sensor's own noise (an RS-16's is +-2 cm): a narrower
 // width weighs down the inliers themselves.
 constexpr double kMinKernel = 0.01;  // m
@@ -41,6 +43,11 @@ constexpr double kJumpDeg = 10.0;
 constexpr double kUnseen = 1e-5;
 
 double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k]) / ESOC_REG_ONE; }
+
+// Where H(a, b), a <= b, is in the system: the upper triangle row by row
+// (esoc_reg_row).
+constexpr int h_index(int a, int b) { return 6 * a - a * (a - 1) / 2 + (b - a); }
+static_assert(h_index(1, 1) == 6 && h_index(2, 2) == 11 && h_index(5, 5) == ESOC_REG_G - 1);
 
 }  // namespace
 
@@ -65,9 +72,8 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
                             double degeneracy_planar, double degeneracy_out_of_plane) {
   Eigen::Matrix<double, 6, 6> h;
   Vec6 g;
-  int k = 0;
   for (int a = 0; a < 6; ++a) {
-    for (int b = a; b < 6; ++b) h(a, b) = h(b, a) = term(system, k++);
+    for (int b = a; b < 6; ++b) h(a, b) = h(b, a) = term(system, h_index(a, b));
     g(a) = term(system, ESOC_REG_G + a);
   }
   const std::vector<int> dofs = mode == Registration::Planar ? std::vector<int>{0, 1, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
@@ -136,10 +142,9 @@ Registrar::Registrar(const Params& params) : params_(params) {}
 double Registrar::max_distance(PriorSource source) const {
   // From --registration-distance up to the two cells the search reaches, as
   // the priors' errors grow (three of their standard deviations, KISS-ICP's
-  // rule). Not below: on the simulated loop a bound under the default 0.10 m
-  // lost track without odometry (0.05 m: 0.35 m ATE against 0.003 m); nor
-  // below a voxel side, the planes' scale: on the simulated street at 30 m
-  // (0.3 m voxels, no poses) 0.15 m lost track (2.4 m ATE against 0.007 m).
+  // rule). Not below the flag, nor below a voxel side, the planes' scale:
+  // on the simulated street at 30 m (0.3 m voxels, no poses) 0.15 m lost
+  // track (2.8 m ATE against 0.004 m).
   // With no motion known (scans alone, the second scan), the whole reach: a
   // car may have moved a metre.
   const double least = std::max(params_.registration_distance_m, params_.hash_leaf_m);
@@ -173,7 +178,8 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
         backend.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
     res.iterations = it + 1;
     res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
-    const double weight = term(s, 0) + term(s, 3) + term(s, 5);  // H's translation diagonal
+    // The translation block's trace: the weights, each normal being a unit vector.
+    const double weight = term(s, h_index(0, 0)) + term(s, h_index(1, 1)) + term(s, h_index(2, 2));
     res.residual_m = weight > 0 ? std::sqrt(term(s, ESOC_REG_E) / weight) : 0.0;
     if (res.correspondences < needed) {
       res.fallback = "few correspondences";
