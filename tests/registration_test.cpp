@@ -471,10 +471,7 @@ TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
 
 // The system's term (a, b), a <= b, set to v.
 void set_term(RegistrationSystem& s, int a, int b, double v) {
-  int k = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = i; j < 6; ++j, ++k)
-      if (i == a && j == b) s[k] = static_cast<std::int64_t>(v * ESOC_REG_ONE);
+  s[esoc_reg_h_index(a, b)] = static_cast<std::int64_t>(v * ESOC_REG_ONE);
 }
 
 // The step with the default bounds, from an odometry prior or without one.

@@ -44,11 +44,6 @@ constexpr double kUnseen = 1e-5;
 
 double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k]) / ESOC_REG_ONE; }
 
-// Where H(a, b), a <= b, is in the system: the upper triangle row by row
-// (esoc_reg_row).
-constexpr int h_index(int a, int b) { return 6 * a - a * (a - 1) / 2 + (b - a); }
-static_assert(h_index(1, 1) == 6 && h_index(2, 2) == 11 && h_index(5, 5) == ESOC_REG_G - 1);
-
 }  // namespace
 
 std::vector<float> registration_points(const Params& params, const std::vector<float>& xyz) {
@@ -73,7 +68,7 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   Eigen::Matrix<double, 6, 6> h;
   Vec6 g;
   for (int a = 0; a < 6; ++a) {
-    for (int b = a; b < 6; ++b) h(a, b) = h(b, a) = term(system, h_index(a, b));
+    for (int b = a; b < 6; ++b) h(a, b) = h(b, a) = term(system, esoc_reg_h_index(a, b));
     g(a) = term(system, ESOC_REG_G + a);
   }
   const std::vector<int> dofs = mode == Registration::Planar ? std::vector<int>{0, 1, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
@@ -179,7 +174,8 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
     res.iterations = it + 1;
     res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
     // The translation block's trace: the weights, each normal being a unit vector.
-    const double weight = term(s, h_index(0, 0)) + term(s, h_index(1, 1)) + term(s, h_index(2, 2));
+    const double weight =
+        term(s, esoc_reg_h_index(0, 0)) + term(s, esoc_reg_h_index(1, 1)) + term(s, esoc_reg_h_index(2, 2));
     res.residual_m = weight > 0 ? std::sqrt(term(s, ESOC_REG_E) / weight) : 0.0;
     if (res.correspondences < needed) {
       res.fallback = "few correspondences";

@@ -17,6 +17,8 @@
 #define ESOC_REG_G 21
 #define ESOC_REG_E 27
 #define ESOC_REG_N 28
+/* Where the term (a, b), a <= b, of that upper triangle is in the row. */
+ESOC_FN esoc_i32 esoc_reg_h_index(esoc_i32 a, esoc_i32 b) { return 6 * a - a * (a - 1) / 2 + (b - a); }
 /* The fixed-point unit of every term but the count: 2^24. A term is at most
  * the square of the lever arm (the range, under 2^8 m), so a sum over 2^15
  * points stays below 2^63. */
@@ -252,7 +254,8 @@ ESOC_FN void esoc_reg_row(esoc_p3f p, esoc_rigid pose, ESOC_GLOBAL const esoc_ma
   lever[1] = q.y - pose.ty;
   lever[2] = q.z - pose.tz;
   esoc_cross_shared(lever, j, j + 3);
-  /* A row of the upper triangle per iteration, its terms from `first`. */
+  /* A row of the upper triangle per iteration, its terms from `first`
+   * (esoc_reg_h_index(a, a), kept as a running sum: no multiplier). */
   esoc_i32 first = 0;
   ESOC_ONE_AT_A_TIME
   for (esoc_i32 a = 0; a < 6; ++a) {
