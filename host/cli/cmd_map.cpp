@@ -17,6 +17,7 @@
 #include "pcd.hpp"
 #include "pipeline.hpp"
 #include "progress.hpp"
+#include "registration.hpp"
 #include "poses.hpp"
 #include "report.hpp"
 #include "run_record.hpp"
@@ -66,8 +67,7 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
               t.residual_sum_m / static_cast<double>(t.scans));
   if (t.odometry_jumps > 0) std::printf(", odometry jumps %zu", t.odometry_jumps);
   std::printf("\n");
-  // The first scan has no map to align to, and no map to be wrong against.
-  const auto first = t.fallbacks.find("empty map");
+  const auto first = t.fallbacks.find(kEmptyMapFallback);
   const std::size_t guessed = kept - (first == t.fallbacks.end() ? 0 : first->second);
   if (has_poses || guessed == 0) return;
   std::fflush(stdout);  // the warning after the line it explains

@@ -24,7 +24,7 @@ RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3&
   r.pose = prior;
   r.max_distance_m = registrar_.max_distance(source);
   if (map_empty_) {
-    r.fallback = "empty map";
+    r.fallback = kEmptyMapFallback;
     return r;
   }
   const std::vector<float> points = registration_points(params_, xyz);

@@ -20,6 +20,10 @@
 
 namespace esoc {
 
+// The fall-back of a scan with no map to align to (the first): its pose is
+// the map's origin, not a guess to warn of.
+constexpr const char* kEmptyMapFallback = "empty map";
+
 struct RegistrationResult {
   bool ran = false;              // registration was on for this scan
   Pose3 pose = Pose3::Identity();  // registered, or the prior when it fell back
