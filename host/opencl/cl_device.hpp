@@ -63,6 +63,7 @@ class OpenClDevice {
   Counters finish(const cl::Buffer& counters, StageTimes* times);
 
   cl::CommandQueue& queue() { return queue_; }
+  cl::Context& context() { return context_; }
   const std::string& description() const { return description_; }
   const std::string& device_name() const { return device_name_; }
   const std::string& program_source_name() const { return program_source_; }

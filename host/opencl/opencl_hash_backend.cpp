@@ -1,5 +1,9 @@
 #include "opencl_hash_backend.hpp"
 
+#include <exception>
+#include <stdexcept>
+#include <string>
+
 #include "cl_runtime.hpp"
 
 extern const char esoc_hash_cl_source[];
@@ -19,6 +23,13 @@ OpenClHashBackend::OpenClHashBackend(const Params& params, const OpenClOptions& 
   warm_up();
 }
 
+OpenClHashBackend::~OpenClHashBackend() {
+  try {
+    device_.queue().finish();
+  } catch (const cl::Error&) {  // a failed queue runs nothing more
+  }
+}
+
 void OpenClHashBackend::allocate() {
   raw_ = device_.buffer(sizeof(float) * 3 * params_.raw_capacity, true);
   points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
@@ -29,18 +40,20 @@ void OpenClHashBackend::allocate() {
   rows_ = device_.buffer(sizeof(cl_long) * ESOC_REG_TERMS * params_.registration_points);
   system_ = device_.buffer(sizeof(RegistrationSystem), true);
   counters_ = device_.counters();
-  // The empty map, written whole: its records are not a power of two in
+  // The empty map, made on the host: its records are not a power of two in
   // size, which enqueueFillBuffer needs. The first scan frees the scan table.
-  upload_map(rehash_map({}, map_slots_needed(params_, 0, 0)));
+  install_map(rehash_map({}, map_slots_needed(params_, 0, 0)));
 }
 
-void OpenClHashBackend::upload_map(const std::vector<esoc_map_slot>& map) {
-  map_slots_ = static_cast<std::uint32_t>(map.size());
-  map_table_ = device_.buffer(sizeof(esoc_map_slot) * map.size());
+void OpenClHashBackend::install_map(std::vector<esoc_map_slot> map) {
+  map_table_ = cl::Buffer();  // released before the memory under it
+  map_host_ = std::move(map);
+  map_slots_ = static_cast<std::uint32_t>(map_host_.size());
   try {
-    device_.upload(map_table_, sizeof(esoc_map_slot) * map.size(), map.data(), {}, nullptr);
+    map_table_ = cl::Buffer(device_.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                            sizeof(esoc_map_slot) * map_host_.size(), map_host_.data());
   } catch (const cl::Error& e) {
-    throw cl_runtime::error("writing the hash map table", e);
+    throw cl_runtime::error("allocating a hash map table of " + std::to_string(map_host_.size()) + " slots", e);
   }
   if (merge_kernel_()) set_map_args();
 }
@@ -55,19 +68,40 @@ void OpenClHashBackend::set_map_args() {
   rows_kernel_.setArg(6, mask);
 }
 
-std::vector<esoc_map_slot> OpenClHashBackend::download_map() {
+// Mapping a buffer made over host memory hands back that memory, brought
+// up to date (the OpenCL 1.2 specification, clEnqueueMapBuffer): in place
+// on a CPU device, a copy where the device has memory of its own.
+template <typename Visit>
+void OpenClHashBackend::visit_map_table(cl_map_flags access, Visit&& visit) {
   finish(nullptr);
-  std::vector<esoc_map_slot> map(map_slots_);
+  cl::CommandQueue& queue = device_.queue();
+  void* mapped = nullptr;
   try {
-    device_.queue().enqueueReadBuffer(map_table_, CL_TRUE, 0, sizeof(esoc_map_slot) * map.size(), map.data());
+    mapped = queue.enqueueMapBuffer(map_table_, CL_TRUE, access, 0, sizeof(esoc_map_slot) * map_host_.size());
   } catch (const cl::Error& e) {
     throw cl_runtime::error("reading the hash map table back", e);
   }
-  return map;
+  if (mapped != map_host_.data()) throw std::logic_error("the map table was mapped away from its host memory");
+  std::exception_ptr failed;
+  try {
+    visit(map_host_);
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  try {
+    cl::Event unmapped;
+    queue.enqueueUnmapMemObject(map_table_, mapped, nullptr, &unmapped);
+    unmapped.wait();
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("handing the hash map table back to the device", e);
+  }
+  if (failed) std::rethrow_exception(failed);
 }
 
 void OpenClHashBackend::grow_map(std::uint32_t slots) {
-  upload_map(rehash_map(download_map(), slots));
+  std::vector<esoc_map_slot> grown;
+  visit_map_table(CL_MAP_READ, [&](const std::vector<esoc_map_slot>& map) { grown = rehash_map(map, slots); });
+  install_map(std::move(grown));
 }
 
 void OpenClHashBackend::make_kernels() {
@@ -136,11 +170,8 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
   if (slots > map_slots_) grow_map(slots);
   if (advance_scan_number(scan_number_)) {
     free_scan_table();
-    if (map_size_ > 0) {  // the plane-fit marks of the scans before the numbers started over
-      std::vector<esoc_map_slot> map = download_map();
-      clear_fit_marks(map);
-      upload_map(map);
-    }
+    if (map_size_ > 0)  // the plane-fit marks of the scans before the numbers started over
+      visit_map_table(CL_MAP_READ | CL_MAP_WRITE, clear_fit_marks);
   }
   scan_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
   const cl::Event written = device_.upload_scan(raw_, xyz, n, cl_runtime::present({&done_}));
@@ -216,6 +247,10 @@ Counters OpenClHashBackend::finish(StageTimes* times) {
   return c;
 }
 
-std::vector<float> OpenClHashBackend::read_map() { return hash_map_points(download_map()); }
+std::vector<float> OpenClHashBackend::read_map() {
+  std::vector<float> points;
+  visit_map_table(CL_MAP_READ, [&](const std::vector<esoc_map_slot>& map) { points = hash_map_points(map); });
+  return points;
+}
 
 }  // namespace esoc

@@ -12,6 +12,8 @@ namespace esoc {
 class OpenClHashBackend final : public HashBackend {
  public:
   OpenClHashBackend(const Params& params, const OpenClOptions& options);
+  // Waits for the queue: its commands may still use the host memory below.
+  ~OpenClHashBackend() override;
 
   std::string describe() const override { return device_.description(); }
   void hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& world_from_lidar) override;
@@ -30,15 +32,21 @@ class OpenClHashBackend final : public HashBackend {
   void make_kernels();
   void warm_up();
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
-  void upload_map(const std::vector<esoc_map_slot>& map);  // a new map table of map.size() slots
+  void install_map(std::vector<esoc_map_slot> map);  // the device's map table, now made over `map`
   void set_map_args();
-  void grow_map(std::uint32_t slots);                      // the map rehashed into more slots, on the host
-  std::vector<esoc_map_slot> download_map();               // the whole map table, after the work so far
+  void grow_map(std::uint32_t slots);  // the map rehashed into more slots, on the host
+  // `visit` given the whole map table after the work so far, mapped for `access`.
+  template <typename Visit>
+  void visit_map_table(cl_map_flags access, Visit&& visit);
 
   Params params_;
   OpenClDevice device_;
   cl::Program program_;
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
+  // The map table's memory, the device buffer made over it: on a CPU
+  // device a new table is not copied, it is read back in place, and it
+  // keeps the huge pages rehash_map asked for.
+  std::vector<esoc_map_slot> map_host_;
   cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, counters_;
   cl::Buffer registration_points_, rows_, system_;
   std::uint32_t registration_n_ = 0;  // points in registration_points_
