@@ -28,6 +28,7 @@ foreach(name
     registration_test
     cloud_layout_test
     pose_track_test
+    motion_prior_test
     live_pairing_test
     latency_histogram_test
     output_set_test)

@@ -295,6 +295,18 @@ TEST(Registration, TheRealisticLoopsMapIsAtLeastFiveTimesBetter) {
   }
 }
 
+// Within 2 m a scan sees a wall and a table: what registration solves there
+// is noisy, and must not add up from scan to scan (the prior counts the
+// odometry from the last keyframe, motion_prior.hpp).
+TEST(Registration, AtTwoMetresPlanarRegistrationKeepsTheRealisticLoopsMapRight) {
+  const RealisticLoop loop;
+  Params p = reg_params(Registration::Planar);
+  p.max_range_m = 2;
+  const double error = loop.map(p, &loop.odometry).first;
+  std::printf("[ 2 m ] planar registration: %.2f %% of the map off the surface\n", 100 * error);
+  EXPECT_LT(error, 0.05);
+}
+
 TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
   const RealisticLoop loop;
   const auto [error, used] = loop.map(reg_params(), nullptr);

@@ -36,10 +36,9 @@ Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, P
     return odometry ? *odometry : Pose3::Identity();
   }
   if (odometry && last_odometry_) {
-    const Pose3 step = last_odometry_->inverse() * *odometry;
-    if (step.translation().norm() <= jump_m_) {
+    if (steps_from_last(odometry)) {
       from = PriorSource::Odometry;
-      return orthonormal(*last_ * step);
+      return orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry));
     }
     if (jumped) *jumped = true;
   }
@@ -51,7 +50,17 @@ Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, P
   return *last_;
 }
 
-void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry) {
+bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry) const {
+  return odometry && last_odometry_ && (last_odometry_->inverse() * *odometry).translation().norm() <= jump_m_;
+}
+
+void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe) {
+  // Where the odometry's chain from the anchor breaks (no odometry, or a
+  // jump) it starts again at this scan.
+  if (odometry && (keyframe || !steps_from_last(odometry))) {
+    anchor_ = registered;
+    anchor_odometry_ = *odometry;
+  }
   before_last_ = last_;
   last_ = registered;
   last_odometry_ = odometry;

@@ -1,10 +1,17 @@
 // Where the next scan should be, before registration looks: the last
-// registered pose moved by the odometry's motion since the last scan, or,
-// without odometry, by the last scan-to-scan motion's x, y and yaw again
-// (constant velocity on the ground). The first scan starts at its odometry
-// pose, or at the origin. An odometry step longer than `jump_m` (a wheel
-// odometry reset, a driver restart) is not motion: that scan is predicted
-// as if it had no odometry, and the next steps from its odometry on.
+// keyframe's registered pose (the last scan the gate triggered on) moved by
+// the odometry's motion since that keyframe, or, without odometry, the last
+// scan-to-scan motion's x, y and yaw again (constant velocity on the
+// ground). The first scan starts at its odometry pose, or at the origin. An
+// odometry step longer than `jump_m` (a wheel odometry reset, a driver
+// restart) is not motion: that scan is predicted as if it had no odometry,
+// and the odometry is counted from it on.
+//
+// Between keyframes the map does not change, and a skipped scan's
+// registration is a measurement against the same map as the next one's:
+// chained into the next prior, each one's noise would add to the pose (a
+// random walk where the geometry is weak), while odometry over a few scans
+// is accurate.
 #pragma once
 
 #include <optional>
@@ -16,7 +23,7 @@ namespace esoc {
 // What a prediction rests on: it sets how far registration searches and
 // how much it trusts the prior where the geometry is weak.
 enum class PriorSource {
-  Odometry,  // the odometry's motion since the last scan
+  Odometry,  // the odometry's motion since the last keyframe
   Motion,    // the last scan-to-scan motion again (constant velocity)
   None,      // no motion known yet: the last pose itself
 };
@@ -27,12 +34,17 @@ class MotionPrior {
   // `jumped` (optional) says whether the odometry's step was ignored;
   // `source` (optional) what the prediction rests on.
   Pose3 predict(const std::optional<Pose3>& odometry, bool* jumped = nullptr, PriorSource* source = nullptr) const;
-  // The pose the scan was registered at, and its odometry if any.
-  void update(const Pose3& registered, const std::optional<Pose3>& odometry);
+  // The pose the scan was registered at, its odometry if any, and whether
+  // the gate triggered on it.
+  void update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe);
 
  private:
+  bool steps_from_last(const std::optional<Pose3>& odometry) const;  // an odometry step, not a jump
+
   double jump_m_;
   std::optional<Pose3> last_, before_last_, last_odometry_;
+  // What the odometry's motion is counted from: set whenever last_odometry_ is.
+  Pose3 anchor_ = Pose3::Identity(), anchor_odometry_ = Pose3::Identity();
 };
 
 }  // namespace esoc

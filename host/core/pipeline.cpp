@@ -30,12 +30,12 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
     r.registration = engine_->align(xyz, prior, source);
     r.registration.odometry_jump = jumped;
     r.pose = r.registration.pose;
-    prior_.update(r.pose, odometry);
   } else {
     r.pose = *odometry;
   }
   const ScanPose at{r.pose, map_pose_, planar(r.pose), gate_.map_frame()};
   r.outcome = gate_.decide(at.planar);
+  if (engine_->registers()) prior_.update(r.pose, odometry, r.outcome != Outcome::Skipped);
   if (r.outcome == Outcome::Skipped) {
     if (r.registration.ran) {
       engine_->finish(&r.device_ms);  // registration's times

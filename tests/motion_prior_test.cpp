@@ -1,0 +1,69 @@
+// The prior registration starts from: odometry counted from the last
+// keyframe, a jump restarting that count, and constant velocity from the
+// last two scans when there is no odometry.
+#include "motion_prior.hpp"
+#include "support.hpp"
+
+namespace esoc::test {
+namespace {
+
+Pose3 at(double x, double y, double yaw) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, 0);
+  return p;
+}
+
+::testing::AssertionResult near(const Pose3& a, const Pose3& b) {
+  if (a.isApprox(b, 1e-12)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\n" << a.matrix() << "\n!=\n" << b.matrix();
+}
+
+constexpr double kJump = 1.0;
+
+TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
+  MotionPrior prior(kJump);
+  const Pose3 keyframe = at(1.00, 0.02, 0.1);  // registered a little off its odometry
+  prior.update(keyframe, at(1, 0, 0.1), true);
+  // A skipped scan whose registration moved it 3 cm: not carried on.
+  prior.update(at(1.13, 0.0, 0.12), at(1.1, 0, 0.1), false);
+  PriorSource source = PriorSource::None;
+  const Pose3 odometry = at(1.2, 0, 0.1);
+  EXPECT_TRUE(near(prior.predict(odometry, nullptr, &source), keyframe * (at(1, 0, 0.1).inverse() * odometry)));
+  EXPECT_EQ(source, PriorSource::Odometry);
+  // A keyframe moves the count on.
+  const Pose3 next = at(1.21, 0.01, 0.1);
+  prior.update(next, odometry, true);
+  EXPECT_TRUE(near(prior.predict(at(1.3, 0, 0.1)), next * (odometry.inverse() * at(1.3, 0, 0.1))));
+}
+
+TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
+  MotionPrior prior(kJump);
+  prior.update(at(0, 0, 0), at(0, 0, 0), true);
+  prior.update(at(0.1, 0, 0), at(0.1, 0, 0), true);
+  bool jumped = false;
+  PriorSource source = PriorSource::None;
+  const Pose3 reset = at(10, 0, 0);  // the odometry starts over elsewhere
+  EXPECT_TRUE(near(prior.predict(reset, &jumped, &source), at(0.2, 0, 0)));  // the last motion again
+  EXPECT_TRUE(jumped);
+  EXPECT_EQ(source, PriorSource::Motion);
+  const Pose3 registered = at(0.19, 0, 0);
+  prior.update(registered, reset, false);  // skipped, yet the count starts here
+  EXPECT_TRUE(near(prior.predict(at(10.1, 0, 0), &jumped, &source), registered * at(0.1, 0, 0)));
+  EXPECT_FALSE(jumped);
+  EXPECT_EQ(source, PriorSource::Odometry);
+}
+
+TEST(MotionPrior, WithoutOdometryTheLastScanToScanMotionRepeats) {
+  MotionPrior prior(kJump);
+  PriorSource source = PriorSource::Odometry;
+  EXPECT_TRUE(near(prior.predict(std::nullopt, nullptr, &source), Pose3::Identity()));
+  EXPECT_EQ(source, PriorSource::None);
+  prior.update(at(0, 0, 0), std::nullopt, true);
+  prior.update(at(0.1, 0, 0.05), std::nullopt, false);  // skipped scans count for the velocity
+  EXPECT_TRUE(near(prior.predict(std::nullopt, nullptr, &source), at(0.1, 0, 0.05) * at(0.1, 0, 0.05)));
+  EXPECT_EQ(source, PriorSource::Motion);
+}
+
+}  // namespace
+}  // namespace esoc::test
