@@ -81,9 +81,9 @@ void OpenClHashBackend::visit_map_table(cl_map_flags access, Visit&& visit) {
   } catch (const cl::Error& e) {
     throw cl_runtime::error("reading the hash map table back", e);
   }
-  if (mapped != map_host_.data()) throw std::logic_error("the map table was mapped away from its host memory");
   std::exception_ptr failed;
   try {
+    if (mapped != map_host_.data()) throw std::logic_error("the map table was mapped away from its host memory");
     visit(map_host_);
   } catch (...) {
     failed = std::current_exception();
