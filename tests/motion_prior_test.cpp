@@ -7,12 +7,7 @@
 namespace esoc::test {
 namespace {
 
-Pose3 at(double x, double y, double yaw) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, 0);
-  return p;
-}
+Pose3 at(double x, double y, double yaw) { return planar_pose(x, y, yaw); }
 
 ::testing::AssertionResult near(const Pose3& a, const Pose3& b) {
   if (a.isApprox(b, 1e-12)) return ::testing::AssertionSuccess();

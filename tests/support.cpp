@@ -18,6 +18,13 @@ std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent)
   return xyz;
 }
 
+Pose3 planar_pose(double x, double y, double yaw, double z) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
 std::unique_ptr<PaperBackend> make_backend(const std::string& name, const Params& params) {
   OpenClOptions options;
   options.onchip = name == "opencl-onchip";

@@ -24,6 +24,9 @@ namespace esoc::test {
 // Seeded uniform points in a cube of half-width `extent` metres (packed xyz).
 std::vector<float> random_cloud(std::uint64_t seed, std::size_t n, float extent);
 
+// A level pose: at (x, y, z), turned by `yaw` radians.
+Pose3 planar_pose(double x, double y, double yaw, double z = 0);
+
 // The paper engine's backend "reference", "opencl" (PoCL in CI) or
 // "opencl-onchip" (the FPGA variant of the kernels, built for PoCL).
 std::unique_ptr<PaperBackend> make_backend(const std::string& name, const Params& params);

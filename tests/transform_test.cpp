@@ -8,12 +8,8 @@
 namespace esoc::test {
 namespace {
 
-Pose3 planar_pose(double x, double y, double yaw) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, 0.4);
-  return p;
-}
+// The LiDAR 0.4 m above the floor.
+Pose3 lidar_at(double x, double y, double yaw) { return planar_pose(x, y, yaw, 0.4); }
 
 std::vector<float> in_frame(const std::vector<Eigen::Vector3d>& world, const Pose3& pose) {
   std::vector<float> xyz;
@@ -31,10 +27,10 @@ TEST_P(TransformProperty, StaticWorldSeenFromTwoPosesLandsOnTheSamePoints) {
   std::uniform_real_distribution<double> u(-4.0, 4.0), z(0.0, 2.0);
   std::vector<Eigen::Vector3d> world(3000);
   for (auto& w : world) w = Eigen::Vector3d(u(rng), u(rng), z(rng));
-  const Pose3 poses[][2] = {{planar_pose(0, 0, 0), planar_pose(0.3, 0, 0)},
-                            {planar_pose(1.0, -2.0, 0.3), planar_pose(1.2, -1.9, 0.5)},
-                            {planar_pose(-3.0, 2.0, 3.1), planar_pose(-3.1, 2.2, -3.0)},  // across +-pi
-                            {planar_pose(2.0, 2.0, -1.5), planar_pose(2.0, 2.0, 0.2)}};   // turn in place
+  const Pose3 poses[][2] = {{lidar_at(0, 0, 0), lidar_at(0.3, 0, 0)},
+                            {lidar_at(1.0, -2.0, 0.3), lidar_at(1.2, -1.9, 0.5)},
+                            {lidar_at(-3.0, 2.0, 3.1), lidar_at(-3.1, 2.2, -3.0)},  // across +-pi
+                            {lidar_at(2.0, 2.0, -1.5), lidar_at(2.0, 2.0, 0.2)}};   // turn in place
   for (const auto& pair : poses) {
     auto backend = make_backend(GetParam(), Params{});
     backend->load_map(in_frame(world, pair[0]));
