@@ -112,6 +112,15 @@ cl::Buffer OpenClDevice::buffer(std::size_t bytes, bool host_visible) {
   }
 }
 
+cl::Buffer OpenClDevice::buffer_over(void* host, std::size_t bytes) {
+  try {
+    return cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR, bytes, host);
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("making a buffer of " + std::to_string(bytes) + " bytes over host memory on " + device_name_,
+                            e);
+  }
+}
+
 cl::Buffer OpenClDevice::counters() {
   cl::Buffer block = buffer(sizeof(cl_uint) * ESOC_C_COUNT, true);
   const Counters zero{};

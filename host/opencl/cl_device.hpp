@@ -42,6 +42,9 @@ class OpenClDevice {
 
   // A buffer; `host_visible` ones are CL_MEM_ALLOC_HOST_PTR in zero-copy mode.
   cl::Buffer buffer(std::size_t bytes, bool host_visible = false);
+  // A buffer whose memory is `host` (CL_MEM_USE_HOST_PTR), which must outlive
+  // it and be reached only by mapping the buffer while it lives.
+  cl::Buffer buffer_over(void* host, std::size_t bytes);
   // The counter block (esoc_counters.h), host-visible and zeroed.
   cl::Buffer counters();
   // Host to buffer; non-blocking only when `done` is given to wait on.
@@ -63,7 +66,6 @@ class OpenClDevice {
   Counters finish(const cl::Buffer& counters, StageTimes* times);
 
   cl::CommandQueue& queue() { return queue_; }
-  cl::Context& context() { return context_; }
   const std::string& description() const { return description_; }
   const std::string& device_name() const { return device_name_; }
   const std::string& program_source_name() const { return program_source_; }

@@ -2,7 +2,6 @@
 
 #include <exception>
 #include <stdexcept>
-#include <string>
 
 #include "cl_runtime.hpp"
 
@@ -48,18 +47,12 @@ void OpenClHashBackend::allocate() {
 void OpenClHashBackend::install_map(std::vector<esoc_map_slot> map) {
   map_table_ = cl::Buffer();  // released before the memory under it
   map_host_ = std::move(map);
-  map_slots_ = static_cast<std::uint32_t>(map_host_.size());
-  try {
-    map_table_ = cl::Buffer(device_.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
-                            sizeof(esoc_map_slot) * map_host_.size(), map_host_.data());
-  } catch (const cl::Error& e) {
-    throw cl_runtime::error("allocating a hash map table of " + std::to_string(map_host_.size()) + " slots", e);
-  }
+  map_table_ = device_.buffer_over(map_host_.data(), sizeof(esoc_map_slot) * map_host_.size());
   if (merge_kernel_()) set_map_args();
 }
 
 void OpenClHashBackend::set_map_args() {
-  const auto mask = static_cast<cl_uint>(map_slots_ - 1);
+  const auto mask = static_cast<cl_uint>(map_host_.size() - 1);
   merge_kernel_.setArg(6, mask);
   merge_kernel_.setArg(8, map_table_);
   refit_kernel_.setArg(1, mask);
@@ -167,7 +160,7 @@ void OpenClHashBackend::warm_up() {
 void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_rigid& m) {
   require_raw_fits(params_, n);
   const std::uint32_t slots = map_slots_needed(params_, map_size_, n);
-  if (slots > map_slots_) grow_map(slots);
+  if (slots > map_host_.size()) grow_map(slots);
   if (advance_scan_number(scan_number_)) {
     free_scan_table();
     if (map_size_ > 0)  // the plane-fit marks of the scans before the numbers started over

@@ -43,16 +43,16 @@ class OpenClHashBackend final : public HashBackend {
   OpenClDevice device_;
   cl::Program program_;
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
-  // The map table's memory, the device buffer made over it: on a CPU
-  // device a new table is not copied, it is read back in place, and it
-  // keeps the huge pages rehash_map asked for.
+  // The map table's memory, its size the table's (it grows by need), and
+  // the device buffer made over it: on a CPU device a new table is not
+  // copied, it is read back in place, and it keeps the huge pages
+  // rehash_map asked for.
   std::vector<esoc_map_slot> map_host_;
   cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, counters_;
   cl::Buffer registration_points_, rows_, system_;
   std::uint32_t registration_n_ = 0;  // points in registration_points_
   std::vector<float> staged_points_;  // their host copy, until the write is done
   std::uint32_t scan_number_ = 0;  // the current scan's, marking its scan-table slots
-  std::uint32_t map_slots_ = 0;    // the map table's size now (it grows by need)
   std::uint32_t map_size_ = 0;     // voxels in the map after the last finish
   cl::Event done_;                 // the last command of the scan so far
 };
