@@ -1,6 +1,7 @@
 // The prior registration starts from: odometry counted from the last
-// keyframe, a jump restarting that count, and constant velocity from the
-// last two scans when there is no odometry.
+// keyframe, a jump restarting that count, what of the keyframe's correction
+// carries on, and constant velocity from the last two scans when there is
+// no odometry.
 #include "motion_prior.hpp"
 #include "support.hpp"
 
@@ -17,7 +18,7 @@ Pose3 at(double x, double y, double yaw) { return planar_pose(x, y, yaw); }
 constexpr double kJump = 1.0;
 
 TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
-  MotionPrior prior(kJump);
+  MotionPrior prior(kJump, OdometryDrift::Planar);
   const Pose3 keyframe = at(1.00, 0.02, 0.1);  // registered a little off its odometry
   prior.update(keyframe, at(1, 0, 0.1), true);
   // A skipped scan whose registration moved it 3 cm: not carried on.
@@ -33,7 +34,7 @@ TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
 }
 
 TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
-  MotionPrior prior(kJump);
+  MotionPrior prior(kJump, OdometryDrift::Planar);
   prior.update(at(0, 0, 0), at(0, 0, 0), true);
   prior.update(at(0.1, 0, 0), at(0.1, 0, 0), true);
   bool jumped = false;
@@ -49,8 +50,38 @@ TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
   EXPECT_EQ(source, PriorSource::Odometry);
 }
 
+// A tilted sensor on a ground robot, its keyframe registered off its
+// odometry in all six directions.
+Pose3 tilted(double x, double z, double yaw, double roll) {
+  Pose3 p = at(x, 0, yaw);
+  p.linear() = p.linear() * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.translation().z() = z;
+  return p;
+}
+
+TEST(MotionPrior, WithPlanarDriftOnlyTheCorrectionsXYAndYawCarryOn) {
+  const Pose3 odometry = tilted(1, 0.3, 0.1, 0.14), next = tilted(1.2, 0.3, 0.15, 0.14);
+  Pose3 correction = at(0.02, -0.01, 0.009);
+  correction.linear() = correction.linear() * Eigen::AngleAxisd(0.005, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  correction.translation().z() = 0.01;
+  const Pose3 keyframe = correction * odometry;
+  for (const OdometryDrift drift : {OdometryDrift::Planar, OdometryDrift::SixDof}) {
+    MotionPrior prior(kJump, drift);
+    prior.update(keyframe, odometry, true);
+    const Pose3 got = prior.predict(next);
+    if (drift == OdometryDrift::SixDof) {
+      EXPECT_TRUE(near(got, keyframe * (odometry.inverse() * next)));
+      continue;
+    }
+    // The odometry's height, roll and pitch; the correction's x, y and yaw.
+    EXPECT_TRUE(near(got, at(0.02, -0.01, 0.009) * next));
+    EXPECT_NEAR(got.translation().z(), next.translation().z(), 1e-12);
+    EXPECT_TRUE(got.linear().row(2).isApprox(next.linear().row(2), 1e-12));  // gravity in the sensor's frame
+  }
+}
+
 TEST(MotionPrior, WithoutOdometryTheLastScanToScanMotionRepeats) {
-  MotionPrior prior(kJump);
+  MotionPrior prior(kJump, OdometryDrift::Planar);
   PriorSource source = PriorSource::Odometry;
   EXPECT_TRUE(near(prior.predict(std::nullopt, nullptr, &source), Pose3::Identity()));
   EXPECT_EQ(source, PriorSource::None);

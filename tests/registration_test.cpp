@@ -297,14 +297,18 @@ TEST(Registration, TheRealisticLoopsMapIsAtLeastFiveTimesBetter) {
 
 // Within 2 m a scan sees a wall and a table: what registration solves there
 // is noisy, and must not add up from scan to scan (the prior counts the
-// odometry from the last keyframe, motion_prior.hpp).
-TEST(Registration, AtTwoMetresPlanarRegistrationKeepsTheRealisticLoopsMapRight) {
+// odometry from the last keyframe and keeps its height, roll and pitch,
+// motion_prior.hpp).
+TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
   const RealisticLoop loop;
-  Params p = reg_params(Registration::Planar);
-  p.max_range_m = 2;
-  const double error = loop.map(p, &loop.odometry).first;
-  std::printf("[ 2 m ] planar registration: %.2f %% of the map off the surface\n", 100 * error);
-  EXPECT_LT(error, 0.05);
+  for (const Registration mode : {Registration::Planar, Registration::SixDof}) {
+    Params p = reg_params(mode);
+    p.max_range_m = 2;
+    const double error = loop.map(p, &loop.odometry).first;
+    std::printf("[ 2 m ] %s registration: %.2f %% of the map off the surface\n",
+                mode == Registration::Planar ? "planar" : "6-DoF", 100 * error);
+    EXPECT_LT(error, 0.05);
+  }
 }
 
 TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
@@ -422,6 +426,7 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
   };
   Params p = reg_params();
   p.floor_z_m = -100;  // the sensor's frame is not level: no floor cut
+  p.odometry_drift = OdometryDrift::SixDof;  // a hand-held sensor's, as the drift added
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);
@@ -437,7 +442,8 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
 // x, y and yaw are then seen by the few of the 2048 registration points on
 // walls, below the default bound on weakly seen directions (with it, 5.8 cm
 // or more ATE is left): this hand-held sensor takes the lower bound. Prints
-// the trajectory errors (docs/registration.md quotes them).
+// the trajectory errors (docs/registration.md quotes them). Its odometry
+// drifts in all six directions.
 TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
   const Balm balm("balm_indoor_15m");
   Params p = reg_params();
@@ -445,6 +451,7 @@ TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
   p.map_capacity = 1 << 20;
   p.floor_z_m = -100;
   p.registration_degeneracy = 0.005;
+  p.odometry_drift = OdometryDrift::SixDof;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);

@@ -1,6 +1,7 @@
 #include "motion_prior.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <Eigen/Geometry>
 
@@ -15,9 +16,10 @@ Pose3 orthonormal(Pose3 pose) {
   return pose;
 }
 
-// The last motion's x, y and yaw alone. What registration cannot see (the
+// A transform's x, y and yaw alone. What registration cannot see (the
 // height over a floor the scope cuts, say) it holds at the prior: a full
-// constant velocity would carry such a direction's first error on forever.
+// constant velocity, or a keyframe's full correction, would carry such a
+// direction's error on.
 Pose3 planar_part(const Pose3& motion) {
   Pose3 out = Pose3::Identity();
   out.linear() = Eigen::AngleAxisd(std::atan2(motion(1, 0), motion(0, 0)), Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -38,6 +40,9 @@ Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, P
   if (odometry && last_odometry_) {
     if (steps_from_last(odometry)) {
       from = PriorSource::Odometry;
+      if (std::getenv("ESOC_PC")) return orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry);
+      if (drift_ == OdometryDrift::Planar)
+        return orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry);
       return orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry));
     }
     if (jumped) *jumped = true;

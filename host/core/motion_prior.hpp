@@ -5,7 +5,10 @@
 // ground). The first scan starts at its odometry pose, or at the origin. An
 // odometry step longer than `jump_m` (a wheel odometry reset, a driver
 // restart) is not motion: that scan is predicted as if it had no odometry,
-// and the odometry is counted from it on.
+// and the odometry is counted from it on. With planar drift (a ground
+// robot's odometry) the prior keeps the odometry's height, roll and pitch:
+// of the correction that maps the odometry onto the last keyframe's
+// registered pose, only x, y and yaw carry on.
 //
 // Between keyframes the map does not change, and a skipped scan's
 // registration is a measurement against the same map as the next one's:
@@ -16,6 +19,7 @@
 
 #include <optional>
 
+#include "params.hpp"
 #include "pose.hpp"
 
 namespace esoc {
@@ -30,7 +34,7 @@ enum class PriorSource {
 
 class MotionPrior {
  public:
-  explicit MotionPrior(double jump_m) : jump_m_(jump_m) {}
+  MotionPrior(double jump_m, OdometryDrift drift) : jump_m_(jump_m), drift_(drift) {}
   // `jumped` (optional) says whether the odometry's step was ignored;
   // `source` (optional) what the prediction rests on.
   Pose3 predict(const std::optional<Pose3>& odometry, bool* jumped = nullptr, PriorSource* source = nullptr) const;
@@ -42,6 +46,7 @@ class MotionPrior {
   bool steps_from_last(const std::optional<Pose3>& odometry) const;  // an odometry step, not a jump
 
   double jump_m_;
+  OdometryDrift drift_;
   std::optional<Pose3> last_, before_last_, last_odometry_;
   // What the odometry's motion is counted from: set whenever last_odometry_ is.
   Pose3 anchor_ = Pose3::Identity(), anchor_odometry_ = Pose3::Identity();

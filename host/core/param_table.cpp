@@ -101,6 +101,13 @@ const std::vector<ParamField>& param_fields() {
                   "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
       ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,
                   "an odometry step longer than this between scans is ignored by the prior (a reset)"),
+      {"odometry-drift", ParamGroup::Registration, "planar|6dof",
+       "what the odometry errs in: x/y/yaw (ground robots; the prior keeps its z/roll/pitch) or all six", false,
+       [](const Params& p) { return std::string(p.odometry_drift == OdometryDrift::Planar ? "planar" : "6dof"); },
+       [](Params& p, const std::string& t) {
+         if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
+         p.odometry_drift = t == "planar" ? OdometryDrift::Planar : OdometryDrift::SixDof;
+       }},
   };
   return fields;
 }

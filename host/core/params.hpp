@@ -18,6 +18,14 @@ enum class Engine {
 // surface against 0.22 % without registration; with 200 they fall back.
 constexpr std::uint32_t kMinCorrespondences = 200;
 
+// What an odometry's error can be: it decides what of the correction
+// registration made at the last keyframe the next prior keeps
+// (docs/registration.md, step 1).
+enum class OdometryDrift {
+  Planar,  // x, y and yaw: wheels and a gyro on a floor, whose height, roll and pitch are right
+  SixDof,  // all six: a hand-held sensor's, a visual-inertial odometry's
+};
+
 // Scan-to-map registration (hash engine; docs/registration.md).
 enum class Registration {
   Off,     // the odometry poses as they are
@@ -74,6 +82,11 @@ struct Params {
   // An odometry step longer than this between two scans is a reset or a
   // fault, not motion: the prior ignores it for that scan (counted).
   double odometry_jump_m = 1.0;
+  // With planar drift (a ground robot's) the prior keeps the odometry's own
+  // height, roll and pitch, and the last keyframe's correction in x, y and
+  // yaw alone: what registration got wrong in the others, where a scan sees
+  // them weakly, does not pass from keyframe to keyframe.
+  OdometryDrift odometry_drift = OdometryDrift::Planar;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;

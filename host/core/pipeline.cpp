@@ -6,7 +6,7 @@
 namespace esoc {
 
 Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
-    : params_(params), engine_(std::move(engine)), gate_(params), prior_(params.odometry_jump_m) {
+    : params_(params), engine_(std::move(engine)), gate_(params), prior_(params.odometry_jump_m, params.odometry_drift) {
   params_.validate();
 }
 
