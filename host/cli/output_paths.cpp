@@ -1,7 +1,6 @@
 #include "output_paths.hpp"
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -35,9 +34,11 @@ std::optional<Identity> identity(const std::string& path) {
 
 std::string name(const Output& o) { return "--" + o.flag + " " + o.path; }
 
-// Whether a new file can be made in `dir`: by making one.
-bool can_create_in(const fs::path& dir) {
-  const fs::path probe = dir / (".esoc-lam-probe." + std::to_string(::getpid()));
+// Whether a new file can be made beside `path`: by making one, named as
+// its temporaries are, so that a run killed before removing it leaves what
+// the next run's sweep removes.
+bool can_create_beside(const std::string& path) {
+  const fs::path probe = temporary_for(path);
   { std::ofstream f(probe); if (!f) return false; }
   std::error_code ignored;
   fs::remove(probe, ignored);
@@ -66,7 +67,7 @@ void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs)
     if (fs::is_directory(o.path, ec)) throw UsageError(name(o) + ": is a directory; expected a file name");
     const fs::path dir = fs::absolute(o.path).parent_path();
     if (!fs::is_directory(dir, ec)) throw UsageError(name(o) + ": its folder " + dir.string() + " does not exist");
-    if (!can_create_in(dir)) throw UsageError(name(o) + ": cannot create a file in " + dir.string() + " (read-only?)");
+    if (!can_create_beside(o.path)) throw UsageError(name(o) + ": cannot create a file in " + dir.string() + " (read-only?)");
     for (std::size_t j = 0; j < i; ++j)
       if (!outputs[j].path.empty() && same_file(o.path, outputs[j].path))
         throw UsageError(name(o) + ": is also " + name(outputs[j]) + "; give each output its own file");
@@ -93,7 +94,8 @@ void check_snapshot_dir(const std::string& dir, const InputFiles& inputs) {
   });
   if (!example.empty())
     throw UsageError("--snapshot-dir " + dir + ": holds the input " + example + "; snapshots could overwrite inputs");
-  if (!can_create_in(dir)) throw UsageError("--snapshot-dir " + dir + ": cannot create a file there (read-only?)");
+  if (!can_create_beside((fs::path(dir) / "snapshot").string()))
+    throw UsageError("--snapshot-dir " + dir + ": cannot create a file there (read-only?)");
   sweep_stale_temporaries_in(dir);
 }
 
