@@ -3,6 +3,8 @@
 // library was found).
 #pragma once
 
+#include "params.hpp"
+
 namespace esoc::bench {
 
 void register_pipeline_benchmarks();
@@ -12,9 +14,11 @@ void register_registration_benchmarks();
 // A car's scans alone on the simulated street (street_bench.cpp)
 void register_street_benchmarks();
 // esoc-lam's registration runs twice: with the default bound on weakly seen
-// directions, and (this suffix to its name) with the bound for priors off in
-// all six directions, as the benchmark's are (--registration-degeneracy).
-inline constexpr double kLowDegeneracy = 0.005;
+// directions (a ground robot's odometry), and (this suffix to its name) with
+// the bound for priors off in all six directions, as the benchmark's are
+// (--odometry-drift 6dof; the benchmark's priors are given, so only the
+// bound matters).
+inline constexpr double kLowDegeneracy = default_registration_degeneracy(OdometryDrift::SixDof);
 inline constexpr const char* kLowDegeneracyName = "/degeneracy_0.005";
 
 }  // namespace esoc::bench

@@ -221,7 +221,8 @@ void register_registration_benchmarks() {
   benchmark::RegisterBenchmark("registration/prior", priors)->Iterations(1);
   for (const char* backend : {"reference", "opencl"}) {
     const std::string name = std::string("registration/esoc/") + backend;
-    benchmark::RegisterBenchmark(name.c_str(), esoc_align, backend, Params{}.registration_degeneracy)
+    benchmark::RegisterBenchmark(name.c_str(), esoc_align, backend,
+                                 default_registration_degeneracy(OdometryDrift::Planar))
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((name + kLowDegeneracyName).c_str(), esoc_align, backend, kLowDegeneracy)
         ->Unit(benchmark::kMillisecond);

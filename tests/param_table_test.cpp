@@ -129,6 +129,23 @@ TEST(ParamTable, TheSynopsisInTheDocsListsEveryParameterByGroup) {
   EXPECT_EQ(listed, table);
 }
 
+// The one default that follows another flag besides --leaf: the bound on
+// weakly seen directions is the drift's (params.hpp) unless it is given.
+TEST(ParamTable, AHandHeldOdometryLowersTheDegeneracyBoundUnlessItIsGiven) {
+  const std::string dir = temp_dir("drift");
+  ASSERT_EQ(exit_code("simulate --out " + dir + "/seq --scans 5"), 0);
+  const auto bound = [&](const std::string& flags) {
+    const std::string map = "map --backend reference --engine hash --input " + dir + "/seq --out " + dir +
+                            "/m.pcd --report " + dir + "/r.json " + flags;
+    EXPECT_EQ(exit_code(map), 0) << map;
+    return nlohmann::json::parse(read_file(dir + "/r.json")).at("params").at("registration-degeneracy").get<double>();
+  };
+  EXPECT_EQ(bound(""), default_registration_degeneracy(OdometryDrift::Planar));
+  EXPECT_EQ(bound("--odometry-drift 6dof"), default_registration_degeneracy(OdometryDrift::SixDof));
+  EXPECT_EQ(bound("--odometry-drift 6dof --registration-degeneracy 0.02"), 0.02);
+  EXPECT_EQ(bound("--registration-degeneracy 0.02"), 0.02);
+}
+
 TEST(ParamTable, TheReportHoldsEveryParameter) {
   const std::string dir = temp_dir("report");
   ASSERT_EQ(exit_code("simulate --out " + dir + "/seq --scans 20"), 0);

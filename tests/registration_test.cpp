@@ -426,7 +426,10 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
   };
   Params p = reg_params();
   p.floor_z_m = -100;  // the sensor's frame is not level: no floor cut
-  p.odometry_drift = OdometryDrift::SixDof;  // a hand-held sensor's, as the drift added
+  // A hand-held sensor's odometry, as the drift added; at the ground robot's
+  // bound, which holds x, y and yaw on every scan (at the hand-held one,
+  // 0.005, two scans solve one of them from the floor's unevenness).
+  p.odometry_drift = OdometryDrift::SixDof;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);
@@ -450,8 +453,8 @@ TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
   p.max_range_m = 15;
   p.map_capacity = 1 << 20;
   p.floor_z_m = -100;
-  p.registration_degeneracy = 0.005;
   p.odometry_drift = OdometryDrift::SixDof;
+  p.registration_degeneracy = default_registration_degeneracy(p.odometry_drift);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);

@@ -31,6 +31,8 @@ Params read_params(Args& args) {
     set(p, f, args.text(f.name, ""));
   }
   if (p.engine == Engine::Hash && !args.has("leaf")) p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
+  if (p.engine == Engine::Hash && !args.has("registration-degeneracy"))
+    p.registration_degeneracy = default_registration_degeneracy(p.odometry_drift);
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

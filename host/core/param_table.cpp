@@ -96,7 +96,8 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
                   "correspondence distance, at least a voxel side; grows with the priors' errors, up to two"),
       ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy,
-                  "directions seen less than this (eigenvalue per unit weight) keep the prior's value"),
+                  "directions seen less than this (eigenvalue per unit weight) keep the prior's value; 0.005 "
+                  "with --odometry-drift 6dof"),
       ESOC_NUMBER("registration-degeneracy-no-odometry", Registration, "EIG", registration_degeneracy_no_odometry,
                   "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
       ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,

@@ -20,11 +20,23 @@ constexpr std::uint32_t kMinCorrespondences = 200;
 
 // What an odometry's error can be: it decides what of the correction
 // registration made at the last keyframe the next prior keeps
-// (docs/registration.md, step 1).
+// (docs/registration.md, step 1), and the bound on weakly seen directions
+// unless one is given (step 7).
 enum class OdometryDrift {
   Planar,  // x, y and yaw: wheels and a gyro on a floor, whose height, roll and pitch are right
   SixDof,  // all six: a hand-held sensor's, a visual-inertial odometry's
 };
+
+// The bound on weakly seen directions for an odometry's drift. A ground
+// robot's, with the floor cut, errs in x, y and yaw, which the walls fix,
+// and is right in height, roll and pitch, which only the walls' height
+// spread and box tops see (on the simulated loops, solving those too made
+// the maps worse). A hand-held sensor errs in all six, and over a
+// floor-dominated scene x, y and yaw are the weakly seen ones: it needs a
+// bound ten times lower.
+constexpr double default_registration_degeneracy(OdometryDrift drift) {
+  return drift == OdometryDrift::Planar ? 0.05 : 0.005;
+}
 
 // Scan-to-map registration (hash engine; docs/registration.md).
 enum class Registration {
@@ -65,13 +77,8 @@ struct Params {
   double registration_distance_m = 0.10;
   // A direction of the scaled normal equations whose eigenvalue per unit of
   // weight is below a bound is held at the prior (docs/registration.md,
-  // step 7). The default suits a ground robot with the floor cut: its
-  // odometry errs in x, y and yaw, which the walls fix, and is right in
-  // height, roll and pitch, which only the walls' height spread and box tops
-  // see (on the simulated loops, solving those too made the maps worse). A
-  // hand-held sensor over a floor-dominated scene errs in all six, and x, y
-  // and yaw are the weakly seen ones: it needs a bound some ten times lower.
-  double registration_degeneracy = 0.05;
+  // step 7); the command line takes the drift's unless it is given.
+  double registration_degeneracy = default_registration_degeneracy(OdometryDrift::Planar);
   // Without odometry the prior's x, y and yaw are a constant-velocity guess,
   // not a measurement: directions mostly of those take this bound instead.
   // A street fixes a car's length only through poles, parked cars and the
