@@ -1,7 +1,6 @@
 #include "motion_prior.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include <Eigen/Geometry>
 
@@ -40,7 +39,6 @@ Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, P
   if (odometry && last_odometry_) {
     if (steps_from_last(odometry)) {
       from = PriorSource::Odometry;
-      if (std::getenv("ESOC_PC")) return orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry);
       if (drift_ == OdometryDrift::Planar)
         return orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry);
       return orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry));
