@@ -46,6 +46,10 @@ std::uint32_t to_count(const std::string& text) {
 }  // namespace
 
 const std::vector<ParamField>& param_fields() {
+  // The bound a hand-held odometry takes, from its one source.
+  static const std::string degeneracy_help =
+      "directions seen less than this (eigenvalue per unit weight) keep the prior's value; " +
+      exact_text(default_registration_degeneracy(OdometryDrift::SixDof)) + " with --odometry-drift 6dof";
   static const std::vector<ParamField> fields = {
       {"engine", ParamGroup::Engine, "paper|hash",
        "the paper's stages (LiDAR-frame map) or a world-frame voxel hash, linear in the points",
@@ -95,9 +99,7 @@ const std::vector<ParamField>& param_fields() {
                  "most Gauss-Newton iterations per scan"),
       ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
                   "correspondence distance, at least a voxel side; grows with the priors' errors, up to two"),
-      ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy,
-                  "directions seen less than this (eigenvalue per unit weight) keep the prior's value; 0.005 "
-                  "with --odometry-drift 6dof"),
+      ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy, degeneracy_help.c_str()),
       ESOC_NUMBER("registration-degeneracy-no-odometry", Registration, "EIG", registration_degeneracy_no_odometry,
                   "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
       ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,
