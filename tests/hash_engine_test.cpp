@@ -221,19 +221,59 @@ TEST(HashEngine, NeighbourKeysStayOnTheirAxisAtTheKeyRangesEnds) {
 TEST(HashEngine, ScanNumbersStartOverAtOneAndThenAskForAFreedTable) {
   // A scan-table slot is free unless it holds the current scan's number, so
   // the number must never come back to one a slot may still hold: the first
-  // scan and the one after 2^32 - 1 scans free the whole table.
+  // scan and the one after 65535 scans free the whole table (and the map
+  // slots' plane-fit marks, 16-bit, are cleared).
   std::uint32_t number = 0;
   EXPECT_TRUE(advance_scan_number(number));
   EXPECT_EQ(number, 1u);
   EXPECT_FALSE(advance_scan_number(number));
   EXPECT_EQ(number, 2u);
-  number = UINT32_MAX - 1;
+  number = ESOC_LAST_SCAN_NUMBER - 1;
   EXPECT_FALSE(advance_scan_number(number));
-  EXPECT_EQ(number, UINT32_MAX);
+  EXPECT_EQ(number, ESOC_LAST_SCAN_NUMBER);
   EXPECT_TRUE(advance_scan_number(number));
   EXPECT_EQ(number, 1u);
   EXPECT_EQ(free_scan_slot().key, ESOC_EMPTY_KEY);
   EXPECT_EQ(free_scan_slot().scan, 0u);
+}
+
+// A map slot marks the scan that last fitted its plane with the scan's
+// 16-bit number. After ESOC_LAST_SCAN_NUMBER scans the numbers start over:
+// a new scan numbered 1 must fit again the planes scan 1 fitted, or the
+// planes beside its new voxels go stale. The map of a wall's two halves,
+// the second after the numbers started over, has the planes of the same
+// two scans mapped one after the other, on both backends.
+TEST(HashEngine, PlanesAreFittedAgainAfterTheScanNumbersStartOver) {
+  Params p = hash_params();
+  p.registration_points = 4096;
+  auto wall = [](float from, float to) {
+    std::vector<float> xyz;
+    for (float y = from; y < to; y += 0.02f)
+      for (float z = -0.3f; z < 0.5f; z += 0.02f) xyz.insert(xyz.end(), {2.0f, y, z});
+    return xyz;
+  };
+  const std::vector<float> left = wall(-1.0f, 0.0f), right = wall(0.0f, 1.0f);
+  auto system_after = [&](const std::string& backend, std::uint32_t empty_scans) {
+    auto b = make_hash(backend, p);
+    auto scan = [&](const std::vector<float>& xyz) {
+      b->hash_scan(xyz.data(), static_cast<std::uint32_t>(xyz.size() / 3), rigid_of(Pose3::Identity()));
+      b->hash_merge();
+      b->finish(nullptr);
+    };
+    scan(left);
+    for (std::uint32_t i = 0; i < empty_scans; ++i) scan({});
+    scan(right);
+    std::vector<float> both = left;
+    both.insert(both.end(), right.begin(), right.end());
+    b->set_registration_points(both);
+    const RegistrationSystem s = b->registration_system(rigid_of(pose_at(0.01, 0, 0.01)), 0.01f, 0.001f);
+    b->finish(nullptr);
+    return s;
+  };
+  const RegistrationSystem fresh = system_after("reference", 0);
+  EXPECT_GT(fresh[ESOC_REG_N], 0);
+  for (const std::string backend : {"reference", "opencl"})
+    EXPECT_EQ(system_after(backend, ESOC_LAST_SCAN_NUMBER - 1), fresh) << backend;
 }
 
 TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {

@@ -298,7 +298,8 @@ TEST(Registration, TheRealisticLoopsMapIsAtLeastFiveTimesBetter) {
 // Within 2 m a scan sees a wall and a table: what registration solves there
 // is noisy, and must not add up from scan to scan (the prior counts the
 // odometry from the last keyframe and keeps its height, roll and pitch,
-// motion_prior.hpp).
+// motion_prior.hpp), nor slide where a voxel face cuts a wall
+// (esoc_fit_plane).
 TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
   const RealisticLoop loop;
   for (const Registration mode : {Registration::Planar, Registration::SixDof}) {
@@ -307,7 +308,54 @@ TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
     const double error = loop.map(p, &loop.odometry).first;
     std::printf("[ 2 m ] %s registration: %.2f %% of the map off the surface\n",
                 mode == Registration::Planar ? "planar" : "6-DoF", 100 * error);
-    EXPECT_LT(error, 0.05);
+    EXPECT_LT(error, 0.01);
+  }
+}
+
+// With exact poses there is nothing to correct: what registration moves,
+// the map takes on. At 2 m a scan sees little; measured to the voxels' own
+// points, which a wall on a voxel face leaves off it on either side, the
+// scans slid along the robot's path between keyframes: 13.6 % of this
+// loop's map off the surface, against 0.09 % without registration.
+TEST(Registration, AtTwoMetresOnExactPosesRegistrationKeepsTheMapAsRight) {
+  const RealisticLoop loop;
+  Params p = reg_params(Registration::Off);
+  p.max_range_m = 2;
+  const double without = loop.map(p, &loop.truth).first;
+  p.registration = Registration::SixDof;
+  const double with = loop.map(p, &loop.truth).first;
+  std::printf("[ 2 m, exact poses ] %.2f %% of the map off the surface, %.2f %% without registration\n", 100 * with,
+              100 * without);
+  EXPECT_LT(with, without + 0.01);
+}
+
+// A wall at x = 3, on a voxel face, seen with noise: the voxels on either
+// side hold points 1 cm off it, each on its own side. A point on the
+// wall is on the plane of either voxel (the plane through their
+// neighbourhood's mean), not 1 cm off the voxel's point.
+TEST(Registration, APlaneIsThroughItsNeighbourhoodNotThroughTheVoxelsPoint) {
+  const float leaf = 0.05f, inv_leaf = 1 / leaf, spread = 0.01f;
+  std::vector<esoc_map_slot> map(64);
+  const std::uint32_t mask = static_cast<std::uint32_t>(map.size() - 1);
+  for (esoc_map_slot& s : map) s.key = ESOC_EMPTY_KEY;
+  std::uint32_t inside = 0, outside = 0;
+  for (int side = -1; side <= 1; side += 2)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        const esoc_p3f at{3.0f + side * spread, 1.025f + y * leaf, 0.525f + z * leaf};
+        const esoc_u64 key = esoc_voxel_key(at, inv_leaf);
+        const std::uint32_t slot = esoc_map_find(map.data(), key, mask);
+        map[slot] = esoc_map_slot{key, at.x, at.y, at.z, 0, 0, 0, 0, 0.0f};
+        if (y == 0 && z == 0) (side < 0 ? inside : outside) = slot;
+      }
+  for (const std::uint32_t slot : {inside, outside}) {
+    esoc_fit_plane(map.data(), mask, slot);
+    ASSERT_TRUE(esoc_has_plane(&map[slot]));
+    const esoc_p3f n{map[slot].nx / ESOC_NORMAL_ONE, map[slot].ny / ESOC_NORMAL_ONE, map[slot].nz / ESOC_NORMAL_ONE};
+    const esoc_p3f on_wall{3.0f, 1.03f, 0.52f};
+    EXPECT_NEAR(std::abs(n.x), 1.0f, 1e-4f);
+    EXPECT_NEAR(esoc_plane_residual(&map[slot], n, on_wall), 0.0f, 1e-6f);
+    EXPECT_NEAR(std::abs(esoc_dot(n, esoc_sub(on_wall, esoc_slot_point(&map[slot])))), spread, 1e-6f);
   }
 }
 

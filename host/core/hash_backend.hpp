@@ -42,8 +42,9 @@ std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std
 
 // The number the next scan marks its scan-table slots with (a slot marked
 // otherwise is free, so the table need not be cleared between scans). True
-// when the number starts over at 1, at the first scan and after 2^32 - 1
-// scans: the caller then frees every slot (free_scan_slot) first.
+// when the number starts over at 1, at the first scan and after
+// ESOC_LAST_SCAN_NUMBER scans: the caller then frees every slot
+// (free_scan_slot) and clears the map slots' plane-fit marks first.
 bool advance_scan_number(std::uint32_t& number);
 // A free scan-table slot (key ESOC_EMPTY_KEY, scan 0).
 esoc_scan_slot free_scan_slot();

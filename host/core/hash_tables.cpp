@@ -63,7 +63,7 @@ void clear_fit_marks(std::vector<esoc_map_slot>& map) {
 }
 
 bool advance_scan_number(std::uint32_t& number) {
-  number = number == UINT32_MAX ? 1 : number + 1;
+  number = number >= ESOC_LAST_SCAN_NUMBER ? 1 : number + 1;
   return number == 1;
 }
 

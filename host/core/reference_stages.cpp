@@ -291,8 +291,8 @@ void hash_merge(const Params& p, Counters& c, HashTables& t) {
     slot.y = m.y;
     slot.z = m.z;
     slot.nx = slot.ny = slot.nz = 0;
-    slot.planar = 0;
     slot.fitted_in = 0;
+    slot.offset = 0.0f;
   }
   c[ESOC_C_MAP_SIZE] = size;
   c[ESOC_C_MAP_MATCHED] = matched;

@@ -20,12 +20,12 @@
  * first-seen order (64-bit fixed-point sums, count, and their slot). A scan
  * slot belongs to the scan whose number it holds; a slot of any other scan
  * is free, so the table is never cleared (the host numbers the scans from 1,
- * and frees every slot when the 32-bit number starts over).
+ * and frees every slot when the number starts over, ESOC_LAST_SCAN_NUMBER).
  * The map table holds one voxel's point per slot, and the plane through its
  * neighbourhood that registration aligns scans to (esoc_register.h): the
- * normal in units of 1/32767, whether the neighbourhood is a plane, and the
- * scan that last fitted it. Same layout in OpenCL C and C++ (8-byte
- * alignment: 16, 32 and 32 bytes). */
+ * normal in units of 1/32767, the scan that last fitted it, and where the
+ * plane lies from the voxel's point. Same layout in OpenCL C and C++
+ * (8-byte alignment: 16, 32 and 32 bytes). */
 typedef struct {
   esoc_u64 key;
   esoc_u32 voxel, scan;
@@ -39,10 +39,17 @@ typedef struct {
 typedef struct {
   esoc_u64 key;
   float x, y, z;
-  esoc_i16 nx, ny, nz;
-  esoc_u16 planar;     /* 1: the normal holds a plane; 0: too few neighbours, or not flat */
-  esoc_u32 fitted_in;  /* the scan number that fitted it; 0: never */
+  esoc_i16 nx, ny, nz; /* all 0: no plane (too few neighbours, or not flat) */
+  esoc_u16 fitted_in;  /* the scan number that fitted it; 0: never */
+  float offset;        /* the plane's distance from the voxel's point along the normal, m */
 } esoc_map_slot;
+
+/* The scan numbers start over after this one (at 1), so that a map slot's
+ * 16-bit mark holds them: the host then frees the scan table and clears the
+ * marks (once every 65535 scans, 1.8 hours at 10 Hz). */
+#define ESOC_LAST_SCAN_NUMBER 65535u
+
+ESOC_FN int esoc_has_plane(ESOC_GLOBAL const esoc_map_slot *s) { return (s->nx | s->ny | s->nz) != 0; }
 
 ESOC_FN int esoc_in_world(esoc_p3f p) {
   return (int)(esoc_fabsf(p.x) < ESOC_WORLD_LIMIT_M) & (int)(esoc_fabsf(p.y) < ESOC_WORLD_LIMIT_M) &

@@ -99,7 +99,13 @@ ESOC_FN void esoc_sym3_apply(const float *m, const float *v, float *out) {
  * whose least eigenvector is the normal. Found by ESOC_POWER_STEPS steps of
  * the power method on trace * I - C (largest eigenvector = C's least; each
  * step rescaled by its largest component), from the axis of least spread;
- * only +, -, *, / and one sqrt, each rounded the IEEE way on every backend. */
+ * only +, -, *, / and one sqrt, each rounded the IEEE way on every backend.
+ * The plane passes through the neighbourhood's mean, not through the
+ * voxel's own point: a noisy surface that a voxel face cuts leaves each
+ * side's point off the surface, on its own side, by as much as its points
+ * spread across it, and scans that see the surface at another angle
+ * spread otherwise. Measured to the voxel's point, those scans' points
+ * pull towards the side they fall on more of (docs/registration.md). */
 ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_u32 at) {
   const esoc_i32 row_of[6] = {0, 0, 0, 1, 1, 2}, column_of[6] = {0, 1, 2, 1, 2, 2};
   esoc_p3f c = esoc_slot_point(map + at);
@@ -123,7 +129,7 @@ ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_
     s2[5] += p.z * p.z;
   }
   map[at].nx = map[at].ny = map[at].nz = 0;
-  map[at].planar = 0;
+  map[at].offset = 0.0f;
   if (n < (float)ESOC_PLANE_MIN_VOXELS) return;
   float inv_n = 1.0f / n, mean[3], cov[6];
   ESOC_ONE_AT_A_TIME
@@ -169,10 +175,11 @@ ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_
   esoc_i16 normal[3];
   ESOC_ONE_AT_A_TIME
   for (esoc_i32 i = 0; i < 3; ++i) normal[i] = (esoc_i16)esoc_round_to_int(v[i] * ESOC_NORMAL_ONE);
+  if (!(least <= ESOC_PLANE_FLATNESS * middle)) return;
   map[at].nx = normal[0];
   map[at].ny = normal[1];
   map[at].nz = normal[2];
-  map[at].planar = (esoc_u16)(least <= ESOC_PLANE_FLATNESS * middle);
+  map[at].offset = esoc_dot_shared(v, mean);
 }
 
 /* Refits every plane a new voxel changed: those of the voxels in its 27
@@ -183,9 +190,9 @@ ESOC_FN void esoc_refit_around(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, es
     esoc_u64 other = esoc_offset_key(key, d / 9 - 1, d / 3 % 3 - 1, d % 3 - 1);
     if (other == ESOC_EMPTY_KEY) continue;
     esoc_u32 slot = esoc_map_find(map, other, mask);
-    if (map[slot].key != other || map[slot].fitted_in == scan) continue;
+    if (map[slot].key != other || (esoc_u32)map[slot].fitted_in == scan) continue;
     esoc_fit_plane(map, mask, slot);
-    map[slot].fitted_in = scan;
+    map[slot].fitted_in = (esoc_u16)scan;
   }
 }
 
@@ -209,7 +216,7 @@ ESOC_FN esoc_u32 esoc_reg_match(ESOC_GLOBAL const esoc_map_slot *map, esoc_u32 m
     esoc_u64 other = esoc_offset_key(key, (d & 4) ? dx : 0, (d & 2) ? dy : 0, (d & 1) ? dz : 0);
     if (other == ESOC_EMPTY_KEY) continue;
     esoc_u32 slot = esoc_map_find(map, other, mask);
-    if (map[slot].key != other || !map[slot].planar) continue;
+    if (map[slot].key != other || !esoc_has_plane(map + slot)) continue;
     esoc_p3f e = esoc_sub(q, esoc_slot_point(map + slot));
     float dist_sq = esoc_dot(e, e);
     int better = best == none ? dist_sq <= best_sq : dist_sq < best_sq;
@@ -220,10 +227,16 @@ ESOC_FN esoc_u32 esoc_reg_match(ESOC_GLOBAL const esoc_map_slot *map, esoc_u32 m
   return best;
 }
 
+/* q's distance along the voxel's normal n to its plane, m: n . (q - m) - o,
+ * m the voxel's point and o the plane's offset from it. */
+ESOC_FN float esoc_plane_residual(ESOC_GLOBAL const esoc_map_slot *s, esoc_p3f n, esoc_p3f q) {
+  return esoc_dot(n, esoc_sub(q, esoc_slot_point(s))) - s->offset;
+}
+
 /* One scan point's row (ESOC_REG_TERMS terms) at the pose `pose`: its world
  * point q, the nearest plane within the correspondence distance
- * sqrt(max_dist_sq), the residual r = n . (q - m) to that voxel's point m
- * along its normal n (at most the same distance), the Geman-McClure weight
+ * sqrt(max_dist_sq), the residual r to that voxel's plane along its normal n
+ * (esoc_plane_residual; at most the same distance), the Geman-McClure weight
  * w = (k^2 / (k^2 + r^2))^2 for the kernel width k (`kernel_sq` = k^2), and
  * J = (n, a x n) with a = q - t the lever arm from the sensor. All zero
  * without a correspondence. */
@@ -238,7 +251,7 @@ ESOC_FN void esoc_reg_row(esoc_p3f p, esoc_rigid pose, ESOC_GLOBAL const esoc_ma
     n.x = (float)map[slot].nx / ESOC_NORMAL_ONE;
     n.y = (float)map[slot].ny / ESOC_NORMAL_ONE;
     n.z = (float)map[slot].nz / ESOC_NORMAL_ONE;
-    r = esoc_dot(n, esoc_sub(q, esoc_slot_point(map + slot)));
+    r = esoc_plane_residual(map + slot, n, q);
   }
   if (slot > mask || r * r > max_dist_sq) {
     for (esoc_i32 k = 0; k < ESOC_REG_TERMS; ++k) row[k] = 0;

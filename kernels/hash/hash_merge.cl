@@ -42,8 +42,8 @@ ESOC_TASK __kernel void hash_merge(__global const esoc_scan_slot *restrict table
     map[at].y = m.y;
     map[at].z = m.z;
     map[at].nx = map[at].ny = map[at].nz = 0;
-    map[at].planar = 0;
     map[at].fitted_in = 0;
+    map[at].offset = 0.0f;
   }
   counters[ESOC_C_MAP_SIZE] = size;
   counters[ESOC_C_MAP_MATCHED] = matched;

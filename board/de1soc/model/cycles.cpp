@@ -81,9 +81,10 @@ HashStageCycles hash_scan_cycles(const HashWork& w, const HashAssumptions& a) {
     // what its loops that share multipliers add to the straight-line form:
     // a cycle per further iteration of the mean (3), covariance (6), C v
     // and normal (3 each) and of each step's rows (3), and a floating-point
-    // step per further term of its three sums of 3 (norm, least, squares).
+    // step per further term of its four sums of 3 (norm, least, squares,
+    // the plane's offset).
     const double fits = 27.0 * c[ESOC_C_MAP_APPENDED];
-    const double shared = ii * (2 + 5 + 2 + 2 + ESOC_POWER_STEPS * 2) + 3 * 2 * a.fp_latency;
+    const double shared = ii * (2 + 5 + 2 + 2 + ESOC_POWER_STEPS * 2) + 4 * 2 * a.fp_latency;
     s.refit = fits * (27 * probes_hit(map_load) * a.random_interval + lat + ESOC_POWER_STEPS * a.fp_latency + shared) +
               fill;
   }

@@ -93,8 +93,8 @@ Budget hash_budget(double bsp_reserve) {
       {"hash_scan: none (the key hash is xor, subtract, rotate)", 0},
       {"hash_merge: centroid to metres 3", 3},
       {"hash_refit: covariance sums 6, mean 1, covariance 2, power step 3, norm 1, C v 3, least 1, "
-       "squares 2 + 1, gap 1, flatness 1, normal 1",
-       6 + 1 + 2 + 3 + 1 + 3 + 1 + 2 + 1 + 1 + 1 + 1},
+       "squares 2 + 1, gap 1, flatness 1, normal 1, offset 1",
+       6 + 1 + 2 + 3 + 1 + 3 + 1 + 2 + 1 + 1 + 1 + 1 + 1},
       {"register_rows: rotation 9, key 3, distance 3, residual 3 + 1, weight 1, lever 2, rows 1 + 6 + 1, "
        "w r^2 2",
        9 + 3 + 3 + 3 + 1 + 1 + 2 + 1 + 6 + 1 + 2},
