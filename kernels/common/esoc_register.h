@@ -94,18 +94,27 @@ ESOC_FN void esoc_sym3_apply(const float *m, const float *v, float *out) {
     out[i] = m[term[3 * i]] * v[0] + m[term[3 * i + 1]] * v[1] + m[term[3 * i + 2]] * v[2];
 }
 
+/* The axis (0, 1, 2: x, y, z) nearest a unit vector's direction. */
+ESOC_FN esoc_i32 esoc_normal_axis(const float *v) {
+  float x = esoc_fabsf(v[0]), y = esoc_fabsf(v[1]), z = esoc_fabsf(v[2]);
+  return (x >= y) & (x >= z) ? 0 : (y >= z ? 1 : 2);
+}
+
 /* Fits the plane of the map voxel in slot `at`: the covariance of the voxels
  * in its 27 cells (about the voxel itself, so that the float sums stay small),
  * whose least eigenvector is the normal. Found by ESOC_POWER_STEPS steps of
  * the power method on trace * I - C (largest eigenvector = C's least; each
  * step rescaled by its largest component), from the axis of least spread;
  * only +, -, *, / and one sqrt, each rounded the IEEE way on every backend.
- * The plane passes through the neighbourhood's mean, not through the
- * voxel's own point: a noisy surface that a voxel face cuts leaves each
- * side's point off the surface, on its own side, by as much as its points
- * spread across it, and scans that see the surface at another angle
- * spread otherwise. Measured to the voxel's point, those scans' points
- * pull towards the side they fall on more of (docs/registration.md). */
+ * The plane passes through the mean of the voxel's point and those of its
+ * two neighbours along the normal's axis, not through the voxel's own
+ * point: a noisy surface that a voxel face cuts leaves each side's point
+ * off the surface, on its own side, by as much as its points spread across
+ * the face, and scans that see the surface at another angle spread
+ * otherwise. Measured to the voxel's point, those scans' points pull
+ * towards the side they fall on more of. The whole neighbourhood's mean
+ * would also take in the surfaces beside it, a kerb beside a road's voxel
+ * (docs/registration.md). */
 ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_u32 at) {
   const esoc_i32 row_of[6] = {0, 0, 0, 1, 1, 2}, column_of[6] = {0, 1, 2, 1, 2, 2};
   esoc_p3f c = esoc_slot_point(map + at);
@@ -179,7 +188,21 @@ ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_
   map[at].nx = normal[0];
   map[at].ny = normal[1];
   map[at].nz = normal[2];
-  map[at].offset = esoc_dot_shared(v, mean);
+  esoc_i32 axis = esoc_normal_axis(v);
+  float across[3] = {0.0f, 0.0f, 0.0f}, sides = 1.0f; /* the voxel's own point is at 0 */
+  ESOC_ONE_AT_A_TIME
+  for (esoc_i32 side = -1; side <= 1; side += 2) {
+    esoc_u64 other = esoc_offset_key(key, axis == 0 ? side : 0, axis == 1 ? side : 0, axis == 2 ? side : 0);
+    if (other == ESOC_EMPTY_KEY) continue;
+    esoc_u32 slot = esoc_map_find(map, other, mask);
+    if (map[slot].key != other) continue;
+    esoc_p3f p = esoc_sub(esoc_slot_point(map + slot), c);
+    across[0] += p.x;
+    across[1] += p.y;
+    across[2] += p.z;
+    sides += 1.0f;
+  }
+  map[at].offset = esoc_dot_shared(v, across) / sides;
 }
 
 /* Refits every plane a new voxel changed: those of the voxels in its 27
