@@ -491,7 +491,7 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
 
 // Within 15 m the hall's walls are in view, and the same drift is undone.
 // x, y and yaw are then seen by the few of the 2048 registration points on
-// walls, below the default bound on weakly seen directions (with it, 5.8 cm
+// walls, below the default bound on weakly seen directions (with it, 5.7 cm
 // or more ATE is left): this hand-held sensor takes the lower bound. Prints
 // the trajectory errors (docs/registration.md quotes them). Its odometry
 // drifts in all six directions.

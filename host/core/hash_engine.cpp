@@ -65,8 +65,8 @@ Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& poi
   }
   // Only a move beyond the search's reach is the coarse levels' to make:
   // within it their larger voxels are the worse guide (on the simulated
-  // room without poses, taken always: 2.83 % of the map off the surface
-  // against 0.13 %).
+  // room without poses, taken always: 2.57 % of the map off the surface
+  // against 0.06 %).
   return pose_change(prior, pose).displacement(lever_arm_m) > 2.0 * params_.hash_leaf_m ? pose : prior;
 }
 
