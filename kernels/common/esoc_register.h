@@ -97,7 +97,7 @@ ESOC_FN void esoc_sym3_apply(const float *m, const float *v, float *out) {
 /* The axis (0, 1, 2: x, y, z) nearest a unit vector's direction. */
 ESOC_FN esoc_i32 esoc_normal_axis(const float *v) {
   float x = esoc_fabsf(v[0]), y = esoc_fabsf(v[1]), z = esoc_fabsf(v[2]);
-  return (x >= y) & (x >= z) ? 0 : (y >= z ? 1 : 2);
+  return ((x >= y) & (x >= z)) ? 0 : (y >= z ? 1 : 2);
 }
 
 /* Fits the plane of the map voxel in slot `at`: the covariance of the voxels
