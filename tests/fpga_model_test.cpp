@@ -110,7 +110,7 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   EXPECT_DOUBLE_EQ(s.points, 1000 * 44.0 / 32 + 100);
   EXPECT_DOUBLE_EQ(s.scan, 1000 + 100 + 800 * probes_hit(200.0 / (1 << 30)) * 2 * 40);  // two dependent reads
   EXPECT_DOUBLE_EQ(s.merge, 200 * 40 + 100);
-  // 27 neighbours, then 2 along the normal, each read waited for once
+  // the 27 neighbours' reads waited for once, then the 2 along the normal once more
   EXPECT_DOUBLE_EQ(s.refit, 270 * (29 * 2 + 2 * 40 + 16 * 8 + (12 + 16 * 2) + 4 * 2 * 8) + 100);
   EXPECT_EQ(s.rows, 0);
   EXPECT_DOUBLE_EQ(s.total, s.points + s.scan + s.merge + s.refit);

@@ -331,8 +331,8 @@ TEST(Registration, AtTwoMetresOnExactPosesRegistrationKeepsTheMapAsRight) {
 
 // A wall at x = 3, on a voxel face, seen with noise: the voxels on either
 // side hold points 1 cm off it, each on its own side. A point on the
-// wall is on the plane of either voxel (the plane through their
-// neighbourhood's mean), not 1 cm off the voxel's point.
+// wall is on the plane of either voxel (through the mean of its point and
+// its neighbours' along the normal), not 1 cm off the voxel's point.
 TEST(Registration, APlaneIsThroughItsNeighbourhoodNotThroughTheVoxelsPoint) {
   const float leaf = 0.05f, inv_leaf = 1 / leaf, spread = 0.01f;
   std::vector<esoc_map_slot> map(64);
