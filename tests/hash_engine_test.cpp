@@ -78,6 +78,16 @@ TEST(HashEngine, KernelsMatchReferenceOnEdgeCases) {
   expect_backends_agree(hash_params(), {{{}, Pose3::Identity()}, {edges, Pose3::Identity()}, {edges, pose_at(-1.05, 2.35, 1.0)}});
 }
 
+
+// On a CPU device a hash_points work-item decides a run of points: scans
+// whose last run is short, one point long or full decide every point.
+TEST(HashEngine, KernelsMatchReferenceWhateverTheScansLastRunOfPoints) {
+  for (const std::uint32_t n : {1u, 2u, 15u, 16u, 17u, 31u, 33u, 4095u, 65537u}) {
+    std::vector<Step> steps;
+    for (std::uint64_t k = 0; k < 2; ++k) steps.push_back({random_cloud(n + k, n, 6.0f), pose_at(0.3 * k, 0.1, 0.2 * k)});
+    expect_backends_agree(hash_params(), steps);
+  }
+}
 TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
   // reference::classify_chunk is compiled for SIMD (an AVX2 clone on x86);
   // each lane must decide exactly as the scalar esoc_hash_classify does.

@@ -10,8 +10,15 @@
 namespace esoc {
 namespace {
 
-std::string build_options(const Params& p, bool onchip) {
-  return std::string(onchip ? "-DESOC_ONCHIP=1 " : "") + "-cl-std=CL1.2 -DESOC_INPUT_CAP=" +
+// hash_points' run of points per work-item on a CPU device, whose loop over
+// them is vectorised (kernels/hash/hash_points.cl); it divides kLocalSize.
+// Other devices take a point per work-item.
+constexpr cl_uint kCpuPointsPerItem = 16;
+
+std::string build_options(const Params& p, bool onchip, bool cpu) {
+  return std::string(onchip ? "-DESOC_ONCHIP=1 " : "") +
+         (cpu ? "-DESOC_POINTS_PER_ITEM=" + std::to_string(kCpuPointsPerItem) + "u " : std::string()) +
+         "-cl-std=CL1.2 -DESOC_INPUT_CAP=" +
          std::to_string(p.input_capacity) + "u -DESOC_QUAD_CAP=" + std::to_string(p.quadrant_capacity) +
          "u -DESOC_VOXEL_CAP=" + std::to_string(p.voxel_capacity) + "u -DESOC_MAP_CAP=" +
          std::to_string(p.map_capacity) + "u";
@@ -56,7 +63,7 @@ cl::Program OpenClDevice::program(const char* source, const Params& params, bool
   program_source_ = options_.binary.empty() ? "the embedded program" : options_.binary;
   const cl::Program program = options_.binary.empty() ? build_or_load_cached(source, params)
                                                        : load_binary(context_, device_, options_.binary);
-  cl_uint caps[4] = {0, 0, 0, 0};
+  cl_uint caps[5] = {0, 0, 0, 0, 0};
   try {
     cl::Kernel info(program, "build_info");
     cl::Buffer out(context_, CL_MEM_WRITE_ONLY, sizeof(caps));
@@ -82,11 +89,15 @@ cl::Program OpenClDevice::program(const char* source, const Params& params, bool
                                std::to_string(caps[k]) + " but " + expected[k].flag + " is " +
                                std::to_string(expected[k].wanted) + "; rebuild it or pass " + expected[k].flag + " " +
                                std::to_string(caps[k]));
+  if (caps[4] == 0 || kLocalSize % caps[4] != 0)
+    throw std::runtime_error(program_source_ + " was built with ESOC_POINTS_PER_ITEM=" + std::to_string(caps[4]) +
+                             "; it must divide the work-group size " + std::to_string(kLocalSize));
+  points_per_item_ = caps[4];
   return program;
 }
 
 cl::Program OpenClDevice::build_or_load_cached(const char* source, const Params& params) {
-  const std::string options = build_options(params, options_.onchip);
+  const std::string options = build_options(params, options_.onchip, is_cpu());
   const ProgramCache cache(device_, source, options);
   cl::Program program = cache.load(context_, device_);
   if (program()) return program;
@@ -205,6 +216,14 @@ Counters OpenClDevice::finish(const cl::Buffer& counters, StageTimes* times) {
   }
   launched_.clear();
   return c;
+}
+
+bool OpenClDevice::is_cpu() const {
+  try {
+    return (device_.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
+  } catch (const cl::Error& e) {
+    throw cl_runtime::error("reading the device type", e);
+  }
 }
 
 std::vector<std::size_t> ndrange_sizes(std::size_t capacity) {

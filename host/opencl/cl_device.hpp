@@ -68,6 +68,10 @@ class OpenClDevice {
   cl::CommandQueue& queue() { return queue_; }
   const std::string& description() const { return description_; }
   const std::string& device_name() const { return device_name_; }
+  bool is_cpu() const;  // CL_DEVICE_TYPE_CPU (PoCL), not an FPGA or GPU
+  // The raw points a hash_points work-item decides, as the last program()
+  // was built (ESOC_POINTS_PER_ITEM).
+  std::uint32_t points_per_item() const { return points_per_item_; }
   const std::string& program_source_name() const { return program_source_; }
 
  private:
@@ -80,6 +84,7 @@ class OpenClDevice {
   cl::Device device_;
   cl::CommandQueue queue_;
   std::vector<std::pair<Stage, cl::Event>> launched_;
+  std::uint32_t points_per_item_ = 1;
 };
 
 // Data-parallel launches use one work-group size and a few global sizes

@@ -13,6 +13,7 @@ OpenClHashBackend::OpenClHashBackend(const Params& params, const OpenClOptions& 
     : params_(params), device_(options) {
   params_.validate();
   program_ = device_.program(esoc_hash_cl_source, params_, false);
+  points_per_item_ = device_.points_per_item();
   allocate();
   try {
     make_kernels();
@@ -143,7 +144,8 @@ void OpenClHashBackend::warm_up() {
   // (pocl_release_dlhandle_cache) when one kernel runs concurrently in two
   // launch geometries on an out-of-order queue.
   for (const std::size_t global : ndrange_sizes(params_.raw_capacity))
-    done_ = device_.ndrange(points_kernel_, Stage::HashScan, global, kLocalSize, cl_runtime::present({&done_}));
+    done_ = device_.ndrange(points_kernel_, Stage::HashScan, global / points_per_item_, kLocalSize / points_per_item_,
+                            cl_runtime::present({&done_}));
   hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   hash_merge();
   rows_kernel_.setArg(1, cl_uint{0});
@@ -170,10 +172,11 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
   const cl::Event written = device_.upload_scan(raw_, xyz, n, cl_runtime::present({&done_}));
   cl::Event decided;
   if (n > 0) {
-    // Data-parallel: one work-item per point (the padding ones return at once).
+    // Data-parallel: a work-item per point or run (the padding ones return at once).
     points_kernel_.setArg(1, static_cast<cl_uint>(n));
     set_rigid_args(points_kernel_, 3, m);
-    decided = device_.ndrange(points_kernel_, Stage::HashScan, ndrange_size(n, params_.raw_capacity), kLocalSize,
+    decided = device_.ndrange(points_kernel_, Stage::HashScan, ndrange_size(n, params_.raw_capacity) / points_per_item_,
+                              kLocalSize / points_per_item_,
                               cl_runtime::present({&written, &done_}));
   }
   scan_kernel_.setArg(1, static_cast<cl_uint>(n));

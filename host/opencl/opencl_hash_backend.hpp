@@ -1,7 +1,9 @@
 // The hash engine's stages as the kernels of kernels/hash/ on one device:
-// hash_points and register_rows data-parallel (one work-item per point, a
-// fixed launch geometry), the insertion, the merge, the plane fits and the
-// registration sum as single work-item tasks.
+// hash_points and register_rows data-parallel (a work-item per point, a few
+// launch geometries), the insertion, the merge, the plane fits and the
+// registration sum as single work-item tasks. On a CPU device a hash_points
+// work-item decides a run of points, in as many times smaller work-groups:
+// a scan's work-groups, and so its spread over the cores, stay the same.
 #pragma once
 
 #include "cl_device.hpp"
@@ -41,6 +43,7 @@ class OpenClHashBackend final : public HashBackend {
 
   Params params_;
   OpenClDevice device_;
+  std::uint32_t points_per_item_ = 1;  // raw points a hash_points work-item decides (the program's)
   cl::Program program_;
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
   // The map table's memory, its size the table's (it grows by need), and

@@ -141,15 +141,6 @@ ESOC_FN esoc_u32 esoc_hash_local_status(esoc_p3f p, float max_range_sq, float sc
   return esoc_hash_status(c, esoc_hash_above_floor(p, c, scale, floor_fixed), 1);
 }
 
-/* The record of a point dropped with `status`: no key, no coordinates. */
-ESOC_FN esoc_hash_point esoc_hash_dropped(esoc_u32 status) {
-  esoc_hash_point h;
-  h.key = ESOC_EMPTY_KEY;
-  h.x = h.y = h.z = 0;
-  h.status = status;
-  return h;
-}
-
 /* Written without early exits: every point takes the same path and the
  * outcome is selected at the end, so that a CPU decides points without
  * mispredicted branches and a compiler vectorises the loop over them.

@@ -46,6 +46,13 @@
 #error "ESOC_MAP_CAP must be defined when building the kernels"
 #endif
 
+/* The raw points a hash_points work-item decides: one unless the host asks
+ * for a run (on a CPU device, kernels/hash/hash_points.cl); a constant, so
+ * that the loop over them has a known length to vectorise. */
+#ifndef ESOC_POINTS_PER_ITEM
+#define ESOC_POINTS_PER_ITEM 1u
+#endif
+
 ESOC_FN esoc_p3f esoc_load_p3f(__global const float *b, uint i) {
   esoc_p3f p;
   p.x = b[3 * i];
