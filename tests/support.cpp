@@ -53,7 +53,9 @@ namespace {
 template <class T>
 ::testing::AssertionResult same_prefix(const char* what, const std::vector<T>& a, const std::vector<T>& b,
                                        std::size_t offset, std::size_t count) {
-  if (std::memcmp(a.data() + offset, b.data() + offset, count * sizeof(T)) == 0) return ::testing::AssertionSuccess();
+  // Empty vectors may hold no storage: memcmp takes no null pointer, even for 0 bytes.
+  if (count == 0 || std::memcmp(a.data() + offset, b.data() + offset, count * sizeof(T)) == 0)
+    return ::testing::AssertionSuccess();
   for (std::size_t i = offset; i < offset + count; ++i)
     if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0)
       return ::testing::AssertionFailure() << what << " differ at element " << i << ": " << a[i] << " vs " << b[i];
