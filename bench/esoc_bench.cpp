@@ -55,9 +55,14 @@ void register_pipeline_benchmarks() {
       benchmark::RegisterBenchmark(balm.c_str(), pipeline, engine, backend, "balm", 5.0)
           ->Unit(benchmark::kMillisecond);
     }
+    // Each repetition is the 8 scans once on an empty map, the same work on
+    // every backend: cycling through them, a scan's cost fell as its voxels
+    // and planes were there already, so the mean depended on how many
+    // iterations the library chose for the backend's speed.
     benchmark::RegisterBenchmark((std::string("points/hash/") + backend).c_str(), points_sweep, backend)
         ->RangeMultiplier(2)
         ->Range(1 << 10, 1 << 17)
+        ->Iterations(8)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("map/hash/") + backend).c_str(), map_sweep, backend)
         ->Arg(1 << 10)
