@@ -22,7 +22,7 @@ void pipeline(benchmark::State& state, std::string engine, std::string backend, 
 void points_sweep(benchmark::State& state, std::string backend) {
   const auto n = static_cast<std::size_t>(state.range(0));
   ScanSet set;
-  for (std::uint64_t k = 0; k < 8; ++k) {
+  for (std::uint64_t k = 0; k < kPointsSweepScans; ++k) {
     set.scans.push_back(ball_cloud(n, 5.0f, k + 1));
     Pose3 pose = Pose3::Identity();
     pose.translation() = Eigen::Vector3d(0.2 * k, 0, 0.4);
@@ -55,14 +55,14 @@ void register_pipeline_benchmarks() {
       benchmark::RegisterBenchmark(balm.c_str(), pipeline, engine, backend, "balm", 5.0)
           ->Unit(benchmark::kMillisecond);
     }
-    // Each repetition is the 8 scans once on an empty map, the same work on
+    // Each repetition is the scans once on an empty map, the same work on
     // every backend: cycling through them, a scan's cost fell as its voxels
     // and planes were there already, so the mean depended on how many
     // iterations the library chose for the backend's speed.
     benchmark::RegisterBenchmark((std::string("points/hash/") + backend).c_str(), points_sweep, backend)
         ->RangeMultiplier(2)
         ->Range(1 << 10, 1 << 17)
-        ->Iterations(8)
+        ->Iterations(kPointsSweepScans)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("map/hash/") + backend).c_str(), map_sweep, backend)
         ->Arg(1 << 10)

@@ -20,5 +20,8 @@ void register_street_benchmarks();
 // bound matters).
 inline constexpr double kLowDegeneracy = default_registration_degeneracy(OdometryDrift::SixDof);
 inline constexpr const char* kLowDegeneracyName = "/degeneracy_0.005";
+// The points sweep's scans, each run once a repetition on an empty map (its
+// runs are named points/hash/BACKEND/N/iterations:8).
+inline constexpr int kPointsSweepScans = 8;
 
 }  // namespace esoc::bench

@@ -196,12 +196,14 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
        << fmt(res.counters.count("map_points") ? res.counters.at("map_points") : 0, "%.0f") << " |\n";
   }
 
-  md << "\n## Hash engine: points per scan\n\nPoints uniform in a flattened 5 m ball (z scaled by 0.3), 8 scans "
-        "0.2 m apart, the map empty at the start.\n\n"
+  md << "\n## Hash engine: points per scan\n\nPoints uniform in a flattened 5 m ball (z scaled by 0.3), "
+     << esoc::bench::kPointsSweepScans
+     << " scans 0.2 m apart, run once on an empty map a repetition: every voxel new, its planes fitted.\n\n"
      << "| points | reference ms | PoCL ms | reference ns/point |\n|---|---|---|---|\n";
   for (int n = 1 << 10; n <= 1 << 17; n <<= 1) {
-    const Result* a = find(r, "points/hash/reference/" + std::to_string(n));
-    const Result* b = find(r, "points/hash/opencl/" + std::to_string(n));
+    const std::string run = std::to_string(n) + "/iterations:" + std::to_string(esoc::bench::kPointsSweepScans);
+    const Result* a = find(r, "points/hash/reference/" + run);
+    const Result* b = find(r, "points/hash/opencl/" + run);
     if (!a || !b) continue;
     md << "| " << n << " | " << fmt(a->ms) << " | " << fmt(b->ms) << " | " << fmt(a->ms * 1e6 / n, "%.1f") << " |\n";
   }
