@@ -68,7 +68,6 @@ class OpenClDevice {
   cl::CommandQueue& queue() { return queue_; }
   const std::string& description() const { return description_; }
   const std::string& device_name() const { return device_name_; }
-  bool is_cpu() const;  // CL_DEVICE_TYPE_CPU (PoCL), not an FPGA or GPU
   // The raw points a hash_points work-item decides, as the last program()
   // was built (ESOC_POINTS_PER_ITEM).
   std::uint32_t points_per_item() const { return points_per_item_; }
@@ -77,6 +76,7 @@ class OpenClDevice {
  private:
   // From the program cache (program_cache.hpp) when it holds this build.
   cl::Program build_or_load_cached(const char* source, const Params& params);
+  bool is_cpu() const;  // CL_DEVICE_TYPE_CPU (PoCL), not an FPGA or GPU
 
   OpenClOptions options_;
   std::string description_, device_name_, program_source_;

@@ -13,7 +13,6 @@ OpenClHashBackend::OpenClHashBackend(const Params& params, const OpenClOptions& 
     : params_(params), device_(options) {
   params_.validate();
   program_ = device_.program(esoc_hash_cl_source, params_, false);
-  points_per_item_ = device_.points_per_item();
   allocate();
   try {
     make_kernels();
@@ -144,8 +143,7 @@ void OpenClHashBackend::warm_up() {
   // (pocl_release_dlhandle_cache) when one kernel runs concurrently in two
   // launch geometries on an out-of-order queue.
   for (const std::size_t global : ndrange_sizes(params_.raw_capacity))
-    done_ = device_.ndrange(points_kernel_, Stage::HashScan, global / points_per_item_, kLocalSize / points_per_item_,
-                            cl_runtime::present({&done_}));
+    done_ = decide_points(global, cl_runtime::present({&done_}));
   hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   hash_merge();
   rows_kernel_.setArg(1, cl_uint{0});
@@ -175,12 +173,15 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
     // Data-parallel: a work-item per point or run (the padding ones return at once).
     points_kernel_.setArg(1, static_cast<cl_uint>(n));
     set_rigid_args(points_kernel_, 3, m);
-    decided = device_.ndrange(points_kernel_, Stage::HashScan, ndrange_size(n, params_.raw_capacity) / points_per_item_,
-                              kLocalSize / points_per_item_,
-                              cl_runtime::present({&written, &done_}));
+    decided = decide_points(ndrange_size(n, params_.raw_capacity), cl_runtime::present({&written, &done_}));
   }
   scan_kernel_.setArg(1, static_cast<cl_uint>(n));
   done_ = device_.task(scan_kernel_, Stage::HashScan, cl_runtime::present({&decided, &written, &done_}));
+}
+
+cl::Event OpenClHashBackend::decide_points(std::size_t points, const std::vector<cl::Event>& deps) {
+  const std::size_t per_item = device_.points_per_item();
+  return device_.ndrange(points_kernel_, Stage::HashScan, points / per_item, kLocalSize / per_item, deps);
 }
 
 void OpenClHashBackend::free_scan_table() {

@@ -33,6 +33,9 @@ class OpenClHashBackend final : public HashBackend {
   void allocate();
   void make_kernels();
   void warm_up();
+  // hash_points over a launch of `points` (a size of ndrange_sizes), in
+  // work-items of the program's run of points.
+  cl::Event decide_points(std::size_t points, const std::vector<cl::Event>& deps);
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
   void install_map(std::vector<esoc_map_slot> map);  // the device's map table, now made over `map`
   void set_map_args();
@@ -43,7 +46,6 @@ class OpenClHashBackend final : public HashBackend {
 
   Params params_;
   OpenClDevice device_;
-  std::uint32_t points_per_item_ = 1;  // raw points a hash_points work-item decides (the program's)
   cl::Program program_;
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
   // The map table's memory, its size the table's (it grows by need), and
