@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -245,6 +246,23 @@ TEST(HashEngine, ScanNumbersStartOverAtOneAndThenAskForAFreedTable) {
   EXPECT_EQ(number, 1u);
   EXPECT_EQ(free_scan_slot().key, ESOC_EMPTY_KEY);
   EXPECT_EQ(free_scan_slot().scan, 0u);
+}
+
+TEST(HashEngine, LargeTablesStartOnAHugePageAndAGrownMapKeepsItsVoxels) {
+  // A huge page covers a 2 MiB aligned range only: a table that is not so
+  // aligned lies on 4 KiB pages at its ends, or wholly when smaller than
+  // two huge pages.
+  MapTable map = rehash_map({}, kInitialMapSlots);
+  ASSERT_GE(sizeof(esoc_map_slot) * map.size(), kHugePageBytes);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(map.data()) % kHugePageBytes, 0u);
+  const std::uint32_t mask = kInitialMapSlots - 1;
+  for (std::uint64_t k = 0; k < 1000; ++k) map[esoc_map_find(map.data(), k * 7919, mask)].key = k * 7919;
+  const MapTable grown = rehash_map(map, 4 * kInitialMapSlots);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(grown.data()) % kHugePageBytes, 0u);
+  for (std::uint64_t k = 0; k < 1000; ++k)
+    EXPECT_EQ(grown[esoc_map_find(grown.data(), k * 7919, 4 * kInitialMapSlots - 1)].key, k * 7919);
+  const Table<esoc_scan_slot> small(16, free_scan_slot());  // below a huge page: an ordinary block
+  EXPECT_EQ(small.back().key, ESOC_EMPTY_KEY);
 }
 
 // A map slot marks the scan that last fitted its plane with the scan's

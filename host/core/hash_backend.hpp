@@ -11,16 +11,22 @@
 #include "backend.hpp"
 #include "esoc_hash.h"
 #include "esoc_register.h"
+#include "huge_pages.hpp"
 
 namespace esoc {
 
+// The hash engine's large tables, on huge pages where the kernel offers them.
+template <class T>
+using Table = std::vector<T, HugePageAllocator<T>>;
+using MapTable = Table<esoc_map_slot>;
+
 // The hash engine's tables.
 struct HashTables {
-  std::vector<esoc_scan_slot> scan;  // hash_scan_slots, free unless marked with scan_number
-  std::vector<esoc_voxel_sum> sums;  // input_capacity: the scan's voxels, first seen first
-  std::vector<esoc_map_slot> map;    // hash_map_slots
+  Table<esoc_scan_slot> scan;           // hash_scan_slots, free unless marked with scan_number
+  Table<esoc_voxel_sum> sums;           // input_capacity: the scan's voxels, first seen first
+  MapTable map;                         // hash_map_slots
   std::vector<std::uint32_t> appended;  // the map slots the last merge filled, in order
-  std::uint32_t scan_number = 0;     // the current scan's; no slot of a scan holds 0
+  std::uint32_t scan_number = 0;        // the current scan's; no slot of a scan holds 0
 };
 
 // One registration iteration's normal equations, summed (esoc_register.h).
@@ -38,7 +44,7 @@ HashTables allocate_hash_tables(const Params& params);
 constexpr std::uint32_t kInitialMapSlots = 1u << 16;
 std::uint32_t map_slots_needed(const Params& params, std::uint32_t map_size, std::uint32_t scan_points);
 // The same map in a table of `slots` slots.
-std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std::uint32_t slots);
+MapTable rehash_map(const MapTable& map, std::uint32_t slots);
 
 // The number the next scan marks its scan-table slots with (a slot marked
 // otherwise is free, so the table need not be cleared between scans). True
@@ -50,11 +56,11 @@ bool advance_scan_number(std::uint32_t& number);
 esoc_scan_slot free_scan_slot();
 // Forgets which scan fitted each plane (when the scan numbers start over, a
 // new scan must not take an old mark for its own).
-void clear_fit_marks(std::vector<esoc_map_slot>& map);
+void clear_fit_marks(MapTable& map);
 
 // The occupied map slots' points in key order (packed xyz): a deterministic
 // export, whatever the table layout.
-std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map);
+std::vector<float> hash_map_points(const MapTable& map);
 
 class HashBackend : public Backend {
  public:

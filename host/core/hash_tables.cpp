@@ -3,29 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 namespace esoc {
-
-namespace {
-
-// Transparent huge pages for the whole 2 MiB pages inside [p, p + bytes), where
-// the kernel offers them (Linux); elsewhere, or when refused, nothing changes.
-void advise_huge_pages(void* p, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
-
-}  // namespace
 
 HashTables allocate_hash_tables(const Params& params) {
   HashTables t;  // the scan table is freed (filled) at the first scan, the sums sized by the scans
@@ -42,15 +20,10 @@ std::uint32_t map_slots_needed(const Params& params, std::uint32_t map_size, std
   return static_cast<std::uint32_t>(std::min<std::uint64_t>(slots, params.hash_map_slots()));
 }
 
-std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std::uint32_t slots) {
+MapTable rehash_map(const MapTable& map, std::uint32_t slots) {
   esoc_map_slot free_map{};
   free_map.key = ESOC_EMPTY_KEY;
-  // A large table is far larger than the TLB covers and probed at random:
-  // ask for huge pages before it is touched.
-  std::vector<esoc_map_slot> out;
-  out.reserve(slots);
-  advise_huge_pages(out.data(), sizeof(esoc_map_slot) * slots);
-  out.assign(slots, free_map);
+  MapTable out(slots, free_map);
   for (const esoc_map_slot& s : map)
     if (s.key != ESOC_EMPTY_KEY) out[esoc_map_find(out.data(), s.key, slots - 1)] = s;
   return out;
@@ -58,7 +31,7 @@ std::vector<esoc_map_slot> rehash_map(const std::vector<esoc_map_slot>& map, std
 
 esoc_scan_slot free_scan_slot() { return esoc_scan_slot{ESOC_EMPTY_KEY, 0, 0}; }
 
-void clear_fit_marks(std::vector<esoc_map_slot>& map) {
+void clear_fit_marks(MapTable& map) {
   for (esoc_map_slot& s : map) s.fitted_in = 0;
 }
 
@@ -67,7 +40,7 @@ bool advance_scan_number(std::uint32_t& number) {
   return number == 1;
 }
 
-std::vector<float> hash_map_points(const std::vector<esoc_map_slot>& map) {
+std::vector<float> hash_map_points(const MapTable& map) {
   std::vector<const esoc_map_slot*> occupied;
   for (const auto& s : map)
     if (s.key != ESOC_EMPTY_KEY) occupied.push_back(&s);

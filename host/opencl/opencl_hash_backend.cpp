@@ -44,7 +44,7 @@ void OpenClHashBackend::allocate() {
   install_map(rehash_map({}, map_slots_needed(params_, 0, 0)));
 }
 
-void OpenClHashBackend::install_map(std::vector<esoc_map_slot> map) {
+void OpenClHashBackend::install_map(MapTable map) {
   map_table_ = cl::Buffer();  // released before the memory under it
   map_host_ = std::move(map);
   map_table_ = device_.buffer_over(map_host_.data(), sizeof(esoc_map_slot) * map_host_.size());
@@ -92,8 +92,8 @@ void OpenClHashBackend::visit_map_table(cl_map_flags access, Visit&& visit) {
 }
 
 void OpenClHashBackend::grow_map(std::uint32_t slots) {
-  std::vector<esoc_map_slot> grown;
-  visit_map_table(CL_MAP_READ, [&](const std::vector<esoc_map_slot>& map) { grown = rehash_map(map, slots); });
+  MapTable grown;
+  visit_map_table(CL_MAP_READ, [&](const MapTable& map) { grown = rehash_map(map, slots); });
   install_map(std::move(grown));
 }
 
@@ -246,7 +246,7 @@ Counters OpenClHashBackend::finish(StageTimes* times) {
 
 std::vector<float> OpenClHashBackend::read_map() {
   std::vector<float> points;
-  visit_map_table(CL_MAP_READ, [&](const std::vector<esoc_map_slot>& map) { points = hash_map_points(map); });
+  visit_map_table(CL_MAP_READ, [&](const MapTable& map) { points = hash_map_points(map); });
   return points;
 }
 

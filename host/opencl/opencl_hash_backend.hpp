@@ -37,7 +37,7 @@ class OpenClHashBackend final : public HashBackend {
   // work-items of the program's run of points.
   cl::Event decide_points(std::size_t points, const std::vector<cl::Event>& deps);
   void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
-  void install_map(std::vector<esoc_map_slot> map);  // the device's map table, now made over `map`
+  void install_map(MapTable map);  // the device's map table, now made over `map`
   void set_map_args();
   void grow_map(std::uint32_t slots);  // the map rehashed into more slots, on the host
   // `visit` given the whole map table after the work so far, mapped for `access`.
@@ -50,9 +50,8 @@ class OpenClHashBackend final : public HashBackend {
   cl::Kernel points_kernel_, scan_kernel_, merge_kernel_, refit_kernel_, rows_kernel_, sum_kernel_;
   // The map table's memory, its size the table's (it grows by need), and
   // the device buffer made over it: on a CPU device a new table is not
-  // copied, it is read back in place, and it keeps the huge pages
-  // rehash_map asked for.
-  std::vector<esoc_map_slot> map_host_;
+  // copied, it is read back in place, and it keeps its huge pages.
+  MapTable map_host_;
   cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, counters_;
   cl::Buffer registration_points_, rows_, system_;
   std::uint32_t registration_n_ = 0;  // points in registration_points_
