@@ -107,7 +107,8 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   w.map_slots = 1 << 20;
   w.scan_slots = 1 << 30;
   const HashStageCycles s = hash_scan_cycles(w, a);
-  EXPECT_DOUBLE_EQ(s.points, 1000 * 44.0 / 32 + 100);
+  EXPECT_EQ(sizeof(esoc_hash_point), 24u);  // 12 bytes in, 24 out, 32 a cycle
+  EXPECT_DOUBLE_EQ(s.points, 1000 * 36.0 / 32 + 100);
   EXPECT_DOUBLE_EQ(s.scan, 1000 + 100 + 800 * probes_hit(200.0 / (1 << 30)) * 2 * 40);  // two dependent reads
   EXPECT_DOUBLE_EQ(s.merge, 200 * 40 + 100);
   // the 27 neighbours' reads waited for once, then the 2 along the normal once more

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "esoc_hash.h"
 #include "esoc_register.h"
 
 namespace esoc::fpga {
@@ -64,8 +65,10 @@ HashStageCycles hash_scan_cycles(const HashWork& w, const HashAssumptions& a) {
   }
   if (w.outcome == Outcome::Init || w.outcome == Outcome::Integrated) {
     const double n = c[ESOC_C_POINTS_IN];
-    // hash_points, data-parallel: 12 bytes in, a 32-byte record out.
-    s.points = std::max(ii * n, n * (12 + 32) / a.stream_bytes_per_cycle) + fill;
+    // hash_points, data-parallel: a raw point in (3 floats), its record
+    // out, both streamed (consecutive work-items, consecutive addresses).
+    const double bytes = 3 * sizeof(float) + sizeof(esoc_hash_point);
+    s.points = std::max(ii * n, n * bytes / a.stream_bytes_per_cycle) + fill;
     // hash_scan, one loop over the points: a voxel point's probe, then the
     // read-modify-write of its voxel's sums, two dependent DDR reads that
     // also depend on the previous point's writes (the same voxel may
