@@ -369,6 +369,45 @@ TEST(Registration, ALoopWithNoPosesMapsWithRegistrationAlone) {
   EXPECT_THROW(no_registration.process(0, loop.scans[0], std::nullopt), std::invalid_argument);
 }
 
+// Real scans from scans alone: a VLP-16 and an RS-Helios-16P standing still
+// (tests/data/nebula_16beam, consecutive sweeps 0.1 s apart), mapped at
+// 10 m with no poses. The first scan makes the map; every later one is
+// registered to it from a still sensor's prediction and must stay where it
+// is, within the sensors' own noise. Equal poses on both backends. Prints
+// the largest offsets (docs/registration.md quotes them).
+TEST(Registration, AStandingSensorsRealScansAloneStayPut) {
+  struct Case {
+    const char* folder;
+    double max_mm, max_deg;
+  };
+  for (const Case& c : {Case{"nebula_16beam/vlp16", 5, 0.1}, Case{"nebula_16beam/helios16p", 6, 0.3}}) {
+    SequenceOptions options;
+    options.poses_optional = true;
+    const Sequence seq = Sequence::open(test_data(c.folder), options);
+    ASSERT_FALSE(seq.has_poses());
+    Params p = reg_params();
+    p.max_range_m = 10;
+    std::vector<std::vector<float>> scans;
+    for (std::size_t i = 0; i < seq.size(); ++i) scans.push_back(seq.load(i));
+    std::vector<Pose3> poses[2];
+    const char* backends[2] = {"reference", "opencl"};
+    for (int b = 0; b < 2; ++b) {
+      Pipeline pipeline = make_pipeline(backends[b], p);
+      for (std::size_t i = 0; i < scans.size(); ++i) poses[b].push_back(pipeline.process(i, scans[i], std::nullopt).pose);
+    }
+    double worst_mm = 0, worst_deg = 0;
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      EXPECT_TRUE(same_pose_bits(poses[0][i], poses[1][i])) << c.folder << " " << i;
+      worst_mm = std::max(worst_mm, 1000 * poses[0][i].translation().norm());
+      worst_deg = std::max(worst_deg, angle_deg(poses[0][i], Pose3::Identity()));
+    }
+    std::printf("%s: %zu scans, at most %.1f mm and %.3f deg from the first\n", c.folder, scans.size(), worst_mm,
+                worst_deg);
+    EXPECT_LT(worst_mm, c.max_mm) << c.folder;
+    EXPECT_LT(worst_deg, c.max_deg) << c.folder;
+  }
+}
+
 // A car on the simulated street, from its 64-beam scans alone (no poses),
 // mapped at 30 m with the voxels the command line takes there (range / 100)
 // and the road kept (--floor -100), four street layouts, 3 s of driving
