@@ -103,6 +103,7 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   w.counters[ESOC_C_FLOOR] = 100;
   w.counters[ESOC_C_SCAN_VOXELS] = 200;
   w.counters[ESOC_C_MAP_APPENDED] = 10;
+  w.counters[ESOC_C_REFITS] = 100;
   w.map_before = 0;  // an empty table: one probe each
   w.map_slots = 1 << 20;
   w.scan_slots = 1 << 30;
@@ -110,9 +111,10 @@ TEST(HashCycles, FollowTheRandomAccessesOfEachKernel) {
   EXPECT_EQ(sizeof(esoc_hash_point), 24u);  // 12 bytes in, 24 out, 32 a cycle
   EXPECT_DOUBLE_EQ(s.points, 1000 * 36.0 / 32 + 100);
   EXPECT_DOUBLE_EQ(s.scan, 1000 + 100 + 800 * probes_hit(200.0 / (1 << 30)) * 2 * 40);  // two dependent reads
-  EXPECT_DOUBLE_EQ(s.merge, 200 * 40 + 100);
-  // the 27 neighbours' reads waited for once, then the 2 along the normal once more
-  EXPECT_DOUBLE_EQ(s.refit, 270 * (29 * 2 + 2 * 40 + 16 * 8 + (12 + 16 * 2) + 4 * 2 * 8) + 100);
+  // a probe a voxel, then the list of planes: 270 probes one after another
+  EXPECT_DOUBLE_EQ(s.merge, 200 * 40 + 270 * 40 + 100);
+  // the 100 fits' 29 reads each at the random rate
+  EXPECT_DOUBLE_EQ(s.refit, 100 * 29 * 2 + 40 + 100);
   EXPECT_EQ(s.rows, 0);
   EXPECT_DOUBLE_EQ(s.total, s.points + s.scan + s.merge + s.refit);
   // Registration: per iteration, 8 candidate reads per point at the random

@@ -11,6 +11,7 @@
 #include "pipeline.hpp"
 #include "reference_stages.hpp"
 #include "lidar.hpp"
+#include "opencl_hash_backend.hpp"
 #include "support.hpp"
 #include "trajectory.hpp"
 
@@ -302,6 +303,38 @@ TEST(HashEngine, PlanesAreFittedAgainAfterTheScanNumbersStartOver) {
   EXPECT_GT(fresh[ESOC_REG_N], 0);
   for (const std::string backend : {"reference", "opencl"})
     EXPECT_EQ(system_after(backend, ESOC_LAST_SCAN_NUMBER - 1), fresh) << backend;
+}
+
+// The OpenCL backend fits the listed planes a work-item each, each of its
+// kRefitItems work-items every kRefitItems-th plane. A wall of more voxels
+// than that (so that work-items fit several) lists as many planes on both
+// backends, each once, and the planes give the same registration system.
+TEST(HashEngine, PlanesFittedAtOnceEqualThoseFittedInTurn) {
+  Params p = hash_params();
+  p.max_range_m = 10;
+  p.registration_points = 16384;
+  std::vector<float> wall;
+  for (float y = -4.0f; y < 4.0f; y += 0.05f)
+    for (float z = -0.3f; z < 3.0f; z += 0.05f) wall.insert(wall.end(), {3.0f, y, z + 0.02f * std::sin(7 * y)});
+  std::vector<float> some;  // every 4th point: registration's
+  for (std::size_t i = 0; i < wall.size(); i += 12) some.insert(some.end(), &wall[i], &wall[i + 3]);
+  Counters counters[2];
+  RegistrationSystem systems[2];
+  const char* backends[2] = {"reference", "opencl"};
+  for (int b = 0; b < 2; ++b) {
+    auto engine = make_hash(backends[b], p);
+    engine->hash_scan(wall.data(), static_cast<std::uint32_t>(wall.size() / 3), rigid_of(Pose3::Identity()));
+    engine->hash_merge();
+    counters[b] = engine->finish(nullptr);
+    engine->set_registration_points(some);
+    systems[b] = engine->registration_system(rigid_of(pose_at(0.01, 0.01, 0.01)), 0.04f, 0.01f);
+    engine->finish(nullptr);
+  }
+  EXPECT_GT(counters[0][ESOC_C_REFITS], 2 * kRefitItems);
+  EXPECT_EQ(counters[0][ESOC_C_REFITS], counters[0][ESOC_C_MAP_SIZE]);  // each voxel of the new map once
+  EXPECT_EQ(counters[1][ESOC_C_REFITS], counters[0][ESOC_C_REFITS]);
+  EXPECT_GT(systems[0][ESOC_REG_N], 1000);
+  EXPECT_EQ(systems[1], systems[0]);
 }
 
 TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {

@@ -26,6 +26,7 @@ struct HashTables {
   Table<esoc_voxel_sum> sums;           // input_capacity: the scan's voxels, first seen first
   MapTable map;                         // hash_map_slots
   std::vector<std::uint32_t> appended;  // the map slots the last merge filled, in order
+  std::vector<std::uint32_t> refits;    // the map slots whose planes the last merge changed, listed once
   std::uint32_t scan_number = 0;        // the current scan's; no slot of a scan holds 0
 };
 

@@ -294,17 +294,21 @@ void hash_merge(const Params& p, Counters& c, HashTables& t) {
     slot.fitted_in = 0;
     slot.offset = 0.0f;
   }
+  t.refits.resize(std::min<std::uint64_t>(27ull * appended, size));  // each map voxel listed once at most
+  std::uint32_t listed = 0;
+  for (std::uint32_t a = 0; a < appended; ++a)
+    listed = esoc_list_refits(t.map.data(), mask, t.appended[a], t.scan_number, t.refits.data(), listed);
   c[ESOC_C_MAP_SIZE] = size;
   c[ESOC_C_MAP_MATCHED] = matched;
   c[ESOC_C_MAP_APPENDED] = appended;
   c[ESOC_C_MAP_DROP] = dropped;
   c[ESOC_C_SPARSE] = sparse;
+  c[ESOC_C_REFITS] = listed;
 }
 
 void hash_refit(const Counters& c, HashTables& t) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
-  for (std::uint32_t a = 0; a < c[ESOC_C_MAP_APPENDED]; ++a)
-    esoc_refit_around(t.map.data(), mask, t.appended[a], t.scan_number);
+  for (std::uint32_t i = 0; i < c[ESOC_C_REFITS]; ++i) esoc_fit_plane(t.map.data(), mask, t.refits[i]);
 }
 
 RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,

@@ -35,6 +35,7 @@ void OpenClHashBackend::allocate() {
   scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
   voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
   appended_ = device_.buffer(sizeof(cl_uint) * params_.input_capacity);
+  refits_ = device_.buffer(sizeof(cl_uint) * params_.map_capacity);  // a scan lists a map voxel at most once
   registration_points_ = device_.buffer(sizeof(float) * 3 * params_.registration_points, true);
   rows_ = device_.buffer(sizeof(cl_long) * ESOC_REG_TERMS * params_.registration_points);
   system_ = device_.buffer(sizeof(RegistrationSystem), true);
@@ -56,7 +57,7 @@ void OpenClHashBackend::set_map_args() {
   merge_kernel_.setArg(6, mask);
   merge_kernel_.setArg(8, map_table_);
   refit_kernel_.setArg(1, mask);
-  refit_kernel_.setArg(3, map_table_);
+  refit_kernel_.setArg(2, map_table_);
   rows_kernel_.setArg(5, map_table_);
   rows_kernel_.setArg(6, mask);
 }
@@ -120,10 +121,11 @@ void OpenClHashBackend::make_kernels() {
   merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash_min_points));
   merge_kernel_.setArg(7, static_cast<cl_uint>(params_.map_capacity));
   merge_kernel_.setArg(9, appended_);
-  merge_kernel_.setArg(10, counters_);
+  merge_kernel_.setArg(10, refits_);
+  merge_kernel_.setArg(11, counters_);
   refit_kernel_ = device_.kernel(program_, "hash_refit");
-  refit_kernel_.setArg(0, appended_);
-  refit_kernel_.setArg(4, counters_);
+  refit_kernel_.setArg(0, refits_);
+  refit_kernel_.setArg(3, counters_);
   rows_kernel_ = device_.kernel(program_, "register_rows");
   rows_kernel_.setArg(0, registration_points_);
   rows_kernel_.setArg(7, params_.hash_inv_leaf());
@@ -199,8 +201,7 @@ void OpenClHashBackend::free_scan_table() {
 void OpenClHashBackend::hash_merge() {
   merge_kernel_.setArg(3, static_cast<cl_uint>(scan_number_));
   done_ = device_.task(merge_kernel_, Stage::HashMerge, cl_runtime::present({&done_}));
-  refit_kernel_.setArg(2, static_cast<cl_uint>(scan_number_));
-  done_ = device_.task(refit_kernel_, Stage::HashRefit, cl_runtime::present({&done_}));
+  done_ = device_.ndrange(refit_kernel_, Stage::HashRefit, kRefitItems, kLocalSize, cl_runtime::present({&done_}));
 }
 
 void OpenClHashBackend::set_registration_points(const std::vector<float>& xyz) {

@@ -1,7 +1,8 @@
 // The hash engine's stages as the kernels of kernels/hash/ on one device:
 // hash_points and register_rows data-parallel (a work-item per point, a few
-// launch geometries), the insertion, the merge, the plane fits and the
-// registration sum as single work-item tasks. On a CPU device a hash_points
+// launch geometries), the plane fits over a fixed number of work-items, the
+// insertion, the merge (which lists the planes to fit) and the registration
+// sum as single work-item tasks. On a CPU device a hash_points
 // work-item decides a run of points, in as many times smaller work-groups:
 // a scan's work-groups, and so its spread over the cores, stay the same.
 #pragma once
@@ -10,6 +11,11 @@
 #include "hash_backend.hpp"
 
 namespace esoc {
+
+// Work-items of a hash_refit launch, each fitting every kRefitItems-th
+// listed plane: a fixed launch (the count is the device's) that spreads
+// over the compute units.
+constexpr std::size_t kRefitItems = 16 * kLocalSize;
 
 class OpenClHashBackend final : public HashBackend {
  public:
@@ -52,7 +58,7 @@ class OpenClHashBackend final : public HashBackend {
   // the device buffer made over it: on a CPU device a new table is not
   // copied, it is read back in place, and it keeps its huge pages.
   MapTable map_host_;
-  cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, counters_;
+  cl::Buffer raw_, points_, scan_table_, voxel_sums_, map_table_, appended_, refits_, counters_;
   cl::Buffer registration_points_, rows_, system_;
   std::uint32_t registration_n_ = 0;  // points in registration_points_
   std::vector<float> staged_points_;  // their host copy, until the write is done

@@ -21,7 +21,8 @@
 #define ESOC_C_KEY_RANGE 26    /* hash engine, dropped: outside the voxel key range */
 #define ESOC_C_SCAN_VOXELS 27  /* hash engine: voxels of this scan */
 #define ESOC_C_SPARSE 28       /* hash engine, dropped: points of new voxels below the minimum next to a denser one */
-#define ESOC_C_COUNT 29
+#define ESOC_C_REFITS 29       /* hash engine: map planes fitted again after the merge */
+#define ESOC_C_COUNT 30
 
 /* The scope limiter's slots, as both engines' first stage writes them, into
  * any indexable block (a __global pointer, a host array, an HLS Avalon

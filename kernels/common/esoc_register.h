@@ -205,18 +205,22 @@ ESOC_FN void esoc_fit_plane(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_
   map[at].offset = esoc_dot_shared(v, across) / sides;
 }
 
-/* Refits every plane a new voxel changed: those of the voxels in its 27
- * cells, each once per scan (`scan` marks the ones done). */
-ESOC_FN void esoc_refit_around(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_u32 at, esoc_u32 scan) {
+/* Lists the voxels in the 27 cells of a new voxel, whose planes it changed,
+ * each once per scan (`scan` marks the ones listed): their slots go to
+ * list[n], list[n + 1], ...; returns the new count. A scan lists each map
+ * voxel at most once, so the list never outgrows the map. */
+ESOC_FN esoc_u32 esoc_list_refits(ESOC_GLOBAL esoc_map_slot *map, esoc_u32 mask, esoc_u32 at, esoc_u32 scan,
+                                  ESOC_GLOBAL esoc_u32 *list, esoc_u32 n) {
   esoc_u64 key = map[at].key;
   for (esoc_i32 d = 0; d < 27; ++d) {
     esoc_u64 other = esoc_offset_key(key, d / 9 - 1, d / 3 % 3 - 1, d % 3 - 1);
     if (other == ESOC_EMPTY_KEY) continue;
     esoc_u32 slot = esoc_map_find(map, other, mask);
     if (map[slot].key != other || (esoc_u32)map[slot].fitted_in == scan) continue;
-    esoc_fit_plane(map, mask, slot);
     map[slot].fitted_in = (esoc_u16)scan;
+    list[n++] = slot;
   }
+  return n;
 }
 
 /* The slot of the map voxel with a plane for the world point q: the voxel

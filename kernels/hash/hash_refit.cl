@@ -1,13 +1,14 @@
 /* Registration's planes (docs/registration.md): after a merge, the plane of
- * every map voxel in the 27 cells of a voxel the scan appended is fitted
- * again, each once (esoc_refit_around). Sequential over the appended voxels,
- * so the fits happen in one order on every device; each reads only keys and
- * points, which the fits do not change. */
+ * every map voxel the merge listed (those in the 27 cells of a voxel it
+ * appended, each once) is fitted again, a work-item each over a fixed
+ * number of work-items. A fit reads only keys and points, which no fit
+ * changes, and writes its own slot's plane, so the fits may run in any
+ * order and at once, and give the same planes. */
 #include "common/esoc_register.h"
 #include "common/esoc_kernel.h"
 
-ESOC_TASK __kernel void hash_refit(__global const uint *restrict appended_slots, uint map_mask, uint scan,
-                                   __global esoc_map_slot *restrict map, __global const uint *restrict counters) {
-  uint appended = counters[ESOC_C_MAP_APPENDED];
-  for (uint a = 0; a < appended; ++a) esoc_refit_around(map, map_mask, appended_slots[a], scan);
+__kernel void hash_refit(__global const uint *restrict refits, uint map_mask, __global esoc_map_slot *restrict map,
+                         __global const uint *restrict counters) {
+  uint n = counters[ESOC_C_REFITS];
+  for (uint i = get_global_id(0); i < n; i += get_global_size(0)) esoc_fit_plane(map, map_mask, refits[i]);
 }

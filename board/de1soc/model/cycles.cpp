@@ -77,21 +77,17 @@ HashStageCycles hash_scan_cycles(const HashWork& w, const HashAssumptions& a) {
     const double voxels = c[ESOC_C_SCAN_VOXELS];
     s.scan = ii * n + fill + voxel_points * probes_hit(voxels / w.scan_slots) * lat * 2;
     // hash_merge: per scan voxel a dependent probe of the map table, and the
-    // new voxel's slot written (the sparse-neighbour test is not counted).
-    s.merge = voxels * probes_miss(map_load) * lat + fill;
-    // hash_refit: per appended voxel up to 27 plane fits, each 27
-    // independent neighbour reads, the 16 dependent power-method steps, then
-    // the 2 reads along the normal (which wait for it), and what its loops
-    // that share multipliers add to the straight-line form:
-    // a cycle per further iteration of the mean (3), covariance (6), C v
-    // and normal (3 each), the sides along the normal (2) and of each
-    // step's rows (3), and a floating-point step per further term of its
-    // four sums of 3 (norm, least, squares, the plane's offset).
-    const double fits = 27.0 * c[ESOC_C_MAP_APPENDED];
-    const double shared = ii * (2 + 5 + 2 + 2 + 1 + ESOC_POWER_STEPS * 2) + 4 * 2 * a.fp_latency;
-    s.refit = fits * (29 * probes_hit(map_load) * a.random_interval + 2 * lat + ESOC_POWER_STEPS * a.fp_latency +
-                      shared) +
-              fill;
+    // new voxel's slot written (the sparse-neighbour test is not counted);
+    // then the list of planes to fit, a loop over the appended voxels' 27
+    // cells, each probe waiting for the one before, whose mark it may read.
+    s.merge = voxels * probes_miss(map_load) * lat + 27.0 * c[ESOC_C_MAP_APPENDED] * probes_hit(map_load) * lat + fill;
+    // hash_refit, data-parallel, a fit a work-item: aoc keeps many
+    // work-items in flight through an NDRange kernel's loops, so their
+    // reads (27 neighbours, then 2 along the normal) overlap and the
+    // memory's random rate bounds a fit, unless its longest loop, the 27
+    // neighbours an iteration a cycle, is slower; the power method's
+    // dependent steps are hidden the same way.
+    s.refit = c[ESOC_C_REFITS] * std::max(29 * probes_hit(map_load) * a.random_interval, 27.0 * ii) + lat + fill;
   }
   s.total = s.points + s.scan + s.merge + s.refit + s.rows + s.sum;
   return s;

@@ -44,7 +44,6 @@ struct HashAssumptions {
   long random_latency = 40;
   double random_interval = 2;
   double stream_bytes_per_cycle = 32;  // the 256-bit port at the kernel clock
-  long fp_latency = 8;                 // one dependent floating-point step (power method)
 };
 
 // What one scan did, from the reference run.
