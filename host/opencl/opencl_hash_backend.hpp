@@ -42,7 +42,7 @@ class OpenClHashBackend final : public HashBackend {
   // hash_points over a launch of `points` (a size of ndrange_sizes), in
   // work-items of the program's run of points.
   cl::Event decide_points(std::size_t points, const std::vector<cl::Event>& deps);
-  void free_scan_table();  // every slot of the scan table, before the first scan and when numbers start over
+  void free_scan_table();          // every slot of the scan table, before the first scan and when numbers start over
   void install_map(MapTable map);  // the device's map table, now made over `map`
   void set_map_args();
   void grow_map(std::uint32_t slots);  // the map rehashed into more slots, on the host
