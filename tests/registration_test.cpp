@@ -1,5 +1,6 @@
 // Scan-to-map registration (docs/registration.md): the same systems and
 // poses on both backends, what it recovers, and where it holds to the prior.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -181,6 +182,48 @@ TEST(Registration, PlanarModeLeavesHeightRollAndPitchUntouched) {
   EXPECT_EQ(r.pose.translation().z(), prior.translation().z());
   for (int c = 0; c < 3; ++c) EXPECT_EQ(r.pose.linear()(2, c), prior.linear()(2, c)) << c;
   EXPECT_LT((r.pose.translation().head<2>() - b.translation().head<2>()).norm(), 0.01);
+}
+
+// The angle between the sensor's up axis and the world's (roll and pitch together).
+double tilt_deg(const Pose3& pose) { return std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0)) * 180 / M_PI; }
+
+// The angle between two poses' up axes: their difference in roll and pitch.
+double tilt_error_deg(const Pose3& a, const Pose3& b) {
+  const double c = a.linear().col(2).dot(b.linear().col(2));
+  return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
+}
+
+// At 5 m with the floor cut, height, roll and pitch are seen only by the
+// walls' height spread and box tops (below the bound): with planar drift
+// the odometry's tilt is weighed against what the scan sees, and an
+// odometry tilted 0.4 degrees in roll and pitch is corrected by at least a
+// fifth (from this one scan; the prior counts for more at 0.1 degrees);
+// with no error allowed for it (0) it is held. The same poses on both
+// backends.
+TEST(Registration, AWeaklySeenTiltIsWeighedAgainstTheOdometrysErrorNotHeld) {
+  const sim::World world = sim::furnished_room(2);
+  const auto loop = sim::loop_around_table(sim::Drive{});
+  Params p = reg_params();
+  const Pose3 truth = loop[5], prior = moved(truth, 0.02, -0.01, 0.005, 0.5, 0.4, -0.4);
+  const std::vector<float> scan = scan_at(world, truth, 12, 0.02);
+  auto ref = mapped("reference", p, world, {loop[0], loop[10]});
+  auto cl = mapped("opencl", p, world, {loop[0], loop[10]});
+  const RegistrationResult r = ref->align(scan, prior), c = cl->align(scan, prior);
+  EXPECT_TRUE(same_pose_bits(r.pose, c.pose));
+  ASSERT_EQ(r.fallback, nullptr);
+  EXPECT_GE(r.weighed, 1u);
+  const double before = tilt_error_deg(prior, truth), after = tilt_error_deg(r.pose, truth);
+  std::printf("tilt error weighed: %.3f -> %.3f degrees (%u directions weighed)\n", before, after, r.weighed);
+  EXPECT_LT(after, 0.8 * before);
+
+  p.odometry_tilt_error_deg = 0;
+  const RegistrationResult held = mapped("reference", p, world, {loop[0], loop[10]})->align(scan, prior);
+  ASSERT_EQ(held.fallback, nullptr);
+  EXPECT_EQ(held.weighed, 0u);
+  EXPECT_GE(held.held, 1u);
+  // The held directions are mostly, not only, of height, roll and pitch.
+  EXPECT_NEAR(tilt_deg(held.pose), tilt_deg(prior), 0.005);
+  std::printf("tilt error held: %.3f degrees\n", tilt_error_deg(held.pose, truth));
 }
 
 // The simulated loop with TurtleBot-like odometry (esoc-lam simulate --realistic).
@@ -578,6 +621,21 @@ TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
   }
 }
 
+TEST(Registration, ANegativeOrNonFiniteOutOfPlaneErrorIsRefusedNamingIt) {
+  Params p = reg_params();
+  for (const double bad : {-0.001, std::nan(""), HUGE_VAL}) {
+    p.odometry_tilt_error_deg = bad;
+    try {
+      p.validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("odometry-tilt-error"), std::string::npos) << e.what();
+    }
+  }
+  p.odometry_tilt_error_deg = 0;
+  EXPECT_NO_THROW(p.validate());
+}
+
 // The system's term (a, b), a <= b, set to v.
 void set_term(RegistrationSystem& s, int a, int b, double v) {
   s[esoc_reg_h_index(a, b)] = static_cast<std::int64_t>(v * ESOC_REG_ONE);
@@ -618,6 +676,35 @@ TEST(Registration, WithoutOdometryAWeaklySeenYawIsSolvedAndAsWeakARollHeld) {
   EXPECT_EQ(step.held, 1u);
   EXPECT_NEAR(step.delta(3), 0.0, 1e-12);
   EXPECT_NEAR(step.delta(5), 0.01, 1e-7);  // 0.06 in units of 2^-24
+}
+
+TEST(Registration, AWeaklySeenRollIsWeighedAsTheScansInformationAgainstThePriors) {
+  // Translations and pitch seen (weight 300); roll and yaw each at an
+  // eigenvalue of 0.02 per unit weight, below the bound; residuals of 1 cm.
+  RegistrationSystem s{};
+  for (const int a : {0, 1, 2, 4}) set_term(s, a, a, 100);
+  set_term(s, 3, 3, 0.02 * 300);
+  set_term(s, 5, 5, 0.02 * 300);
+  s[ESOC_REG_E] = static_cast<std::int64_t>(1e-4 * 300 * ESOC_REG_ONE);
+  s[ESOC_REG_G + 3] = static_cast<std::int64_t>(-0.06 * ESOC_REG_ONE);  // solved alone: 0.01 rad of roll
+  s[ESOC_REG_G + 5] = static_cast<std::int64_t>(-0.06 * ESOC_REG_ONE);
+  const Params p;
+  OutOfPlanePrior prior;
+  prior.error_m = 0.005;
+  // The scan's information 300 * 0.02 / 1e-4 = 60000, the prior's 1 / 0.005^2 = 40000.
+  RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy,
+                                     p.registration_degeneracy, &prior);
+  EXPECT_EQ(step.weighed, 1u);
+  EXPECT_EQ(step.held, 1u);  // the yaw: x, y and yaw are the odometry's to drift in
+  EXPECT_NEAR(step.delta(3), 0.01 * 0.6, 1e-6);
+  EXPECT_NEAR(step.delta(5), 0.0, 1e-12);
+  // Already 0.01 rad off the prior, where the scan wants 0.01 more: the
+  // prior pulls back by its share, 0.4 of the offset.
+  prior.offset(3) = 0.01;
+  step = solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy, p.registration_degeneracy, &prior);
+  EXPECT_NEAR(step.delta(3), 0.01 * 0.6 - 0.01 * 0.4, 1e-6);
+  EXPECT_EQ(solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy, p.registration_degeneracy).weighed,
+            0u);  // no prior given: held
 }
 
 }  // namespace

@@ -111,6 +111,9 @@ const std::vector<ParamField>& param_fields() {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
          p.odometry_drift = t == "planar" ? OdometryDrift::Planar : OdometryDrift::SixDof;
        }},
+      ESOC_NUMBER("odometry-tilt-error", Registration, "DEG", odometry_tilt_error_deg,
+                  "with planar drift: how far the odometry's roll and pitch (and so its z) may be off; weakly "
+                  "seen, they are weighed against it (0: held)"),
   };
   return fields;
 }

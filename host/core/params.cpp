@@ -67,6 +67,8 @@ void Params::validate() const {
   require(registration_degeneracy_no_odometry > 0 && registration_degeneracy_no_odometry < 1,
           "registration-degeneracy-no-odometry", "an eigenvalue per unit of weight above 0 and below 1");
   require(std::isfinite(odometry_jump_m) && odometry_jump_m > 0, "odometry-jump", "a positive distance");
+  require(std::isfinite(odometry_tilt_error_deg) && odometry_tilt_error_deg >= 0,
+          "odometry-tilt-error", "an angle of 0 or more");
   require(registration == Registration::Off || (std::isfinite(registration_distance_m) && registration_distance_m > 0 &&
                                                   registration_distance_m <= 2 * hash_leaf_m),
           "registration-distance", "a positive distance of at most two voxel sides (--leaf)");

@@ -94,6 +94,12 @@ struct Params {
   // yaw alone: what registration got wrong in the others, where a scan sees
   // them weakly, does not pass from keyframe to keyframe.
   OdometryDrift odometry_drift = OdometryDrift::Planar;
+  // With planar drift, how far the odometry's roll and pitch may be off
+  // (a standard error, degrees; its height by as much as that tilt moves a
+  // point at the scan's RMS range): where a scan sees them too weakly to
+  // solve alone, they are weighed against it, not held (docs/registration.md,
+  // step 7). 0 holds them.
+  double odometry_tilt_error_deg = 0.1;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;

@@ -64,7 +64,8 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
 }
 
 RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
-                            double degeneracy_planar, double degeneracy_out_of_plane) {
+                            double degeneracy_planar, double degeneracy_out_of_plane,
+                            const OutOfPlanePrior* out_of_plane) {
   Eigen::Matrix<double, 6, 6> h;
   Vec6 g;
   for (int a = 0; a < 6; ++a) {
@@ -97,6 +98,14 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   const Eigen::MatrixXd a = s.asDiagonal() * hs * s.asDiagonal() / weight;
   const Eigen::VectorXd b = s.asDiagonal() * gs / weight;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+  // A weighed direction's information, the scan's and the prior's: the
+  // curvature over the residuals' variance (their weighted mean square)
+  // and one over the prior's variance; the prior pulls back to where it is.
+  const double noise = term(system, ESOC_REG_E) / weight;
+  const bool weigh = out_of_plane && out_of_plane->error_m > 0 && noise > 0;
+  Eigen::VectorXd from_prior(m);
+  for (int i = 0; i < m; ++i) from_prior(i) = out_of_plane ? out_of_plane->offset(dofs[i]) / s(i) : 0.0;
+  const double prior_info = weigh ? 1.0 / (out_of_plane->error_m * out_of_plane->error_m) : 0.0;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < m; ++i) {
     const double lambda = eig.eigenvalues()(i);
@@ -104,13 +113,20 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
     double planar_share = 0;
     for (int j = 0; j < m; ++j)
       if (dofs[j] < 2 || dofs[j] == 5) planar_share += v(j) * v(j);
-    if (lambda < (planar_share >= 0.5 ? degeneracy_planar : degeneracy_out_of_plane)) {
-      ++step.held;
+    const bool planar = planar_share >= 0.5;
+    if (lambda < (planar ? degeneracy_planar : degeneracy_out_of_plane)) {
+      if (planar || !weigh || lambda < kUnseen) {
+        ++step.held;
+        continue;
+      }
+      const double scan_info = weight * lambda / noise;
+      u -= v * ((weight * v.dot(b) / noise + prior_info * v.dot(from_prior)) / (scan_info + prior_info));
+      ++step.weighed;
       continue;
     }
     u -= v * (v.dot(b) / lambda);
   }
-  step.degenerate = step.held == static_cast<std::uint32_t>(m);
+  step.degenerate = step.held + step.weighed == static_cast<std::uint32_t>(m);
   const Eigen::VectorXd d = s.asDiagonal() * u;
   for (int i = 0; i < m; ++i) step.delta(dofs[i]) = d(i);
   return step;
@@ -168,7 +184,20 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
   const auto needed =
       std::max(kMinCorrespondences, static_cast<std::uint32_t>(std::ceil(kMinCorrespondenceShare * points)));
   Pose3 pose = prior;
+  // With planar drift the prior's height, roll and pitch are the odometry's
+  // own, a measurement: weighed where the scan sees them weakly. Otherwise
+  // they come from earlier registrations, whose errors in them would add
+  // up from scan to scan if weighed in: held.
+  const bool weigh = source == PriorSource::Odometry && params_.odometry_drift == OdometryDrift::Planar &&
+                     params_.odometry_tilt_error_deg > 0;
+  OutOfPlanePrior out_of_plane;  // the tilt error as the displacement it makes at the lever arm
+  out_of_plane.error_m = lever_arm_m * params_.odometry_tilt_error_deg * M_PI / 180.0;
   for (std::uint32_t it = 0; it < params_.registration_iterations; ++it) {
+    if (weigh) {
+      const Eigen::AngleAxisd turned(pose.linear() * prior.linear().transpose());
+      out_of_plane.offset.head<3>() = pose.translation() - prior.translation();
+      out_of_plane.offset.tail<3>() = turned.angle() * turned.axis();
+    }
     const RegistrationSystem s =
         backend.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
     res.iterations = it + 1;
@@ -182,8 +211,9 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
       break;
     }
     const RegistrationStep step = solve_step(s, params_.registration, lever_arm_m, planar_bound,
-                                             params_.registration_degeneracy);
+                                             params_.registration_degeneracy, weigh ? &out_of_plane : nullptr);
     res.held = step.held;
+    res.weighed = step.weighed;
     if (step.degenerate) {
       res.fallback = "degenerate";
       break;

@@ -33,6 +33,7 @@ struct RegistrationResult {
   std::uint32_t iterations = 0;
   std::uint32_t correspondences = 0;  // at the last iteration
   std::uint32_t held = 0;             // directions the geometry left to the prior, last iteration
+  std::uint32_t weighed = 0;          // directions weighed against the prior's error, last iteration
   double residual_m = 0;              // weighted RMS point-to-plane residual, last iteration
   double max_distance_m = 0;          // the correspondence distance used
   double correction_m = 0, correction_deg = 0;  // of the result against the prior
@@ -51,14 +52,26 @@ std::vector<float> registration_points(const Params& params, const std::vector<f
 // a direction mostly of x, y and yaw, such as a corridor's length,
 // `degeneracy_out_of_plane` for one mostly of height, roll and pitch, such
 // as the height over a cut floor) are `held` at the prior, not solved;
-// `degenerate` when every direction is.
+// `degenerate` when every direction is, or is weighed.
 struct RegistrationStep {
   bool degenerate = false;
   std::uint32_t held = 0;
+  std::uint32_t weighed = 0;
   Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
 };
+// What the prior's height, roll and pitch are worth, when the odometry
+// measured them: a weakly seen direction of those is then `weighed`, the
+// scan's information against the prior's (a maximum a posteriori step),
+// instead of held. `offset`: the current pose from the prior, in the step's
+// coordinates; `error_m`: the prior's standard error there, as a point's
+// displacement at the lever arm.
+struct OutOfPlanePrior {
+  Eigen::Matrix<double, 6, 1> offset = Eigen::Matrix<double, 6, 1>::Zero();
+  double error_m = 0;
+};
 RegistrationStep solve_step(const RegistrationSystem& system, Registration mode, double lever_arm_m,
-                            double degeneracy_planar, double degeneracy_out_of_plane);
+                            double degeneracy_planar, double degeneracy_out_of_plane,
+                            const OutOfPlanePrior* out_of_plane = nullptr);
 
 // The pose moved by a step: R' = exp(w) R, t' = t + v.
 Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);

@@ -29,6 +29,7 @@ Json registration(const RegistrationResult& g) {
   return {{"iterations", g.iterations},
           {"correspondences", g.correspondences},
           {"held_directions", g.held},
+          {"weighed_directions", g.weighed},
           {"residual_m", number(g.residual_m)},
           {"max_distance_m", number(g.max_distance_m)},
           {"correction_m", number(g.correction_m)},
