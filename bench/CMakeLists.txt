@@ -9,7 +9,7 @@ if(NOT benchmark_FOUND)
 endif()
 
 add_executable(esoc-bench main.cpp esoc_bench.cpp fixtures.cpp peers_bench.cpp registration_bench.cpp
-  street_bench.cpp)
+  street_bench.cpp machine_bench.cpp)
 target_link_libraries(esoc-bench PRIVATE esoc::opencl esoc::io esoc::sim esoc::eval benchmark::benchmark)
 target_include_directories(esoc-bench PRIVATE "${PROJECT_SOURCE_DIR}/host/eval")
 target_compile_definitions(esoc-bench PRIVATE ESOC_TEST_DATA="${ESOC_TEST_DATA}")

@@ -13,6 +13,8 @@ void register_peer_benchmarks();  // PCL, OctoMap, the naive baseline
 void register_registration_benchmarks();
 // A car's scans alone on the simulated street (street_bench.cpp)
 void register_street_benchmarks();
+// A cache line's round trip between CPUs 0 and 1 (machine_bench.cpp)
+void register_machine_benchmarks();
 // esoc-lam's registration runs twice: with the default bound on weakly seen
 // directions (a ground robot's odometry), and (this suffix to its name) with
 // the bound for priors off in all six directions, as the benchmark's are

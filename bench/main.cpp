@@ -72,6 +72,16 @@ double counter(const Result& r, const std::string& name) {
   return it == r.counters.end() ? 0 : it->second;
 }
 
+// The machine's core-to-core round trip, when measured: PoCL's times follow
+// it (machine_bench.cpp).
+std::string core_to_core(const std::map<std::string, Result>& r) {
+  for (const auto& [name, res] : r)
+    if (name.rfind("machine/core_to_core", 0) == 0)
+      return " A cache line's round trip between CPUs 0 and 1 (`machine/core_to_core`): " + fmt(res.ms, "%.0f") +
+             " ns; PoCL's times follow it, the reference's (one core) do not.";
+  return "";
+}
+
 // The registration table, its targets, and the ratios against the peers.
 void write_registration(std::ostringstream& md, const std::map<std::string, Result>& r) {
   md << "\n## Scan-to-map registration against its peers\n\n"
@@ -180,7 +190,7 @@ void write_results(const std::string& path, const std::map<std::string, Result>&
      << "Machine: " << first_line_with("/proc/cpuinfo", "model name") << ", " << std::thread::hardware_concurrency()
      << " cores, " << first_line_with("/proc/meminfo", "MemTotal") << " of memory, " << os << ", g++ " << __VERSION__
      << ". OpenCL: " << (find(r, "pipeline/hash/opencl/sim_5m") ? find(r, "pipeline/hash/opencl/sim_5m")->label : "?")
-     << ".\n\nTimes are host wall time per scan: upload, every stage, and the counter read-back (kernel "
+     << "." << core_to_core(r) << "\n\nTimes are host wall time per scan: upload, every stage, and the counter read-back (kernel "
         "launches and transfers included). Stage columns: device time from the OpenCL profiling events "
         "(PoCL) or the stage's wall time (reference), in ms.\n\n";
 
@@ -287,6 +297,7 @@ int main(int argc, char** argv) {
   esoc::bench::register_peer_benchmarks();
   esoc::bench::register_registration_benchmarks();
   esoc::bench::register_street_benchmarks();
+  esoc::bench::register_machine_benchmarks();
   Collector collector;
   try {
     benchmark::RunSpecifiedBenchmarks(&collector);
