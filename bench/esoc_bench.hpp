@@ -18,8 +18,8 @@ void register_machine_benchmarks();
 // esoc-lam's registration runs twice: with the default bound on weakly seen
 // directions (a ground robot's odometry), and (this suffix to its name) with
 // the bound for priors off in all six directions, as the benchmark's are
-// (--odometry-drift 6dof; the benchmark's priors are given, so only the
-// bound matters).
+// (--odometry-drift 6dof's), the drift left planar: the weakly seen tilt
+// below the bound is still weighed against the prior's.
 inline constexpr double kLowDegeneracy = default_registration_degeneracy(OdometryDrift::SixDof);
 inline constexpr const char* kLowDegeneracyName = "/degeneracy_0.005";
 // The points sweep's scans, each run once a repetition on an empty map (its

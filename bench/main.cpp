@@ -93,9 +93,9 @@ void write_registration(std::ostringstream& md, const std::map<std::string, Resu
         "correspondences up to 0.2 m, at most 30 iterations (esoc-lam: 10). Errors against the true poses over "
         "every query; `registration/prior` is where every method starts. `"
      << esoc::bench::kLowDegeneracyName + 1
-     << "`: esoc-lam with `--odometry-drift 6dof`, whose bound on weakly seen directions is `--registration-degeneracy "
-     << fmt(esoc::bench::kLowDegeneracy, "%g")
-     << "` (priors off in all six directions, as these are; the default suits a ground robot's).\n\n"
+     << "`: esoc-lam with `--registration-degeneracy " << fmt(esoc::bench::kLowDegeneracy, "%g")
+     << "`, the bound on weakly seen directions `--odometry-drift 6dof` takes (priors off in all six directions, as "
+        "these are; the default suits a ground robot's).\n\n"
      << "| method | ms per scan | translation error p50 / p95 (mm) | rotation error p50 / p95 (deg) |\n"
         "|---|---|---|---|\n";
   for (const auto& [name, res] : r)

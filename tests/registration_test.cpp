@@ -184,9 +184,6 @@ TEST(Registration, PlanarModeLeavesHeightRollAndPitchUntouched) {
   EXPECT_LT((r.pose.translation().head<2>() - b.translation().head<2>()).norm(), 0.01);
 }
 
-// The angle between the sensor's up axis and the world's (roll and pitch together).
-double tilt_deg(const Pose3& pose) { return std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0)) * 180 / M_PI; }
-
 // The angle between two poses' up axes: their difference in roll and pitch.
 double tilt_error_deg(const Pose3& a, const Pose3& b) {
   const double c = a.linear().col(2).dot(b.linear().col(2));
@@ -222,7 +219,7 @@ TEST(Registration, AWeaklySeenTiltIsWeighedAgainstTheOdometrysErrorNotHeld) {
   EXPECT_EQ(held.weighed, 0u);
   EXPECT_GE(held.held, 1u);
   // The held directions are mostly, not only, of height, roll and pitch.
-  EXPECT_NEAR(tilt_deg(held.pose), tilt_deg(prior), 0.005);
+  EXPECT_NEAR(tilt_error_deg(held.pose, Pose3::Identity()), tilt_error_deg(prior, Pose3::Identity()), 0.005);
   std::printf("tilt error held: %.3f degrees\n", tilt_error_deg(held.pose, truth));
 }
 
@@ -621,7 +618,7 @@ TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
   }
 }
 
-TEST(Registration, ANegativeOrNonFiniteOutOfPlaneErrorIsRefusedNamingIt) {
+TEST(Registration, ANegativeOrNonFiniteTiltErrorIsRefusedNamingIt) {
   Params p = reg_params();
   for (const double bad : {-0.001, std::nan(""), HUGE_VAL}) {
     p.odometry_tilt_error_deg = bad;
