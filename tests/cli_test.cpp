@@ -532,6 +532,35 @@ TEST(CliRegistration, FewerRegistrationPointsThanItNeedsIsAUsageError) {
   EXPECT_FALSE(fs::exists(seq + "/m.pcd"));
 }
 
+// With odometry the report counts, per scan, the weakly seen tilt
+// directions weighed against the odometry's; with no error allowed for
+// the odometry's tilt they are held instead, and a negative one is a usage
+// error that names the flag.
+TEST(CliRegistration, TheReportCountsWeighedDirectionsAndATiltErrorOfZeroHoldsThem) {
+  const std::string seq = simulated("weighed", 20);
+  const std::string out = fs::path(seq).parent_path().string();
+  std::map<std::string, std::pair<int, int>> counted;  // weighed, held over the scans
+  for (const std::string tilt : {"0.1", "0"}) {
+    const Result m = run("map --engine hash --backend reference --range 5 --odometry-tilt-error " + tilt +
+                         " --input " + seq + " --out " + out + "/m" + tilt + ".pcd --report " + out + "/r" + tilt +
+                         ".json");
+    ASSERT_EQ(m.exit_code, 0) << m.output;
+    const auto report = nlohmann::json::parse(read_file(out + "/r" + tilt + ".json"));
+    for (const auto& scan : report.at("scans"))
+      if (scan.contains("registration") && !scan.at("registration").is_null()) {
+        counted[tilt].first += scan.at("registration").at("weighed_directions").get<int>();
+        counted[tilt].second += scan.at("registration").at("held_directions").get<int>();
+      }
+  }
+  EXPECT_GT(counted["0.1"].first, 0);
+  EXPECT_EQ(counted["0"].first, 0);
+  EXPECT_GT(counted["0"].second, counted["0.1"].second);
+  const Result bad = run("map --engine hash --odometry-tilt-error -1 --input " + seq + " --out " + out + "/bad.pcd");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("odometry-tilt-error"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out + "/bad.pcd"));
+}
+
 TEST(CliRegistration, WithoutPosesOrRegistrationTheErrorSaysWhy) {
   const std::string seq = simulated("noposes_off", 10);
   const std::string out = fs::path(seq).parent_path().string();
