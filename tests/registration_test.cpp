@@ -618,6 +618,14 @@ TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
   }
 }
 
+TEST(Registration, TheStepBetweenTwoPosesMovesTheFirstOntoTheSecond) {
+  const Pose3 from = moved(start(), 0.3, -0.2, 0.1, 20, 5, -3), to = moved(from, -0.05, 0.02, 0.01, -7, 2, 1);
+  const Pose3 back = apply_step(from, step_between(from, to));
+  EXPECT_LT((back.translation() - to.translation()).norm(), 1e-12);
+  EXPECT_LT(angle_deg(back, to), 1e-9);
+  EXPECT_LT(step_between(to, to).norm(), 1e-15);
+}
+
 TEST(Registration, ANegativeOrNonFiniteTiltErrorIsRefusedNamingIt) {
   Params p = reg_params();
   for (const double bad : {-0.001, std::nan(""), HUGE_VAL}) {

@@ -103,8 +103,9 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
   // and one over the prior's variance; the prior pulls back to where it is.
   const double noise = term(system, ESOC_REG_E) / weight;
   const bool weigh = out_of_plane && out_of_plane->error_m > 0 && noise > 0;
-  Eigen::VectorXd from_prior(m);
-  for (int i = 0; i < m; ++i) from_prior(i) = out_of_plane ? out_of_plane->offset(dofs[i]) / s(i) : 0.0;
+  Eigen::VectorXd from_prior = Eigen::VectorXd::Zero(m);
+  if (weigh)
+    for (int i = 0; i < m; ++i) from_prior(i) = out_of_plane->offset(dofs[i]) / s(i);
   const double prior_info = weigh ? 1.0 / (out_of_plane->error_m * out_of_plane->error_m) : 0.0;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < m; ++i) {
@@ -141,6 +142,14 @@ Pose3 apply_step(const Pose3& pose, const Vec6& delta) {
   out.linear() = rot * pose.linear();
   out.translation() = pose.translation() + delta.head<3>();
   return out;
+}
+
+Vec6 step_between(const Pose3& from, const Pose3& to) {
+  const Eigen::AngleAxisd turned(to.linear() * from.linear().transpose());
+  Vec6 step;
+  step.head<3>() = to.translation() - from.translation();
+  step.tail<3>() = turned.angle() * turned.axis();
+  return step;
 }
 
 PoseChange pose_change(const Pose3& from, const Pose3& to) {
@@ -193,11 +202,7 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
   OutOfPlanePrior out_of_plane;  // the tilt error as the displacement it makes at the lever arm
   out_of_plane.error_m = lever_arm_m * params_.odometry_tilt_error_deg * M_PI / 180.0;
   for (std::uint32_t it = 0; it < params_.registration_iterations; ++it) {
-    if (weigh) {
-      const Eigen::AngleAxisd turned(pose.linear() * prior.linear().transpose());
-      out_of_plane.offset.head<3>() = pose.translation() - prior.translation();
-      out_of_plane.offset.tail<3>() = turned.angle() * turned.axis();
-    }
+    if (weigh) out_of_plane.offset = step_between(prior, pose);
     const RegistrationSystem s =
         backend.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
     res.iterations = it + 1;

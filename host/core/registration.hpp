@@ -75,6 +75,9 @@ RegistrationStep solve_step(const RegistrationSystem& system, Registration mode,
 
 // The pose moved by a step: R' = exp(w) R, t' = t + v.
 Pose3 apply_step(const Pose3& pose, const Eigen::Matrix<double, 6, 1>& delta);
+// The step that moves `from` to `to` (apply_step's inverse): v = t' - t,
+// w the rotation vector of R' R^T.
+Eigen::Matrix<double, 6, 1> step_between(const Pose3& from, const Pose3& to);
 
 // How far `to` is from `from`: the translation, and the rotation (degrees).
 struct PoseChange {
