@@ -165,7 +165,9 @@ void write_street(std::ostringstream& md, const std::map<std::string, Result>& r
         "rays, 2 cm range noise) driven "
      << fmt(counter(*ref, "path_m"), "%.1f")
      << " m at 4-10 m/s, mapped from its scans alone at 30 m (`--floor -100`, 0.3 m voxels); the time is the mean per scan "
-        "over the whole drive, its first scans included (one drive a repetition).\n\n"
+        "over the whole drive, its first scans included (one drive a repetition). `street_elevation_corrected` is "
+        "the same drive seen by a LiDAR whose beams fire 0.205 degrees above the elevations it reports (KITTI's "
+        "HDL-64E), mapped with `--elevation-correction 0.205`.\n\n"
         "| benchmark | ms per scan | ATE aligned (m) | relative error per 10 m |\n|---|---|---|---|\n";
   for (const auto& [name, res] : r)
     if (name.rfind("scans_alone/", 0) == 0)

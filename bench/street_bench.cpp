@@ -2,7 +2,10 @@
 // docs/registration.md maps it (--range 30 --floor -100, the 0.3 m voxels
 // the command line takes at 30 m): the time per scan over the whole drive,
 // first scans included, and the drive's trajectory error. The real street
-// recordings (KISS-ICP's bar) are not on this machine; this stands in.
+// recordings (KISS-ICP's bar) are not on this machine; this stands in. Its
+// second form is the street seen by a LiDAR with KITTI's elevation error
+// (0.205 degrees), mapped with --elevation-correction 0.205: what the
+// correction costs a scan.
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -24,37 +27,43 @@ struct Street {
   ScanSet drive;  // the true poses
 };
 
-const Street& street() {
-  static Street s = [] {
-    Street out;
-    out.params = params_for("hash", 30.0);
-    out.params.hash_leaf_m = default_hash_leaf_m(30.0);
-    out.params.floor_z_m = -100;
-    const sim::World world = sim::street(1);
-    sim::Lidar sensor = sim::sixty_four_beams();
-    sensor.range_noise_m = 0.02;
-    std::mt19937_64 rng(1);
-    for (const Pose3& pose : sim::drive_down_street()) {
-      out.drive.poses.push_back(pose);
-      out.drive.scans.push_back(sim::scan(world, pose, sensor, rng));
-    }
-    return out;
-  }();
-  return s;
+constexpr double kKittiElevationError = 0.205;  // degrees
+
+Street make_street(double elevation_error_deg) {
+  Street out;
+  out.params = params_for("hash", 30.0);
+  out.params.hash_leaf_m = default_hash_leaf_m(30.0);
+  out.params.floor_z_m = -100;
+  out.params.elevation_correction_deg = elevation_error_deg;
+  const sim::World world = sim::street(1);
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.range_noise_m = 0.02;
+  sensor.elevation_error_deg = elevation_error_deg;
+  std::mt19937_64 rng(1);
+  for (const Pose3& pose : sim::drive_down_street()) {
+    out.drive.poses.push_back(pose);
+    out.drive.scans.push_back(sim::scan(world, pose, sensor, rng));
+  }
+  return out;
 }
 
-std::unique_ptr<Pipeline> fresh_pipeline(const std::string& backend) {
-  return std::make_unique<Pipeline>(street().params, make_engine(backend, street().params));
+const Street& street(bool elevation_error) {
+  if (elevation_error) {
+    static const Street s = make_street(kKittiElevationError);
+    return s;
+  }
+  static const Street s = make_street(0.0);
+  return s;
 }
 
 // One iteration is the whole drive on a new map; its time is the drive's
 // mean per scan.
-void scans_alone(benchmark::State& state, std::string backend) {
-  const Street& s = street();
+void scans_alone(benchmark::State& state, std::string backend, bool elevation_error) {
+  const Street& s = street(elevation_error);
   const std::size_t n = s.drive.scans.size();
   std::vector<Pose3> used;
   for (auto _ : state) {
-    const auto pipeline = fresh_pipeline(backend);
+    const auto pipeline = std::make_unique<Pipeline>(s.params, make_engine(backend, s.params));
     used.clear();
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < n; ++i) used.push_back(pipeline->process(i, s.drive.scans[i], std::nullopt).pose);
@@ -69,11 +78,15 @@ void scans_alone(benchmark::State& state, std::string backend) {
 }  // namespace
 
 void register_street_benchmarks() {
-  for (const char* backend : {"reference", "opencl"})
-    benchmark::RegisterBenchmark((std::string("scans_alone/street/") + backend).c_str(), scans_alone, backend)
-        ->UseManualTime()
-        ->Iterations(1)
-        ->Unit(benchmark::kMillisecond);
+  for (const bool elevation_error : {false, true})
+    for (const char* backend : {"reference", "opencl"}) {
+      const std::string name =
+          std::string("scans_alone/") + (elevation_error ? "street_elevation_corrected/" : "street/") + backend;
+      benchmark::RegisterBenchmark(name.c_str(), scans_alone, backend, elevation_error)
+          ->UseManualTime()
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
 }
 
 }  // namespace esoc::bench

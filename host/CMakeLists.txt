@@ -1,6 +1,7 @@
 # The algorithm (no I/O, no OpenCL): gate, motion, reference stages, pipeline.
 add_library(esoc_core STATIC
   core/backend.cpp
+  core/elevation.cpp
   core/frame_tree.cpp
   core/gate.cpp
   core/hash_engine.cpp
@@ -25,11 +26,11 @@ add_library(esoc::core ALIAS esoc_core)
 target_include_directories(esoc_core PUBLIC core)
 target_link_libraries(esoc_core PUBLIC esoc::point_headers Eigen3::Eigen)
 target_compile_features(esoc_core PUBLIC cxx_std_17)
-# The per-point decisions vectorise once the compiler may if-convert float
+# The per-point decisions (and the elevation correction) vectorise once the compiler may if-convert float
 # compares (no FP traps are ever enabled, so results are unchanged) and, with
 # GCC, vectorise at any optimisation level that optimises at all (Clang's
 # loop vectoriser is on from -O2).
-set_source_files_properties(core/reference_classify.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(core/reference_classify.cpp core/elevation.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>;$<$<CXX_COMPILER_ID:GNU>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
 
 # The OpenCL backends of both engines, the runtime wrapper, and the factory

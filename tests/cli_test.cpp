@@ -499,6 +499,39 @@ TEST(CliRegistration, AStreetWithoutPosesMapsAtThirtyMetresInItsOwnVoxels) {
   EXPECT_EQ(run("simulate --scene street --tilt 3 --out " + out + "/x").exit_code, 2);
 }
 
+// A street simulated by a LiDAR whose beams fire 0.205 degrees above what it
+// reports: mapped with the correction the map lies on the street, and the
+// evaluation, taking the map's recorded correction, scores the surface the
+// sensor saw once corrected; uncorrected, the map sinks below the road.
+TEST(CliRegistration, AnElevationErrorIsCorrectedByTheMapAndItsEvaluation) {
+  const std::string seq = temp_dir("elevation") + "/seq";
+  ASSERT_EQ(run("simulate --scene street --out " + seq + " --scans 40 --seed 2 --realistic --elevation-error 0.205")
+                .exit_code,
+            0);
+  fs::remove(seq + "/poses.txt");
+  const std::string out = fs::path(seq).parent_path().string();
+  std::map<std::string, nlohmann::json> scored;
+  for (const std::string correction : {"0.205", "0"}) {
+    const std::string m = out + "/m" + correction;
+    const Result r = run("map --engine hash --backend reference --range 30 --floor -100 --elevation-correction " +
+                         correction + " --input " + seq + " --out " + m + ".pcd --trajectory " + m + ".txt");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Result e = run("evaluate " + m + ".pcd --out " + m + ".json");
+    ASSERT_EQ(e.exit_code, 0) << e.output;
+    scored[correction] = nlohmann::json::parse(read_file(m + ".json"));
+  }
+  EXPECT_LT(scored["0.205"].at("map_quality").at("error_share").get<double>(), 0.05);
+  EXPECT_LT(scored["0.205"].at("trajectory").at("ate_aligned_m").get<double>(), 0.02);
+  EXPECT_GT(scored["0"].at("map_quality").at("error_share").get<double>(), 0.2);
+  const Result bad = run("map --engine hash --elevation-correction 11 --input " + seq + " --out " + out + "/bad.pcd");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("elevation-correction"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out + "/bad.pcd"));
+  const Result sim_bad = run("simulate --elevation-error -11 --out " + out + "/x");
+  EXPECT_EQ(sim_bad.exit_code, 2);
+  EXPECT_NE(sim_bad.output.find("elevation-error"), std::string::npos) << sim_bad.output;
+}
+
 // Scans after the first cut to 150 points: fewer than registration needs
 // find a plane, so each keeps its prior, which without poses is a guess.
 TEST(CliRegistration, ScansThatKeepAGuessedPriorAreCountedAndWarnedOf) {

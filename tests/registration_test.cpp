@@ -488,6 +488,44 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
   }
 }
 
+// The street seen by a LiDAR whose beams fire 0.205 degrees above what it
+// reports (KITTI's HDL-64E): the road at 30 m lies 0.11 m low, and the car
+// registered from its scans alone sinks into it, scan by scan. With the
+// correction it follows as a calibrated sensor does, on both backends.
+TEST(Registration, AStreetSeenWithAnElevationErrorMapsOnceCorrected) {
+  Params p = hash_engine_defaults(Params{});
+  p.max_range_m = 30;
+  p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
+  p.floor_z_m = -100;
+  const std::vector<Pose3> drive = sim::drive_down_street();
+  const std::vector<Pose3> truth(drive.begin(), drive.begin() + 60);
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.range_noise_m = 0.02;
+  sensor.elevation_error_deg = 0.205;
+  const sim::World street = sim::street(1);
+  std::mt19937_64 rng(1);
+  std::vector<std::vector<float>> scans;
+  for (const Pose3& pose : truth) scans.push_back(sim::scan(street, pose, sensor, rng));
+  auto poses = [&](const char* backend, double correction_deg) {
+    Params q = p;
+    q.elevation_correction_deg = correction_deg;
+    Pipeline pipeline = make_pipeline(backend, q);
+    std::vector<Pose3> out;
+    for (std::size_t i = 0; i < scans.size(); ++i) out.push_back(pipeline.process(i, scans[i], std::nullopt).pose);
+    return out;
+  };
+  const std::vector<Pose3> corrected = poses("reference", 0.205);
+  const std::vector<Pose3> on_opencl = poses("opencl", 0.205);
+  for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(corrected[i], on_opencl[i])) << i;
+  const eval::TrajectoryError bent = eval::trajectory_error(poses("reference", 0), truth);
+  const eval::TrajectoryError fixed = eval::trajectory_error(corrected, truth);
+  std::printf("elevation error 0.205 deg: ATE from the first pose %.3f m uncorrected, %.3f m corrected\n",
+              bent.ate_first_m, fixed.ate_first_m);
+  EXPECT_GT(bent.ate_first_m, 0.1);
+  EXPECT_LT(fixed.ate_first_m, 0.03);
+  EXPECT_LT(fixed.ate_aligned_m, 0.02);
+}
+
 // BALM's poses (bundle-adjusted: the truth here) with a drift added: every
 // motion between consecutive scans gets a seeded error, its translation 3 %
 // longer plus 1 cm (sigma) per axis, and a turn of 0.5 degrees (sigma) about

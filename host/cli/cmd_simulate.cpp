@@ -40,6 +40,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
   const bool street = scene == "street";
   sim::Lidar sensor = street ? sim::sixty_four_beams() : sim::Lidar{};
   sensor.range_noise_m = args.number("range-noise", realistic ? 0.02 : 0.0);
+  sensor.elevation_error_deg = args.number("elevation-error", 0.0);
   sim::OdometryErrors odo;
   odo.wheel_scale = args.number("wheel-scale", realistic ? 0.02 : 0.0);
   odo.gyro_scale = args.number("gyro-scale", realistic ? 0.01 : 0.0);
@@ -49,6 +50,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
   if (sensor.range_noise_m < 0) throw UsageError("--range-noise: expected a non-negative standard deviation");
   if (odo.gyro_walk < 0) throw UsageError("--gyro-walk: expected a non-negative density");
   if (std::fabs(drive.mount_pitch_deg) > 60) throw UsageError("--tilt: expected at most 60 degrees");
+  if (std::fabs(sensor.elevation_error_deg) > 10) throw UsageError("--elevation-error: expected at most 10 degrees");
   if (street && drive.mount_pitch_deg != 0) throw UsageError("--tilt: only for --scene room");
   std::vector<Pose3> poses = street ? sim::drive_down_street() : sim::loop_around_table(drive);
   const std::uint64_t scans = args.count("scans", poses.size());
@@ -92,10 +94,10 @@ int run_simulate(const std::vector<std::string>& tokens) {
     throw;
   }
   std::printf("simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
-              "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg)\n",
+              "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg)\n",
               poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
               static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale,
-              odo.gyro_walk, drive.mount_pitch_deg);
+              odo.gyro_walk, drive.mount_pitch_deg, sensor.elevation_error_deg);
   return 0;
 }
 

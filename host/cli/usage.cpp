@@ -58,6 +58,9 @@ esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--real
                          gyro walk 0.002 (each overridable):
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
   --gyro-walk RAD_PER_S_SQRT_S [0]
+  --elevation-error DEG [0]  the beams fire this far above the elevations the
+                         sensor reports (KITTI's HDL-64E: about 0.2; see map's
+                         --elevation-correction)
 
 esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FILE] [--gt-poses FILE]
   the map's error (share of points farther than --error-threshold [0.05] m from

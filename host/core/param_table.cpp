@@ -64,6 +64,9 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("range", Scan, "M", max_range_m, "scope limiter: keep points within this 3D range"),
       ESOC_NUMBER("scale", Scan, "UNITS_PER_M", scale, "fixed-point units per metre"),
       ESOC_NUMBER("floor", Scan, "Z_M", floor_z_m, "drop points below this height in the LiDAR frame"),
+      ESOC_NUMBER("elevation-correction", Scan, "DEG", elevation_correction_deg,
+                  "raise every point's elevation by this: the LiDAR's beams fire that far above what it "
+                  "reports (KITTI's HDL-64E: 0.205)"),
       ESOC_COUNT("raw-capacity", Scan, "N", raw_capacity, "points of one raw scan (a larger scan is an error)"),
       ESOC_COUNT("input-capacity", Scan, "N", input_capacity, "points after the scope limiter (every k-th beyond)"),
       ESOC_COUNT("map-capacity", Scan, "N", map_capacity, "map points (voxels of the hash engine)"),

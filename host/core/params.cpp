@@ -22,6 +22,9 @@ void Params::validate() const {
   require(max_range_m * scale <= 1073741823.0, "range*scale", "at most 2^30 - 1 fixed-point units");
   require(std::isfinite(floor_z_m) && std::fabs(floor_z_m * scale) <= 1073741823.0, "floor",
           "a finite height within the fixed-point range");
+  // More than this is not a calibration error but a wrong sensor model.
+  require(std::isfinite(elevation_correction_deg) && std::fabs(elevation_correction_deg) <= 10,
+          "elevation-correction", "an angle from -10 to 10 degrees");
   require(std::isfinite(neighbour_m) && neighbour_m >= 0, "neighbour", "a non-negative number of metres");
   require(neighbour_m * scale <= 1073741823.0, "neighbour", "a radius within the fixed-point range");
   require(std::isfinite(match_m) && match_m >= 0, "match", "a non-negative number of metres");

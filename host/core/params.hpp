@@ -50,6 +50,10 @@ struct Params {
   double max_range_m = 2.0;          // scope limiter R (4.2.1)
   double scale = 1000.0;             // fixed-point units per metre (4.3.2: mm)
   double floor_z_m = -0.38;          // floor cut in the LiDAR frame (4.3.2)
+  // Every point's elevation is raised by this before anything else: the
+  // LiDAR's beams fire that far above the elevations it reports (an
+  // intrinsic calibration error; docs/registration.md).
+  double elevation_correction_deg = 0.0;
   double neighbour_m = 0.100;        // voxel neighbourhood per axis (4.3.3)
   double match_m = 0.035;            // map match tolerance per axis (4.3.4)
   std::uint32_t raw_capacity = 262144;     // points of one raw scan (device buffer)

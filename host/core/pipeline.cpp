@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "elevation.hpp"
+
 namespace esoc {
 
 Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
@@ -10,18 +12,19 @@ Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
   params_.validate();
 }
 
-ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, const std::optional<Pose3>& odometry) {
+ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry) {
   // Checked before the gate: a scan too large for the device is an error
   // wherever it is in the sequence, not only where the gate maps it.
-  require_raw_fits(params_, xyz.size() / 3);
+  require_raw_fits(params_, raw.size() / 3);
   if (!odometry && !engine_->registers())
     throw std::invalid_argument("no odometry pose, and no registration to map the scan without one");
   ScanRecord r;
   r.index = index;
-  r.points_in = static_cast<std::uint32_t>(xyz.size() / 3);
+  r.points_in = static_cast<std::uint32_t>(raw.size() / 3);
   r.device_ms.fill(-1.0);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  const std::vector<float>& xyz = corrected(raw);
   // The gate decides on the registered pose (every scan is registered).
   if (engine_->registers()) {
     bool jumped = false;
@@ -54,6 +57,13 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& xyz, c
   map_pose_ = r.pose;
   started_ = true;
   return r;
+}
+
+const std::vector<float>& Pipeline::corrected(const std::vector<float>& raw) {
+  if (params_.elevation_correction_deg == 0) return raw;
+  corrected_.assign(raw.begin(), raw.end());
+  correct_elevation(corrected_, params_.elevation_correction_deg);
+  return corrected_;
 }
 
 std::vector<float> Pipeline::map(Frame frame) {

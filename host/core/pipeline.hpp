@@ -28,10 +28,11 @@ class Pipeline {
  public:
   Pipeline(const Params& params, std::unique_ptr<MapEngine> engine);
 
-  // Processes one scan (packed xyz, LiDAR frame) with its odometry pose:
-  // registered to the map from the motion prior when the engine registers
-  // (then the odometry may be missing), taken as it is otherwise.
-  ScanRecord process(std::size_t index, const std::vector<float>& xyz, const std::optional<Pose3>& odometry);
+  // Processes one scan (packed xyz, LiDAR frame, as the sensor reports it)
+  // with its odometry pose: registered to the map from the motion prior when
+  // the engine registers (then the odometry may be missing), taken as it is
+  // otherwise.
+  ScanRecord process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry);
 
   // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
   // the world frame through that scan's full pose (semantics step 8).
@@ -41,6 +42,10 @@ class Pipeline {
   bool started() const { return started_; }
 
  private:
+  // The scan with the elevation correction applied (a copy in corrected_),
+  // or `raw` itself when there is none.
+  const std::vector<float>& corrected(const std::vector<float>& raw);
+
   Params params_;
   std::unique_ptr<MapEngine> engine_;
   Gate gate_;
@@ -48,6 +53,7 @@ class Pipeline {
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;
+  std::vector<float> corrected_;
 };
 
 }  // namespace esoc

@@ -1,5 +1,6 @@
 #include "reference.hpp"
 
+#include "elevation.hpp"
 #include "gate.hpp"
 #include "nearest.hpp"
 
@@ -10,6 +11,7 @@ void accumulate(ScanSource& scans, const Params& params, const std::vector<Place
   Scan scan;
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
+    correct_elevation(scan.xyz, params.elevation_correction_deg);
     const std::vector<float>& xyz = scan.xyz;
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);

@@ -17,11 +17,11 @@ struct Placement {
   VoxelAverage& grid;
 };
 
-// Every scan, scope-limited and floor-cut as the pipeline does (finite, range
-// <= R, z >= floor in the LiDAR frame), into each placement: with the
-// ground-truth poses on 2 cm the reference cloud, with the odometry on 10 cm
-// the naive baseline. One pass over the scans serves them all.
-// Each scan is placed with the poses at its index.
+// Every scan, its elevation corrected, scope-limited and floor-cut as the
+// pipeline does (finite, range <= R, z >= floor in the LiDAR frame), into
+// each placement: with the ground-truth poses on 2 cm the reference cloud,
+// with the odometry on 10 cm the naive baseline. One pass over the scans
+// serves them all. Each scan is placed with the poses at its index.
 void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into);
 
 // The scans the pipeline maps (init and integrated) for these odometry poses.

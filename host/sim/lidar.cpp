@@ -20,22 +20,26 @@ std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sens
   std::vector<float> xyz;
   xyz.reserve(std::size_t(3) * sensor.beams * sensor.azimuth_steps);
   const Eigen::Vector3d origin = pose.translation();
-  // The beams' elevations are the same at every azimuth.
-  std::vector<double> cos_el(sensor.beams), sin_el(sensor.beams);
+  // The beams' elevations are the same at every azimuth: the reported ones,
+  // and the ones they fire at.
+  std::vector<double> cos_el(sensor.beams), sin_el(sensor.beams), cos_fired(sensor.beams), sin_fired(sensor.beams);
   for (int b = 0; b < sensor.beams; ++b) {
     const double el = (sensor.lowest_deg + sensor.step_deg * b) * M_PI / 180.0;
+    const double fired = el + sensor.elevation_error_deg * M_PI / 180.0;
     cos_el[b] = std::cos(el);
     sin_el[b] = std::sin(el);
+    cos_fired[b] = std::cos(fired);
+    sin_fired[b] = std::sin(fired);
   }
   for (int a = 0; a < sensor.azimuth_steps; ++a) {
     const double az = 2.0 * M_PI * a / sensor.azimuth_steps;
     const double cos_az = std::cos(az), sin_az = std::sin(az);
     for (int b = 0; b < sensor.beams; ++b) {
-      const Eigen::Vector3d local(cos_el[b] * cos_az, cos_el[b] * sin_az, sin_el[b]);
-      double range = cast_ray(world, origin, pose.linear() * local);
+      const Eigen::Vector3d beam(cos_fired[b] * cos_az, cos_fired[b] * sin_az, sin_fired[b]);
+      double range = cast_ray(world, origin, pose.linear() * beam);
       if (sensor.range_noise_m > 0) range += noise(rng);
       if (!(range > 0 && range <= sensor.max_range_m)) continue;
-      const Eigen::Vector3d p = local * range;
+      const Eigen::Vector3d p = Eigen::Vector3d(cos_el[b] * cos_az, cos_el[b] * sin_az, sin_el[b]) * range;
       xyz.insert(xyz.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
     }
   }

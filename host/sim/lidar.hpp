@@ -18,6 +18,9 @@ struct Lidar {
   int azimuth_steps = 1800;
   double max_range_m = 150.0;   // RS-16 datasheet
   double range_noise_m = 0.0;   // standard deviation, Gaussian
+  // The beams fire this far above the elevations the sensor reports its
+  // points at (an intrinsic calibration error, as KITTI's HDL-64E has).
+  double elevation_error_deg = 0.0;
 };
 
 // A car's 64-beam LiDAR (the street recordings' kind, a Velodyne HDL-64E's
