@@ -82,6 +82,31 @@ TEST(Cli, SimulateIsDeterministicForASeed) {
   EXPECT_EQ(fs::file_size(a + "/velodyne/000000.bin") % 16, 0u);
 }
 
+// The convoy's lead car is 8 m ahead in every scan's LiDAR frame; the world
+// file, what a map is scored against, is the street that stands still.
+TEST(Cli, SimulatedTrafficIsInTheScansButNotInTheWorldFile) {
+  const std::string dir = temp_dir("traffic");
+  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --out " + dir + "/still").exit_code, 0);
+  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --traffic --out " + dir + "/moving").exit_code, 0);
+  EXPECT_EQ(read_file(dir + "/still/world.txt"), read_file(dir + "/moving/world.txt"));
+  for (int i = 0; i < 5; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/velodyne/%06d.bin", i);
+    std::size_t ahead[2] = {0, 0};  // on the lead car's back (above the road), without and with traffic
+    for (int t = 0; t < 2; ++t) {
+      const std::vector<float> xyz = read_kitti_bin(dir + (t ? "/moving" : "/still") + name);
+      for (std::size_t k = 0; k < xyz.size(); k += 3)
+        ahead[t] +=
+            xyz[k] > 7.9 && xyz[k] < 8.1 && std::fabs(xyz[k + 1]) < 0.9 && xyz[k + 2] > -1.6 && xyz[k + 2] < -0.3;
+    }
+    EXPECT_EQ(ahead[0], 0u) << name;
+    EXPECT_GT(ahead[1], 500u) << name;
+  }
+  const Result room = run("simulate --traffic --out " + dir + "/room");
+  EXPECT_EQ(room.exit_code, 2);
+  EXPECT_NE(room.output.find("--traffic"), std::string::npos) << room.output;
+}
+
 TEST(Cli, SimulateRefusesToReplaceADirectoryItDidNotWrite) {
   const std::string dir = temp_dir("mine");
   std::ofstream(dir + "/precious.txt") << "keep";

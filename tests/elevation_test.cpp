@@ -1,14 +1,15 @@
 // The elevation correction (host/core/elevation.hpp) and the simulator's
 // elevation error it undoes.
+#include "elevation.hpp"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "elevation.hpp"
 #include "lidar.hpp"
 #include "pose.hpp"
 #include "world.hpp"
@@ -35,8 +36,8 @@ std::vector<float> spread_points(std::uint64_t seed, std::size_t n) {
   std::vector<float> xyz;
   for (std::size_t i = 0; i < n; ++i) {
     const double a = az(rng), e = el(rng), r = range(rng);
-    xyz.insert(xyz.end(), {float(r * std::cos(e) * std::cos(a)), float(r * std::cos(e) * std::sin(a)),
-                           float(r * std::sin(e))});
+    xyz.insert(xyz.end(),
+               {float(r * std::cos(e) * std::cos(a)), float(r * std::cos(e) * std::sin(a)), float(r * std::sin(e))});
   }
   return xyz;
 }
@@ -59,8 +60,10 @@ TEST(Elevation, ACorrectionRaisesEachPointsElevationKeepingItsRangeAndAzimuth) {
 
 TEST(Elevation, PointsOnTheAxisOrNotFiniteKeepTheirValues) {
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-  const std::vector<float> before = {0, 0, 5,   0, 0, -2,  0, 0, 0,   nan, 1, 1,  1, nan, 1,
-                                     1, 1, nan, inf, 1, 1, 1, -inf, 1, 1, 1, inf, 3, 4, 0};
+  const std::vector<float> before = {0,   0, 0, 0, 0,    5, 0, 0, -2,   // on the z axis
+                                     nan, 1, 1, 1, nan,  1, 1, 1, nan,  // not a number
+                                     inf, 1, 1, 1, -inf, 1, 1, 1, inf,  // infinite
+                                     3,   4, 0};                        // finite, off the axis
   std::vector<float> after = before;
   correct_elevation(after, 0.205);
   for (std::size_t i = 0; i + 3 < before.size(); ++i) {
@@ -93,8 +96,8 @@ TEST(Elevation, TheCorrectionPutsTheSimulatorsMiscalibratedPointsBackOnTheSurfac
   auto worst_off = [&](const std::vector<float>& points) {
     double worst = 0;
     for (std::size_t i = 0; i < points.size(); i += 3)
-      worst = std::max(worst, sim::surface_distance(
-                                  room, pose * Eigen::Vector3d(points[i], points[i + 1], points[i + 2])));
+      worst =
+          std::max(worst, sim::surface_distance(room, pose * Eigen::Vector3d(points[i], points[i + 1], points[i + 2])));
     return worst;
   };
   EXPECT_GT(worst_off(xyz), 0.02);

@@ -28,7 +28,7 @@ constexpr const char* kMarker = ".esoc-lam-simulated";
 }  // namespace
 
 int run_simulate(const std::vector<std::string>& tokens) {
-  Args args(tokens, {"realistic"});
+  Args args(tokens, {"realistic", "traffic"});
   const fs::path out = args.required("out");
   const std::uint64_t seed = args.count("seed", 1);
   // --realistic: the RS-16 datasheet's +-2 cm range accuracy (as one sigma)
@@ -38,6 +38,8 @@ int run_simulate(const std::vector<std::string>& tokens) {
   const std::string scene = args.text("scene", "room");
   if (scene != "room" && scene != "street") throw UsageError("--scene: expected room or street, not '" + scene + "'");
   const bool street = scene == "street";
+  const bool traffic = args.enabled("traffic");
+  if (traffic && !street) throw UsageError("--traffic: only for --scene street");
   sim::Lidar sensor = street ? sim::sixty_four_beams() : sim::Lidar{};
   sensor.range_noise_m = args.number("range-noise", realistic ? 0.02 : 0.0);
   sensor.elevation_error_deg = args.number("elevation-error", 0.0);
@@ -74,7 +76,12 @@ int run_simulate(const std::vector<std::string>& tokens) {
     for (std::size_t i = 0; i < poses.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof(name), "%06zu.bin", i);
-      write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(world, poses[i], sensor, rng), 0.0f);
+      sim::World now = world;
+      if (traffic) {
+        const std::vector<sim::Box> cars = sim::traffic(poses, i);
+        now.boxes.insert(now.boxes.end(), cars.begin(), cars.end());
+      }
+      write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(now, poses[i], sensor, rng), 0.0f);
       char t[32];
       std::snprintf(t, sizeof(t), "%.6f\n", static_cast<double>(i) / drive.scan_rate_hz);
       times += t;
@@ -83,7 +90,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
     progress.done();
     write_kitti_poses((tmp / "poses.txt").string(), odometry);  // what the robot believes
     write_kitti_poses((tmp / "gt_poses.txt").string(), poses);  // where it was
-    write_world((tmp / "world.txt").string(), world);
+    write_world((tmp / "world.txt").string(), world);           // what stands still
     write_atomically((tmp / "times.txt").string(), [&](std::ostream& o) { o << times; });
     write_atomically((tmp / kMarker).string(), [&](std::ostream& o) { o << "seed " << seed << "\n"; });
     fs::remove_all(out);
@@ -93,11 +100,12 @@ int run_simulate(const std::vector<std::string>& tokens) {
     fs::remove_all(tmp, ignored);
     throw;
   }
-  std::printf("simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
-              "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg)\n",
-              poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
-              static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale,
-              odo.gyro_walk, drive.mount_pitch_deg, sensor.elevation_error_deg);
+  std::printf(
+      "simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
+      "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg%s)\n",
+      poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
+      static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale, odo.gyro_walk,
+      drive.mount_pitch_deg, sensor.elevation_error_deg, traffic ? ", traffic" : "");
   return 0;
 }
 

@@ -58,6 +58,8 @@ esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--real
                          gyro walk 0.002 (each overridable):
   --range-noise M [0] (sigma)  --wheel-scale F [0]  --gyro-scale F [0]
   --gyro-walk RAD_PER_S_SQRT_S [0]
+  --traffic              street: a car 8 m ahead and one 10 m behind at the
+                         drive's speed, six oncoming at 10 m/s (not in world.txt)
   --elevation-error DEG [0]  the beams fire this far above the elevations the
                          sensor reports (KITTI's HDL-64E: about 0.2; see map's
                          --elevation-correction)
