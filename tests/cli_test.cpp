@@ -6,21 +6,20 @@
 
 #include <chrono>
 #include <csignal>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 
-#include <nlohmann/json.hpp>
-
-#include "support.hpp"
 #include "atomic_file.hpp"
 #include "kitti_bin.hpp"
 #include "output_set.hpp"
 #include "pcd.hpp"
+#include "poses.hpp"
+#include "support.hpp"
 #include "text.hpp"
 
 namespace esoc::test {
@@ -555,6 +554,45 @@ TEST(CliRegistration, AnElevationErrorIsCorrectedByTheMapAndItsEvaluation) {
   const Result sim_bad = run("simulate --elevation-error -11 --out " + out + "/x");
   EXPECT_EQ(sim_bad.exit_code, 2);
   EXPECT_NE(sim_bad.output.find("elevation-error"), std::string::npos) << sim_bad.output;
+}
+
+// KITTI's truth is its camera's: given as such with its calib.txt, the
+// trajectory scores as against the LiDAR's own truth; without the
+// calibration the motions compare in two frames.
+TEST(CliRegistration, ACamerasTruthWithItsCalibrationScoresAsTheLidarsOwn) {
+  const std::string seq = simulated("calib", 20);
+  const std::string out = fs::path(seq).parent_path().string();
+  ASSERT_EQ(run("map --engine hash --backend reference --range 5 --input " + seq + " --out " + out +
+                "/m.pcd --trajectory " + out + "/t.txt")
+                .exit_code,
+            0);
+  // KITTI sequence 00's mounting, rounded: x forward, y left, z up into the
+  // camera's z forward, x right, y down, 0.29 m behind it.
+  Pose3 tr = Pose3::Identity();
+  tr.linear() << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  tr.translation() = Eigen::Vector3d(-0.012, -0.054, -0.292);
+  std::string calib = "P0: 718.856 0 607.1928 0 0 718.856 185.2157 0 0 0 1 0\nTr:";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) calib += " " + std::to_string(tr.matrix()(r, c));
+  std::ofstream(out + "/calib.txt") << calib << "\n";
+  std::vector<Pose3> camera;
+  for (const PoseEntry& e : read_poses(seq + "/gt_poses.txt").poses) camera.push_back(tr * e.pose * tr.inverse());
+  write_kitti_poses(out + "/camera.txt", camera);
+  std::map<std::string, nlohmann::json> scored;
+  for (const std::string truth : {"lidar", "calibrated", "camera"}) {
+    const std::string flags = truth == "lidar" ? ""
+                                               : " --gt-poses " + out + "/camera.txt" +
+                                                     (truth == "calibrated" ? " --gt-calib " + out + "/calib.txt" : "");
+    const Result e = run("evaluate " + out + "/m.pcd --out " + out + "/" + truth + ".json" + flags);
+    ASSERT_EQ(e.exit_code, 0) << e.output;
+    scored[truth] = nlohmann::json::parse(read_file(out + "/" + truth + ".json")).at("trajectory");
+  }
+  for (const char* field : {"ate_aligned_m", "ate_first_m"})
+    EXPECT_NEAR(scored["calibrated"].at(field).get<double>(), scored["lidar"].at(field).get<double>(), 1e-6) << field;
+  EXPECT_GT(scored["camera"].at("ate_first_m").get<double>(), 10 * scored["lidar"].at("ate_first_m").get<double>());
+  const Result alone = run("evaluate " + out + "/m.pcd --gt-calib " + out + "/calib.txt");
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.output.find("--gt-calib goes with --gt-poses"), std::string::npos) << alone.output;
 }
 
 // Scans after the first cut to 150 points: fewer than registration needs

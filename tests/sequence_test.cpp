@@ -94,6 +94,40 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPose{"tum_absurd_translation", "1 0 0 -1e300 0 0 0 1\n", ":1: field 4: translation"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// KITTI's calib.txt: the cameras' projections, then the LiDAR's mounting.
+TEST(KittiCalibration, ReadsTheTrLineAmongTheOthers) {
+  const std::string path = temp_dir("calib") + "/calib.txt";
+  write_text(path,
+             "P0: 718.856 0 607.1928 0 0 718.856 185.2157 0 0 0 1 0\nTr: 0 -1 0 -0.01 0 0 -1 -0.05 1 0 0 -0.29\n");
+  const Pose3 tr = read_kitti_calibration(path);
+  EXPECT_EQ(tr.translation(), Eigen::Vector3d(-0.01, -0.05, -0.29));
+  // The LiDAR's forward axis (x) is the camera's (z).
+  EXPECT_TRUE((tr.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitZ()));
+}
+
+class CalibrationMalformed : public ::testing::TestWithParam<BadPose> {};
+
+TEST_P(CalibrationMalformed, FailsNamingFileLineAndField) {
+  const std::string path = temp_dir("calib") + "/" + GetParam().name + ".txt";
+  write_text(path, GetParam().text);
+  const std::string e = error_of([&] { read_kitti_calibration(path); });
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find(GetParam().message), std::string::npos) << e;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CalibrationMalformed,
+    ::testing::Values(BadPose{"no_tr", "P0: 1 0 0 0 0 1 0 0 0 0 1 0\n", "no 'Tr:' line"},
+                      BadPose{"short_tr", "P0: 1\nTr: 1 0 0 0 0 1 0 0 0 0 1\n", ":2: expected 12 numbers"},
+                      BadPose{"non_numeric_tr", "Tr: 1 0 0 0 0 1 0 0 0 0 1 z\n", ":1: field 12: 'z' is not a finite"},
+                      BadPose{"tr_not_a_rotation", "Tr: 1 0 0 0 0 1 0 0 0 0 3 0\n", ":1: fields 1-3, 5-7, 9-11"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(KittiCalibration, AMissingFileIsAnErrorNamingIt) {
+  const std::string path = temp_dir("calib") + "/absent.txt";
+  EXPECT_NE(error_of([&] { read_kitti_calibration(path); }).find(path + ": cannot open"), std::string::npos);
+}
+
 // A KITTI sequence of `scans` scans with `poses` poses.
 std::string kitti_sequence(std::size_t scans, std::size_t poses) {
   const std::string dir = temp_dir("kitti");

@@ -106,6 +106,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   const InputFlags in = read_input_flags(args, record);
   std::string world_path = args.text("world", "");
   std::string gt_path = args.text("gt-poses", "");
+  const std::string calib_path = args.text("gt-calib", "");
   const std::string out = args.text("out", "");
   const std::string row = args.text("row", "");
   eval::QualityOptions qo;
@@ -114,6 +115,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   const Params params = read_params(args);
   args.finish(1);
   if (in.input.empty()) throw UsageError("--input or --bag is required: the map has no run record naming its sequence");
+  if (!calib_path.empty() && gt_path.empty()) throw UsageError("--gt-calib goes with --gt-poses");
   if (!(qo.error_threshold_m > 0) || !(qo.coverage_radius_m > 0))
     throw UsageError("--error-threshold and --coverage-radius must be positive");
 
@@ -126,9 +128,15 @@ int run_evaluate(const std::vector<std::string>& given) {
   const Input opened(in, !gt_path.empty());  // a map made by registration alone
   check_outputs({{"out", out}}, [&](const auto& each) {
     opened.for_each_file(each);
-    input_files({map_path, world_path, gt_path})(each);
+    input_files({map_path, world_path, gt_path, calib_path})(each);
   });
   std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
+  if (!calib_path.empty()) {
+    // KITTI's truth is its camera's: the LiDAR's pose is Tr^-1 T Tr, in the
+    // LiDAR's frame at the first pose.
+    const Pose3 tr = read_kitti_calibration(calib_path);
+    for (Pose3& t : truth) t = tr.inverse() * t * tr;
+  }
   std::vector<Pose3> odometry = opened.has_poses() ? opened.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans
   // made fewer), unless a gate flag asks what another gate would have mapped.

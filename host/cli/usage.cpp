@@ -74,8 +74,9 @@ esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FIL
   grid). The map's record (its header) gives the input, the pose file, the
   parameters and which scans were mapped; --input, --poses, --pose-format,
   --time-tolerance, --bag and its topic flags and parameter flags override it.
-  A bag's --gt-poses pair by scan index (KITTI) or time (TUM). --row LABEL
-  prints a table row.
+  A bag's --gt-poses pair by scan index (KITTI) or time (TUM). --gt-calib
+  FILE: the truth is a camera's, FILE a KITTI calib.txt whose Tr: line maps
+  the LiDAR into it. --row LABEL prints a table row.
 
 esoc-lam render MAP.pcd --out map.png [--input SEQ | --bag FILE] [--circles N] [--pixels N]
   a top-down picture: map points coloured by height (blue low, yellow high,

@@ -210,6 +210,25 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
   return file;
 }
 
+Pose3 read_kitti_calibration(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the calibration file");
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    std::vector<std::string> tokens = split_whitespace(text);
+    if (tokens.empty() || tokens.front() != "Tr:") continue;
+    tokens.erase(tokens.begin());
+    const std::vector<double> v = numbers(tokens, path, line);
+    expect(v.size(), 12, path, line, "Tr: a 3x4 row-major transform");
+    const Pose3 tr = from_rows(v);
+    const int t[3] = {4, 8, 12};
+    check_pose(tr, path, line, t, "fields 1-3, 5-7, 9-11");
+    return tr;
+  }
+  if (in.bad()) throw std::runtime_error(path + ": reading the calibration file failed");
+  throw std::runtime_error(path + ": no 'Tr:' line (the LiDAR-to-camera transform of a KITTI calib.txt)");
+}
+
 PoseWriter::PoseWriter(std::ostream& out, PoseFormat format) : out_(out), tum_(format == PoseFormat::Tum) {
   if (format != PoseFormat::Kitti && format != PoseFormat::Tum)
     throw std::invalid_argument("poses are written as KITTI or TUM lines");

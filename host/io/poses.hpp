@@ -65,6 +65,13 @@ class PoseIndex {
 // 8 numbers TUM. Errors name the file, the line and the field.
 PoseFile read_poses(const std::string& path, PoseFormat format = PoseFormat::Auto);
 
+// The LiDAR's mounting in a KITTI odometry sequence's calib.txt: its `Tr:`
+// line, 12 numbers, a 3x4 row-major transform taking the LiDAR's points into
+// the camera's frame (the frame of KITTI's ground-truth poses). The other
+// lines (the cameras' projections) are not read. Errors name the file, the
+// line and the field (counted after `Tr:`), as the pose files' do.
+Pose3 read_kitti_calibration(const std::string& path);
+
 // Poses written one at a time, as KITTI or TUM lines (a run's trajectory,
 // streamed while it goes on).
 class PoseWriter {
