@@ -448,17 +448,23 @@ TEST(Registration, AStandingSensorsRealScansAloneStayPut) {
   }
 }
 
-// A car on the simulated street, from its 64-beam scans alone (no poses),
-// mapped at 30 m with the voxels the command line takes there (range / 100)
-// and the road kept (--floor -100), four street layouts, 3 s of driving
-// each: from the start, accelerating from 4 to 10 m/s (scans 0.4-0.9 m
-// apart), and from 3 s in, at 10 m/s (1 m apart: beyond the search's reach
-// of 0.6 m, the coarse levels' to find). On both backends, the same poses.
-TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
+// The street as the command line maps it at 30 m: the voxels it takes there
+// (range / 100) and the road kept (--floor -100).
+Params street_params() {
   Params p = hash_engine_defaults(Params{});
   p.max_range_m = 30;
   p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
   p.floor_z_m = -100;
+  return p;
+}
+
+// A car on the simulated street, from its 64-beam scans alone (no poses),
+// mapped as street_params() maps it, four street layouts, 3 s of driving
+// each: from the start, accelerating from 4 to 10 m/s (scans 0.4-0.9 m
+// apart), and from 3 s in, at 10 m/s (1 m apart: beyond the search's reach
+// of 0.6 m, the coarse levels' to find). On both backends, the same poses.
+TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
+  const Params p = street_params();
   const std::vector<Pose3> drive = sim::drive_down_street();
   sim::Lidar sensor = sim::sixty_four_beams();
   sensor.range_noise_m = 0.02;
@@ -493,10 +499,7 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
 // registered from its scans alone sinks into it, scan by scan. With the
 // correction it follows as a calibrated sensor does, on both backends.
 TEST(Registration, AStreetSeenWithAnElevationErrorMapsOnceCorrected) {
-  Params p = hash_engine_defaults(Params{});
-  p.max_range_m = 30;
-  p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
-  p.floor_z_m = -100;
+  const Params p = street_params();
   const std::vector<Pose3> drive = sim::drive_down_street();
   const std::vector<Pose3> truth(drive.begin(), drive.begin() + 60);
   sim::Lidar sensor = sim::sixty_four_beams();
