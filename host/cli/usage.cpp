@@ -64,7 +64,7 @@ esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--real
                          sensor reports (KITTI's HDL-64E: about 0.2; see map's
                          --elevation-correction)
 
-esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FILE] [--gt-poses FILE]
+esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FILE] [--gt-poses FILE [--gt-calib FILE]]
   the map's error (share of points farther than --error-threshold [0.05] m from
   the true surface: SEQ/world.txt when present, else the reference cloud of the
   mapped sequence's scans placed with SEQ/gt_poses.txt or the sequence's
