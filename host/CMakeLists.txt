@@ -26,10 +26,10 @@ add_library(esoc::core ALIAS esoc_core)
 target_include_directories(esoc_core PUBLIC core)
 target_link_libraries(esoc_core PUBLIC esoc::point_headers Eigen3::Eigen)
 target_compile_features(esoc_core PUBLIC cxx_std_17)
-# The per-point decisions (and the elevation correction) vectorise once the compiler may if-convert float
-# compares (no FP traps are ever enabled, so results are unchanged) and, with
-# GCC, vectorise at any optimisation level that optimises at all (Clang's
-# loop vectoriser is on from -O2).
+# The per-point decisions and the elevation correction vectorise once the
+# compiler may if-convert float compares (no FP traps are ever enabled, so
+# results are unchanged) and, with GCC, vectorise at any optimisation level
+# that optimises at all (Clang's loop vectoriser is on from -O2).
 set_source_files_properties(core/reference_classify.cpp core/elevation.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>;$<$<CXX_COMPILER_ID:GNU>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
 

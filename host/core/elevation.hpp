@@ -2,8 +2,8 @@
 // point is turned in its vertical plane (through the sensor's z axis) by the
 // correction, keeping its range and azimuth: a sensor whose beams fire above
 // the elevations it reports gives a scene bent into a shallow bowl (the road
-// at range r lies r times the error too low), which registration follows
-// down, scan by scan (docs/registration.md, "A sensor's elevation error").
+// at range r lies r tan(error) too low), which registration follows down,
+// scan by scan (docs/registration.md, "A sensor's elevation error").
 #pragma once
 
 #include <vector>
