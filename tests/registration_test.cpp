@@ -494,6 +494,40 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
   }
 }
 
+// A convoy, a car 8 m ahead and one 10 m behind at the car's speed, with
+// oncoming cars: still in the LiDAR's frame, its faces held the second scan
+// of the scans alone at "no motion", and the constant-velocity guess kept
+// it (25 m ATE over the drive). Aligned also from starts a search's reach
+// around the prior, the world's pose has the most support.
+TEST(Registration, AConvoyMovingWithTheCarIsNotTakenForTheWorld) {
+  const Params p = street_params();
+  const std::vector<Pose3> drive = sim::drive_down_street();
+  const std::vector<Pose3> truth(drive.begin(), drive.begin() + 30);
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.range_noise_m = 0.02;
+  const sim::World street = sim::street(1);
+  std::mt19937_64 rng(1);
+  std::vector<std::vector<float>> scans;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    sim::World now = street;
+    const std::vector<sim::Box> cars = sim::traffic(drive, i);
+    now.boxes.insert(now.boxes.end(), cars.begin(), cars.end());
+    scans.push_back(sim::scan(now, truth[i], sensor, rng));
+  }
+  std::vector<Pose3> used[2];
+  for (int b = 0; b < 2; ++b) {
+    Pipeline pipeline = make_pipeline(b == 0 ? "reference" : "opencl", p);
+    for (std::size_t i = 0; i < scans.size(); ++i) used[b].push_back(pipeline.process(i, scans[i], std::nullopt).pose);
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << i;
+  const eval::TrajectoryError t = eval::trajectory_error(used[0], truth);
+  EXPECT_LT(t.ate_aligned_m, 0.02);
+  EXPECT_LT(t.relative[1].translation_pct, 0.3);  // per 10 m
+  // The second scan moved as the car did (0.40 m), not as the convoy (0).
+  EXPECT_NEAR((used[0][1].translation() - used[0][0].translation()).norm(),
+              (truth[1].translation() - truth[0].translation()).norm(), 0.03);
+}
+
 // The street seen by a LiDAR whose beams fire 0.205 degrees above what it
 // reports (KITTI's HDL-64E): the road at 30 m lies 0.11 m low, and the car
 // registered from its scans alone sinks into it, scan by scan. With the

@@ -35,6 +35,7 @@ RegistrationResult HashEngine::align(const std::vector<float>& xyz, const Pose3&
   const Pose3 start = source == PriorSource::None ? coarse_start(prior, points, n, lever_arm_m) : prior;
   backend_->set_registration_points(points);
   r = registrar_.align(*backend_, start, source, n, lever_arm_m);
+  if (source == PriorSource::None && !r.fallback) r = best_basin(r, prior, n, lever_arm_m);
   if (r.fallback) {
     r.pose = prior;
   } else {
@@ -68,6 +69,30 @@ Pose3 HashEngine::coarse_start(const Pose3& prior, const std::vector<float>& poi
   // room without poses, taken always: 2.57 % of the map off the surface
   // against 0.06 %).
   return pose_change(prior, pose).displacement(lever_arm_m) > 2.0 * params_.hash_leaf_m ? pose : prior;
+}
+
+RegistrationResult HashEngine::best_basin(const RegistrationResult& from_prior, const Pose3& prior,
+                                          std::uint32_t n, double lever_arm_m) {
+  // On the simulated streets, poses found from different starts in one
+  // basin differ in support by at most 0.2 %; the world's basin beat a
+  // convoy's by 1.4-7 %. Another pose must be 0.5 % better to be taken.
+  constexpr double kOtherBasinMargin = 0.005;
+  const double reach = registrar_.max_distance(PriorSource::None);
+  RegistrationResult best = from_prior;
+  double most = registrar_.support(*backend_, from_prior.pose) * (1 + kOtherBasinMargin);
+  for (const Eigen::Vector3d& towards : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                                         Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
+    Pose3 start = prior;
+    start.translation() += prior.linear() * (reach * towards);
+    const RegistrationResult other = registrar_.align(*backend_, start, PriorSource::None, n, lever_arm_m);
+    if (other.fallback) continue;
+    const double support = registrar_.support(*backend_, other.pose);
+    if (support > most) {
+      best = other;
+      most = support;
+    }
+  }
+  return best;
 }
 
 std::vector<float> HashEngine::map(Frame frame, const Pose3& map_pose) {

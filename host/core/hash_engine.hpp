@@ -28,6 +28,14 @@ class HashEngine final : public MapEngine {
   // pose the next one's prior. Built on the CPU from the map's points, once
   // a run, so that every backend starts from the same pose.
   Pose3 coarse_start(const Pose3& prior, const std::vector<float>& points, std::uint32_t n, double lever_arm_m);
+  // With no motion known the alignment from the prior ends in the basin the
+  // prior is in, which need not be the world's: traffic moving with a car is
+  // still in the LiDAR's frame, and its faces can hold the scan at "no
+  // motion". The alignment also runs from starts a search's reach forward,
+  // back, left and right of the prior; the pose that clearly more of the
+  // scan supports (Registrar::support) is taken.
+  RegistrationResult best_basin(const RegistrationResult& from_prior, const Pose3& prior, std::uint32_t n,
+                                double lever_arm_m);
 
   Params params_;
   std::unique_ptr<HashBackend> backend_;

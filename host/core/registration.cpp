@@ -35,6 +35,10 @@ constexpr double kKernelPerResidual = 3.0;
 // Not below the sensor's own noise (an RS-16's is +-2 cm): a narrower
 // width weighs down the inliers themselves.
 constexpr double kMinKernel = 0.01;  // m
+// The kernel support is weighed at: 2.5 times the RS-16's and the HDL-64E's
+// range noise (2 cm), so that a point off its plane by a few noise widths
+// counts little.
+constexpr double kSupportKernel = 0.05;  // m
 // A result this far from the prior is taken for a false alignment, not a
 // correction: odometry between two scans is not that wrong.
 constexpr double kJumpDistances = 3.0;  // correspondence distances in use
@@ -173,6 +177,13 @@ double Registrar::max_distance(PriorSource source) const {
   if (deviations_ == 0) return least;
   const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
   return std::clamp(3.0 * sigma, least, most);
+}
+
+double Registrar::support(HashBackend& backend, const Pose3& pose) const {
+  const double tau = max_distance(PriorSource::None);
+  const RegistrationSystem s = backend.registration_system(rigid_of(pose), static_cast<float>(tau * tau),
+                                                           static_cast<float>(kSupportKernel * kSupportKernel));
+  return term(s, esoc_reg_h_index(0, 0)) + term(s, esoc_reg_h_index(1, 1)) + term(s, esoc_reg_h_index(2, 2));
 }
 
 RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, PriorSource source,

@@ -98,6 +98,11 @@ class Registrar {
                            double lever_arm_m);
   // The distance correspondences may be apart now, from a prior of `source`.
   double max_distance(PriorSource source) const;
+  // How much of the points last given to the backend lies on the map's
+  // planes at `pose`: their robust weights summed, within the distance of
+  // no known motion and at a kernel of a few times a LiDAR's range noise.
+  // Equal on every backend (the system's fixed-point sums).
+  double support(HashBackend& backend, const Pose3& pose) const;
 
  private:
   Params params_;
