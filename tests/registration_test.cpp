@@ -458,6 +458,18 @@ Params street_params() {
   return p;
 }
 
+// The first `n` scans of the drive down street 1, with 2 cm range noise.
+std::vector<std::vector<float>> street_scans(sim::Lidar sensor, std::size_t n, bool traffic) {
+  sensor.range_noise_m = 0.02;
+  const std::vector<Pose3> drive = sim::drive_down_street();
+  const sim::World street = sim::street(1);
+  std::mt19937_64 rng(1);
+  std::vector<std::vector<float>> scans;
+  for (std::size_t i = 0; i < n; ++i)
+    scans.push_back(sim::scan(traffic ? sim::with_traffic(street, drive, i) : street, drive[i], sensor, rng));
+  return scans;
+}
+
 // A car on the simulated street, from its 64-beam scans alone (no poses),
 // mapped as street_params() maps it, four street layouts, 3 s of driving
 // each: from the start, accelerating from 4 to 10 m/s (scans 0.4-0.9 m
@@ -503,17 +515,7 @@ TEST(Registration, AConvoyMovingWithTheCarIsNotTakenForTheWorld) {
   const Params p = street_params();
   const std::vector<Pose3> drive = sim::drive_down_street();
   const std::vector<Pose3> truth(drive.begin(), drive.begin() + 30);
-  sim::Lidar sensor = sim::sixty_four_beams();
-  sensor.range_noise_m = 0.02;
-  const sim::World street = sim::street(1);
-  std::mt19937_64 rng(1);
-  std::vector<std::vector<float>> scans;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    sim::World now = street;
-    const std::vector<sim::Box> cars = sim::traffic(drive, i);
-    now.boxes.insert(now.boxes.end(), cars.begin(), cars.end());
-    scans.push_back(sim::scan(now, truth[i], sensor, rng));
-  }
+  const std::vector<std::vector<float>> scans = street_scans(sim::sixty_four_beams(), truth.size(), true);
   std::vector<Pose3> used[2];
   for (int b = 0; b < 2; ++b) {
     Pipeline pipeline = make_pipeline(b == 0 ? "reference" : "opencl", p);
@@ -537,12 +539,8 @@ TEST(Registration, AStreetSeenWithAnElevationErrorMapsOnceCorrected) {
   const std::vector<Pose3> drive = sim::drive_down_street();
   const std::vector<Pose3> truth(drive.begin(), drive.begin() + 60);
   sim::Lidar sensor = sim::sixty_four_beams();
-  sensor.range_noise_m = 0.02;
   sensor.elevation_error_deg = 0.205;
-  const sim::World street = sim::street(1);
-  std::mt19937_64 rng(1);
-  std::vector<std::vector<float>> scans;
-  for (const Pose3& pose : truth) scans.push_back(sim::scan(street, pose, sensor, rng));
+  const std::vector<std::vector<float>> scans = street_scans(sensor, truth.size(), false);
   auto poses = [&](const char* backend, double correction_deg) {
     Params q = p;
     q.elevation_correction_deg = correction_deg;

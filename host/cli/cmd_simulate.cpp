@@ -76,11 +76,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
     for (std::size_t i = 0; i < poses.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof(name), "%06zu.bin", i);
-      sim::World now = world;
-      if (traffic) {
-        const std::vector<sim::Box> cars = sim::traffic(poses, i);
-        now.boxes.insert(now.boxes.end(), cars.begin(), cars.end());
-      }
+      const sim::World now = traffic ? sim::with_traffic(world, poses, i) : world;
       write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(now, poses[i], sensor, rng), 0.0f);
       char t[32];
       std::snprintf(t, sizeof(t), "%.6f\n", static_cast<double>(i) / drive.scan_rate_hz);

@@ -48,6 +48,12 @@ constexpr double kUnseen = 1e-5;
 
 double term(const RegistrationSystem& s, int k) { return static_cast<double>(s[k]) / ESOC_REG_ONE; }
 
+// The translation block's trace: the correspondences' weights summed, each
+// normal being a unit vector.
+double weight_of(const RegistrationSystem& s) {
+  return term(s, esoc_reg_h_index(0, 0)) + term(s, esoc_reg_h_index(1, 1)) + term(s, esoc_reg_h_index(2, 2));
+}
+
 }  // namespace
 
 std::vector<float> registration_points(const Params& params, const std::vector<float>& xyz) {
@@ -183,7 +189,7 @@ double Registrar::support(HashBackend& backend, const Pose3& pose) const {
   const double tau = max_distance(PriorSource::None);
   const RegistrationSystem s = backend.registration_system(rigid_of(pose), static_cast<float>(tau * tau),
                                                            static_cast<float>(kSupportKernel * kSupportKernel));
-  return term(s, esoc_reg_h_index(0, 0)) + term(s, esoc_reg_h_index(1, 1)) + term(s, esoc_reg_h_index(2, 2));
+  return weight_of(s);
 }
 
 RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, PriorSource source,
@@ -218,9 +224,7 @@ RegistrationResult Registrar::align(HashBackend& backend, const Pose3& prior, Pr
         backend.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
     res.iterations = it + 1;
     res.correspondences = static_cast<std::uint32_t>(s[ESOC_REG_N]);
-    // The translation block's trace: the weights, each normal being a unit vector.
-    const double weight =
-        term(s, esoc_reg_h_index(0, 0)) + term(s, esoc_reg_h_index(1, 1)) + term(s, esoc_reg_h_index(2, 2));
+    const double weight = weight_of(s);
     res.residual_m = weight > 0 ? std::sqrt(term(s, ESOC_REG_E) / weight) : 0.0;
     if (res.correspondences < needed) {
       res.fallback = "few correspondences";

@@ -95,17 +95,18 @@ std::vector<Pose3> drive_down_street() {
   return poses;
 }
 
-std::vector<Box> traffic(const std::vector<Pose3>& drive, std::size_t scan) {
+World with_traffic(World street, const std::vector<Pose3>& drive, std::size_t scan) {
   constexpr double kCarLength = 4.5, kCarHalfWidth = 0.9, kCarHeight = 1.5;
   constexpr double kLead = 8.0, kFollow = 10.0, kOncomingY = 23.0, kOncomingSpeed = 10.0, kOncomingGap = 25.0;
   auto car = [](double rear_x, double y) {
     return box(rear_x, y - kCarHalfWidth, rear_x + kCarLength, y + kCarHalfWidth, 0, kCarHeight);
   };
   const Eigen::Vector3d at = drive.at(scan).translation();
-  std::vector<Box> out{car(at.x() + kLead, at.y()), car(at.x() - kFollow - kCarLength, at.y())};
+  street.boxes.push_back(car(at.x() + kLead, at.y()));
+  street.boxes.push_back(car(at.x() - kFollow - kCarLength, at.y()));
   const double t = scan * kScanPeriod;
-  for (int k = 0; k < 6; ++k) out.push_back(car(kLength - kOncomingSpeed * t - kOncomingGap * k, kOncomingY));
-  return out;
+  for (int k = 0; k < 6; ++k) street.boxes.push_back(car(kLength - kOncomingSpeed * t - kOncomingGap * k, kOncomingY));
+  return street;
 }
 
 }  // namespace esoc::sim

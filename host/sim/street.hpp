@@ -24,11 +24,12 @@ World street(std::uint64_t seed);
 // over 25 m) while at speed.
 std::vector<Pose3> drive_down_street();
 
-// Traffic at scan `scan` of `drive` (LiDAR poses 1.73 m above the road):
-// a car 8 m ahead of the driven one and a car 10 m behind it, each at its
-// speed and in its lane (a convoy: still in the LiDAR's frame), and six cars
-// oncoming in the far lane at 10 m/s, 25 m apart. Boxes of 4.5 x 1.8 x 1.5 m
-// for the scans only: the world file keeps the street that stands still.
-std::vector<Box> traffic(const std::vector<Pose3>& drive, std::size_t scan);
+// `street` with its traffic at scan `scan` of `drive` (LiDAR poses 1.73 m
+// above the road): a car 8 m ahead of the driven one and a car 10 m behind
+// it, each at its speed and in its lane (a convoy: still in the LiDAR's
+// frame), and six cars oncoming in the far lane at 10 m/s, 25 m apart;
+// boxes of 4.5 x 1.8 x 1.5 m. For the scans only: the world file keeps the
+// street that stands still.
+World with_traffic(World street, const std::vector<Pose3>& drive, std::size_t scan);
 
 }  // namespace esoc::sim
