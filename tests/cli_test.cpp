@@ -101,6 +101,16 @@ TEST(Cli, SimulatedTrafficIsInTheScansButNotInTheWorldFile) {
     EXPECT_EQ(ahead[0], 0u) << name;
     EXPECT_GT(ahead[1], 500u) << name;
   }
+  // From the scans alone the second scan's pose is the other start's, not
+  // the convoy's "no motion", and the report and summary say so.
+  fs::remove(dir + "/moving/poses.txt");
+  const Result m = run("map --engine hash --backend reference --range 30 --floor -100 --input " + dir +
+                       "/moving --out " + dir + "/m.pcd --report " + dir + "/r.json");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_NE(m.output.find("from another start 1"), std::string::npos) << m.output;
+  const auto report = nlohmann::json::parse(read_file(dir + "/r.json"));
+  EXPECT_EQ(report.at("totals").at("registration").at("other_starts"), 1);
+  EXPECT_TRUE(report.at("scans").at(1).at("registration").at("other_start").get<bool>());
   const Result room = run("simulate --traffic --out " + dir + "/room");
   EXPECT_EQ(room.exit_code, 2);
   EXPECT_NE(room.output.find("--traffic"), std::string::npos) << room.output;

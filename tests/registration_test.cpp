@@ -495,6 +495,7 @@ TEST(Registration, ACarsScansAloneMapAStreetAtSpeed) {
       for (std::size_t i = 0; i < scans.size(); ++i) {
         const ScanRecord r = pipeline.process(i, scans[i], std::nullopt);
         EXPECT_STREQ(r.registration.fallback, i == 0 ? "empty map" : nullptr) << i;
+        EXPECT_FALSE(r.registration.other_start) << i;  // the prior's start is the world's
         used[b].push_back(r.pose);
       }
     }
@@ -519,7 +520,11 @@ TEST(Registration, AConvoyMovingWithTheCarIsNotTakenForTheWorld) {
   std::vector<Pose3> used[2];
   for (int b = 0; b < 2; ++b) {
     Pipeline pipeline = make_pipeline(b == 0 ? "reference" : "opencl", p);
-    for (std::size_t i = 0; i < scans.size(); ++i) used[b].push_back(pipeline.process(i, scans[i], std::nullopt).pose);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const ScanRecord r = pipeline.process(i, scans[i], std::nullopt);
+      EXPECT_EQ(r.registration.other_start, i == 1) << i;  // the only scan with no motion known
+      used[b].push_back(r.pose);
+    }
   }
   for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(used[0][i], used[1][i])) << i;
   const eval::TrajectoryError t = eval::trajectory_error(used[0], truth);

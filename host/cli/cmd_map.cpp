@@ -66,6 +66,7 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
               static_cast<double>(t.iterations) / static_cast<double>(t.scans),
               t.residual_sum_m / static_cast<double>(t.scans));
   if (t.odometry_jumps > 0) std::printf(", odometry jumps %zu", t.odometry_jumps);
+  if (t.other_starts > 0) std::printf(", from another start %zu", t.other_starts);
   std::printf("\n");
   const auto first = t.fallbacks.find(kEmptyMapFallback);
   const std::size_t guessed = kept - (first == t.fallbacks.end() ? 0 : first->second);

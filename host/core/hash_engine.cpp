@@ -89,6 +89,7 @@ RegistrationResult HashEngine::best_basin(const RegistrationResult& from_prior, 
     const double support = registrar_.support(*backend_, other.pose);
     if (support > most) {
       best = other;
+      best.other_start = true;
       most = support;
     }
   }

@@ -29,6 +29,7 @@ struct RegistrationResult {
   Pose3 pose = Pose3::Identity();  // registered, or the prior when it fell back
   const char* fallback = nullptr;  // why the prior was kept; nullptr when aligned
   bool odometry_jump = false;      // the prior ignored the odometry's step (longer than --odometry-jump)
+  bool other_start = false;        // with no motion known, aligned from a start a search's reach off the prior
   std::uint32_t points = 0;       // scan points aligned (registration_points)
   std::uint32_t iterations = 0;
   std::uint32_t correspondences = 0;  // at the last iteration

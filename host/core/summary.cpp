@@ -42,6 +42,7 @@ void SummaryBuilder::add(const ScanRecord& r) {
   t.residual_sum_m += g.residual_m;
   if (g.fallback) ++t.fallbacks[g.fallback];
   t.odometry_jumps += g.odometry_jump;
+  t.other_starts += g.other_start;
 }
 
 Summary SummaryBuilder::summary() const {

@@ -17,7 +17,7 @@ std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c
 
 // Over the scans registration ran on.
 struct RegistrationTotals {
-  std::size_t scans = 0, iterations = 0, correspondences = 0, odometry_jumps = 0;
+  std::size_t scans = 0, iterations = 0, correspondences = 0, odometry_jumps = 0, other_starts = 0;
   double correction_m = 0, correction_deg = 0, residual_sum_m = 0;
   std::map<std::string, std::size_t> fallbacks;  // by reason
 };

@@ -35,7 +35,8 @@ Json registration(const RegistrationResult& g) {
           {"correction_m", number(g.correction_m)},
           {"correction_deg", number(g.correction_deg)},
           {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)},
-          {"odometry_jump", g.odometry_jump}};
+          {"odometry_jump", g.odometry_jump},
+          {"other_start", g.other_start}};
 }
 
 Json registration_totals(const RegistrationTotals& t) {
@@ -49,6 +50,7 @@ Json registration_totals(const RegistrationTotals& t) {
           {"correction_deg", number(t.correction_deg)},
           {"mean_residual_m", number(t.residual_sum_m / n)},
           {"odometry_jumps", t.odometry_jumps},
+          {"other_starts", t.other_starts},
           {"fallbacks", fallbacks}};
 }
 
