@@ -166,9 +166,10 @@ PoseEntry parse_pose(const Line& first, DataLines& rest, PoseFormat format, cons
   return {pose, rows[15], true, first.number};
 }
 
-std::ifstream open_text(const std::string& path) {
+// `what` names the file in the error: "pose file", "calibration file".
+std::ifstream open_text(const std::string& path, const char* what = "pose file") {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the pose file");
+  if (!in) throw std::runtime_error(path + ": cannot open the " + what);
   return in;
 }
 
@@ -211,18 +212,17 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
 }
 
 Pose3 read_kitti_calibration(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the calibration file");
-  std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    std::vector<std::string> tokens = split_whitespace(text);
-    if (tokens.empty() || tokens.front() != "Tr:") continue;
+  std::ifstream in = open_text(path, "calibration file");
+  DataLines lines(in, 0, 0);
+  for (Line l; lines.next(l);) {
+    std::vector<std::string> tokens = split_whitespace(l.text);
+    if (tokens.front() != "Tr:") continue;
     tokens.erase(tokens.begin());
-    const std::vector<double> v = numbers(tokens, path, line);
-    expect(v.size(), 12, path, line, "Tr: a 3x4 row-major transform");
+    const std::vector<double> v = numbers(tokens, path, l.number);
+    expect(v.size(), 12, path, l.number, "Tr: a 3x4 row-major transform");
     const Pose3 tr = from_rows(v);
     const int t[3] = {4, 8, 12};
-    check_pose(tr, path, line, t, "fields 1-3, 5-7, 9-11");
+    check_pose(tr, path, l.number, t, "fields 1-3, 5-7, 9-11");
     return tr;
   }
   if (in.bad()) throw std::runtime_error(path + ": reading the calibration file failed");
