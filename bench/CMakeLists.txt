@@ -11,7 +11,6 @@ endif()
 add_executable(esoc-bench main.cpp esoc_bench.cpp fixtures.cpp peers_bench.cpp registration_bench.cpp
   street_bench.cpp machine_bench.cpp)
 target_link_libraries(esoc-bench PRIVATE esoc::opencl esoc::io esoc::sim esoc::eval benchmark::benchmark)
-target_include_directories(esoc-bench PRIVATE "${PROJECT_SOURCE_DIR}/host/eval")
 target_compile_definitions(esoc-bench PRIVATE ESOC_TEST_DATA="${ESOC_TEST_DATA}")
 
 # VTK 9.1, which PCLConfig loads, names MPI::MPI_C (libvtk9-dev depends on

@@ -3,7 +3,7 @@
 // library was found).
 #pragma once
 
-#include "params.hpp"
+#include "core/params.hpp"
 
 namespace esoc::bench {
 

@@ -4,11 +4,11 @@
 #include <random>
 #include <stdexcept>
 
-#include "backend_factory.hpp"
-#include "param_table.hpp"
-#include "lidar.hpp"
-#include "sequence.hpp"
-#include "trajectory.hpp"
+#include "opencl/backend_factory.hpp"
+#include "core/param_table.hpp"
+#include "sim/lidar.hpp"
+#include "io/sequence.hpp"
+#include "sim/trajectory.hpp"
 
 namespace esoc::bench {
 
@@ -81,11 +81,7 @@ const RegistrationCases& registration_cases() {
       if (i % 10 != 5) continue;
       const double e[6] = {unit(rng), unit(rng), unit(rng), unit(rng), unit(rng), unit(rng)};  // drawn in order
       Pose3 prior = loop[i];
-      prior.linear() = (Eigen::AngleAxisd(1.5 * deg * e[0], Eigen::Vector3d::UnitZ()) *
-                        Eigen::AngleAxisd(0.3 * deg * e[1], Eigen::Vector3d::UnitY()) *
-                        Eigen::AngleAxisd(0.3 * deg * e[2], Eigen::Vector3d::UnitX()))
-                           .toRotationMatrix() *
-                       loop[i].linear();
+      prior.linear() = rotation_rpy(0.3 * deg * e[2], 0.3 * deg * e[1], 1.5 * deg * e[0]) * loop[i].linear();
       prior.translation() += Eigen::Vector3d(0.03 * e[3], 0.03 * e[4], 0.01 * e[5]);
       c.priors.push_back(prior);
     }

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "map_engine.hpp"
-#include "pose.hpp"
+#include "core/map_engine.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::bench {
 

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "esoc_bench.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include "esoc_bench.hpp"
 #include "fixtures.hpp"
-#include "voxel_grid.hpp"
+#include "eval/voxel_grid.hpp"
 
 #ifdef ESOC_HAVE_PCL
 #include <pcl/filters/approximate_voxel_grid.h>

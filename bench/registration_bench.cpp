@@ -16,7 +16,7 @@
 
 #include "esoc_bench.hpp"
 #include "fixtures.hpp"
-#include "registration.hpp"
+#include "core/registration/registrar.hpp"
 
 #ifdef ESOC_HAVE_PCL
 #include <pcl/point_cloud.h>

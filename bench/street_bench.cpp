@@ -11,13 +11,13 @@
 #include <optional>
 #include <random>
 
-#include "backend_factory.hpp"
+#include "opencl/backend_factory.hpp"
 #include "esoc_bench.hpp"
 #include "fixtures.hpp"
-#include "lidar.hpp"
-#include "pipeline.hpp"
-#include "street.hpp"
-#include "trajectory_error.hpp"
+#include "sim/lidar.hpp"
+#include "core/pipeline.hpp"
+#include "sim/street.hpp"
+#include "eval/trajectory_error.hpp"
 
 namespace esoc::bench {
 namespace {
@@ -63,7 +63,7 @@ void scans_alone(benchmark::State& state, std::string backend, bool elevation_er
   const std::size_t n = s.drive.scans.size();
   std::vector<Pose3> used;
   for (auto _ : state) {
-    const auto pipeline = std::make_unique<Pipeline>(s.params, make_engine(backend, s.params));
+    const auto pipeline = std::make_unique<Pipeline>(make_pipeline(backend, s.params));
     used.clear();
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < n; ++i) used.push_back(pipeline->process(i, s.drive.scans[i], std::nullopt).pose);

@@ -9,8 +9,8 @@
 #include <cstdint>
 
 #include "HLS/hls.h"
-#include "esoc_counters.h"
-#include "esoc_point.h"
+#include "common/esoc_counters.h"
+#include "common/esoc_point.h"
 
 // Capacities are compile-time constants, as the on-chip memories they size.
 #ifndef ESOC_INPUT_CAP

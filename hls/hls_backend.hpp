@@ -5,7 +5,7 @@
 // map is the component's own static on-chip memory.
 #pragma once
 
-#include "paper_backend.hpp"
+#include "core/paper_backend.hpp"
 #include "components.hpp"
 
 namespace esoc::hls {

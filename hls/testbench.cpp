@@ -5,12 +5,12 @@
 #include <limits>
 
 #include "hls_backend.hpp"
-#include "paper_engine.hpp"
-#include "pipeline.hpp"
-#include "pose.hpp"
-#include "lidar.hpp"
+#include "core/paper_engine.hpp"
+#include "core/pipeline.hpp"
+#include "core/pose.hpp"
+#include "sim/lidar.hpp"
 #include "support.hpp"
-#include "trajectory.hpp"
+#include "sim/trajectory.hpp"
 
 namespace esoc::test {
 namespace {

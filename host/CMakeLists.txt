@@ -9,7 +9,6 @@ add_library(esoc_core STATIC
   core/latency_histogram.cpp
   core/live_pairing.cpp
   core/map_engine.cpp
-  core/motion_prior.cpp
   core/paper_backend.cpp
   core/paper_engine.cpp
   core/param_table.cpp
@@ -20,10 +19,16 @@ add_library(esoc_core STATIC
   core/reference_backend.cpp
   core/reference_classify.cpp
   core/reference_stages.cpp
-  core/registration.cpp
+  core/registration/aligner.cpp
+  core/registration/gauss_newton.cpp
+  core/registration/motion_prior.cpp
+  core/registration/point_choice.cpp
+  core/registration/registrar.cpp
+  core/registration/search_distance.cpp
+  core/registration/starts.cpp
   core/summary.cpp)
 add_library(esoc::core ALIAS esoc_core)
-target_include_directories(esoc_core PUBLIC core)
+target_include_directories(esoc_core PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_core PUBLIC esoc::point_headers Eigen3::Eigen)
 target_compile_features(esoc_core PUBLIC cxx_std_17)
 # The per-point decisions and the elevation correction vectorise once the
@@ -44,13 +49,13 @@ add_library(esoc_opencl STATIC
   opencl/program_cache.cpp
   opencl/program_file.cpp)
 add_library(esoc::opencl ALIAS esoc_opencl)
-target_include_directories(esoc_opencl PUBLIC opencl)
+target_include_directories(esoc_opencl PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_opencl PUBLIC esoc_core OpenCL::OpenCL PRIVATE esoc_kernel_source esoc_io)
 
 # Top-down pictures of a map (pixels only; io/png writes them).
 add_library(esoc_render STATIC render/legend.cpp render/raster.cpp)
 add_library(esoc::render ALIAS esoc_render)
-target_include_directories(esoc_render PUBLIC render)
+target_include_directories(esoc_render PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_render PUBLIC Eigen3::Eigen)
 target_compile_features(esoc_render PUBLIC cxx_std_17)
 
@@ -72,7 +77,7 @@ add_library(esoc_io STATIC
   io/text.cpp
   io/world_file.cpp)
 add_library(esoc::io ALIAS esoc_io)
-target_include_directories(esoc_io PUBLIC io)
+target_include_directories(esoc_io PUBLIC "${PROJECT_SOURCE_DIR}/host")
 find_package(PNG REQUIRED)
 target_link_libraries(esoc_io PUBLIC esoc::core esoc::sim esoc::render PRIVATE PNG::PNG esoc::lzf nlohmann_json::nlohmann_json)
 
@@ -84,7 +89,7 @@ add_library(esoc_sim STATIC
   sim/trajectory.cpp
   sim/world.cpp)
 add_library(esoc::sim ALIAS esoc_sim)
-target_include_directories(esoc_sim PUBLIC sim)
+target_include_directories(esoc_sim PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_sim PUBLIC esoc::core)
 
 # Map quality: error against the truth, coverage, the naive baseline.
@@ -97,7 +102,7 @@ add_library(esoc_eval STATIC
   eval/trajectory_error.cpp
   eval/voxel_grid.cpp)
 add_library(esoc::eval ALIAS esoc_eval)
-target_include_directories(esoc_eval PUBLIC eval)
+target_include_directories(esoc_eval PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::nanoflann)
 
 # ROS 1 (when found, cmake/FindRosPackages.cmake): the bag source and the
@@ -105,25 +110,33 @@ target_link_libraries(esoc_eval PUBLIC esoc::core esoc::sim PRIVATE nanoflann::n
 if(ESOC_ROS)
   add_library(esoc_ros STATIC ros/bag_check.cpp ros/bag_source.cpp ros/ros_messages.cpp ros/serialized_check.cpp)
   add_library(esoc::ros ALIAS esoc_ros)
-  target_include_directories(esoc_ros PUBLIC ros)
+  target_include_directories(esoc_ros PUBLIC "${PROJECT_SOURCE_DIR}/host")
   target_link_libraries(esoc_ros PUBLIC esoc::core esoc_ros::bag PRIVATE esoc::io)
+endif()
+
+# The application layer under the command line: inputs (folders, and bags
+# when built with ROS), the outputs checked before any work, the run loop.
+add_library(esoc_app STATIC
+  app/input.cpp
+  app/map_run.cpp
+  app/outputs.cpp
+  app/progress.cpp)
+add_library(esoc::app ALIAS esoc_app)
+target_include_directories(esoc_app PUBLIC "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(esoc_app PUBLIC esoc::core esoc::io esoc::opencl)
+if(ESOC_ROS)
+  target_link_libraries(esoc_app PRIVATE esoc::ros)
+  target_compile_definitions(esoc_app PRIVATE ESOC_HAVE_ROS)
 endif()
 
 # Command-line plumbing shared by esoc-lam and board/de1soc's model.
 add_library(esoc_cli_support STATIC
   cli/args.cpp
   cli/input_flags.cpp
-  cli/input_source.cpp
-  cli/output_paths.cpp
-  cli/params_flags.cpp
-  cli/progress.cpp)
+  cli/params_flags.cpp)
 add_library(esoc::cli_support ALIAS esoc_cli_support)
-target_include_directories(esoc_cli_support PUBLIC cli)
-target_link_libraries(esoc_cli_support PUBLIC esoc::core esoc::io)
-if(ESOC_ROS)
-  target_link_libraries(esoc_cli_support PRIVATE esoc::ros)
-  target_compile_definitions(esoc_cli_support PRIVATE ESOC_HAVE_ROS)
-endif()
+target_include_directories(esoc_cli_support PUBLIC "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(esoc_cli_support PUBLIC esoc::app esoc::core esoc::io)
 
 add_executable(esoc-lam
   cli/cmd_devices.cpp
@@ -140,8 +153,7 @@ install(TARGETS esoc-lam)
 # The live mapping node (ROS 1), when ROS is found.
 if(ESOC_ROS)
   add_executable(esoc_lam_node ros/node/main.cpp ros/node/mapping_node.cpp ros/node/master_watch.cpp)
-  target_include_directories(esoc_lam_node PRIVATE ros/node)
-  target_link_libraries(esoc_lam_node PRIVATE esoc::ros esoc::opencl esoc::cli_support esoc_ros::node Threads::Threads)
+  target_link_libraries(esoc_lam_node PRIVATE esoc::ros esoc::opencl esoc::io esoc_ros::node Threads::Threads)
   install(TARGETS esoc_lam_node)
   # A ROS package folder for roslaunch (ROS_PACKAGE_PATH=build/ros): the
   # launch file, the RViz view and the node beside them.

@@ -1,4 +1,4 @@
-add_library(esoc_test_support STATIC support.cpp)
+add_library(esoc_test_support STATIC support/support.cpp support/registration.cpp)
 target_include_directories(esoc_test_support PUBLIC .)
 target_link_libraries(esoc_test_support PUBLIC esoc::opencl esoc::io esoc::sim esoc::eval GTest::gtest
                       nlohmann_json::nlohmann_json esoc::lzf)
@@ -26,6 +26,10 @@ foreach(name
     accuracy_test
     hash_engine_test
     registration_test
+    registration_step_test
+    registration_loop_test
+    registration_street_test
+    registration_balm_test
     cloud_layout_test
     pose_track_test
     motion_prior_test

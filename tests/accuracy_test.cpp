@@ -1,11 +1,11 @@
 // Map accuracy of the pipeline on simulated sequences, scored by the
 // evaluator against the simulator's world.
-#include "evaluate.hpp"
-#include "odometry.hpp"
-#include "pipeline.hpp"
-#include "lidar.hpp"
-#include "support.hpp"
-#include "trajectory.hpp"
+#include "eval/evaluate.hpp"
+#include "sim/odometry.hpp"
+#include "core/pipeline.hpp"
+#include "sim/lidar.hpp"
+#include "support/support.hpp"
+#include "sim/trajectory.hpp"
 
 namespace esoc::test {
 namespace {
@@ -29,7 +29,7 @@ Simulated simulate(const sim::Drive& drive, const sim::OdometryErrors& errors, d
 }
 
 eval::Evaluation map_and_evaluate(const Simulated& s, const Params& p) {
-  Pipeline pipeline = make_pipeline("reference", p);
+  Pipeline pipeline = pipeline_on("reference", p);
   for (std::size_t i = 0; i < s.scans.size(); ++i) pipeline.process(i, s.scans[i], s.odometry[i]);
   MemorySource source(s.scans, s.truth);
   return eval::evaluate(pipeline.map(Frame::World), source, s.odometry, s.truth, eval::mapped_scans(s.odometry, p),

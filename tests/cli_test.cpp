@@ -14,13 +14,13 @@
 #include <random>
 #include <set>
 
-#include "atomic_file.hpp"
-#include "kitti_bin.hpp"
-#include "output_set.hpp"
-#include "pcd.hpp"
-#include "poses.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/kitti_bin.hpp"
+#include "io/output_set.hpp"
+#include "io/pcd.hpp"
+#include "io/poses.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

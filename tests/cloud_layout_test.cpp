@@ -5,8 +5,8 @@
 #include <cstring>
 #include <random>
 
-#include "cloud_layout.hpp"
-#include "support.hpp"
+#include "io/cloud_layout.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

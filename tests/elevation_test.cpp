@@ -1,6 +1,6 @@
 // The elevation correction (host/core/elevation.hpp) and the simulator's
 // elevation error it undoes.
-#include "elevation.hpp"
+#include "core/elevation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "lidar.hpp"
-#include "pose.hpp"
-#include "world.hpp"
+#include "sim/lidar.hpp"
+#include "core/pose.hpp"
+#include "sim/world.hpp"
 
 namespace esoc {
 namespace {

@@ -6,14 +6,14 @@
 #include <map>
 #include <random>
 
-#include "esoc_hash.h"
-#include "evaluate.hpp"
-#include "nearest.hpp"
-#include "quality.hpp"
-#include "support.hpp"
-#include "voxel_grid.hpp"
-#include "world.hpp"
-#include "world_file.hpp"
+#include "common/esoc_hash.h"
+#include "eval/evaluate.hpp"
+#include "eval/nearest.hpp"
+#include "eval/quality.hpp"
+#include "support/support.hpp"
+#include "eval/voxel_grid.hpp"
+#include "sim/world.hpp"
+#include "io/world_file.hpp"
 
 namespace esoc::test {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "support.hpp"
+#include "support/support.hpp"
 
 namespace esoc {
 namespace {

@@ -7,13 +7,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "evaluate.hpp"
-#include "pipeline.hpp"
-#include "reference_stages.hpp"
-#include "lidar.hpp"
-#include "opencl_hash_backend.hpp"
-#include "support.hpp"
-#include "trajectory.hpp"
+#include "eval/evaluate.hpp"
+#include "core/pipeline.hpp"
+#include "core/reference_stages.hpp"
+#include "sim/lidar.hpp"
+#include "opencl/opencl_hash_backend.hpp"
+#include "support/support.hpp"
+#include "sim/trajectory.hpp"
 
 namespace esoc::test {
 namespace {
@@ -28,11 +28,7 @@ Params hash_params() {
 }
 
 Pose3 pose_at(double x, double y, double yaw, double pitch = 0) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
-                   .toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, 0.4);
-  return p;
+  return pose_xyz_rpy(x, y, 0.4, 0, pitch, yaw);
 }
 
 struct Step {
@@ -388,7 +384,7 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
   auto map_with = [&](const std::string& backend, const Params& p) {
-    Pipeline pipeline = make_pipeline(backend, p);
+    Pipeline pipeline = pipeline_on(backend, p);
     for (std::size_t i = 0; i < scans.size(); ++i) pipeline.process(i, scans[i], poses[i]);
     return pipeline.map(Frame::World);
   };
@@ -423,7 +419,7 @@ TEST(HashEngine, ATiltedDriveMapsEqualOnBothBackendsAtTheDefaultCapacities) {
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sim::Lidar{}, rng));
   Params p = hash_engine_defaults(Params{});
   auto map_with = [&](const std::string& backend) {
-    Pipeline pipeline = make_pipeline(backend, p);
+    Pipeline pipeline = pipeline_on(backend, p);
     for (std::size_t i = 0; i < scans.size(); ++i) pipeline.process(i, scans[i], poses[i]);
     return pipeline.map(Frame::World);
   };

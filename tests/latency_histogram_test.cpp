@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "latency_histogram.hpp"
+#include "core/latency_histogram.hpp"
 
 namespace esoc {
 namespace {

@@ -1,8 +1,8 @@
 // Live scans and odometry paired with made-up clocks: a scan waits for the
 // odometry after its stamp, up to a limit; the queue is bounded and drops
 // the oldest; every scan lost is counted by why.
-#include "live_pairing.hpp"
-#include "support.hpp"
+#include "core/live_pairing.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

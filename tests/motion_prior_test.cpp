@@ -2,8 +2,8 @@
 // keyframe, a jump restarting that count, what of the keyframe's correction
 // carries on, and constant velocity from the last two scans when there is
 // no odometry.
-#include "motion_prior.hpp"
-#include "support.hpp"
+#include "core/registration/motion_prior.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

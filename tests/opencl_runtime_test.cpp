@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <gtest/gtest.h>
 
-#include "cl_device.hpp"
-#include "cl_runtime.hpp"
+#include "opencl/cl_device.hpp"
+#include "opencl/cl_runtime.hpp"
 
 namespace esoc::cl_runtime {
 namespace {

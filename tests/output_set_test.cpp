@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "atomic_file.hpp"
-#include "output_set.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/output_set.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

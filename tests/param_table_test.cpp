@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "param_table.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "core/param_table.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

@@ -8,10 +8,10 @@
 
 #include <lzf.h>
 
-#include "lzf.hpp"
-#include "pcd.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "io/lzf.hpp"
+#include "io/pcd.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

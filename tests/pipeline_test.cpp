@@ -1,18 +1,18 @@
 // The whole pipeline on a simulated sequence: the OpenCL map equals the
 // reference map bit for bit, scan for scan.
-#include "backend_factory.hpp"
-#include "opencl_hash_backend.hpp"
-#include "opencl_paper_backend.hpp"
-#include "pipeline.hpp"
-#include "program_file.hpp"
-#include "text.hpp"
+#include "opencl/backend_factory.hpp"
+#include "opencl/opencl_hash_backend.hpp"
+#include "opencl/opencl_paper_backend.hpp"
+#include "core/pipeline.hpp"
+#include "opencl/program_file.hpp"
+#include "io/text.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include "lidar.hpp"
-#include "summary.hpp"
-#include "support.hpp"
-#include "trajectory.hpp"
+#include "sim/lidar.hpp"
+#include "core/summary.hpp"
+#include "support/support.hpp"
+#include "sim/trajectory.hpp"
 
 namespace esoc::test {
 namespace {
@@ -29,7 +29,7 @@ MappedRun map_simulated(const std::string& backend, const Params& params, std::s
   std::mt19937_64 rng(3);
   sim::Lidar sensor;
   sensor.range_noise_m = 0.01;
-  Pipeline pipeline = make_pipeline(backend, params);
+  Pipeline pipeline = pipeline_on(backend, params);
   MappedRun run;
   for (std::size_t i = 0; i < poses.size(); ++i)
     run.records.push_back(pipeline.process(i, sim::scan(world, poses[i], sensor, rng), poses[i]));
@@ -85,7 +85,7 @@ TEST(Pipeline, InOrderAndOutOfOrderQueuesGiveTheSameMap) {
   second.translation() = Eigen::Vector3d(0.2, 0.1, 0);
   std::vector<float> maps[2];
   for (int k = 0; k < 2; ++k) {
-    Pipeline pipeline(p, make_engine("opencl", p, k == 0 ? OpenClOptions{} : in_order));
+    Pipeline pipeline = esoc::make_pipeline("opencl", p, k == 0 ? OpenClOptions{} : in_order);
     pipeline.process(0, cloud, Pose3::Identity());
     EXPECT_EQ(pipeline.process(1, random_cloud(10, 20000, 2.5f), second).outcome, Outcome::Integrated);
     maps[k] = pipeline.map(Frame::Lidar);
@@ -100,7 +100,7 @@ std::vector<float> map_with(const OpenClOptions& options, std::size_t scans, con
   std::vector<Pose3> poses = sim::loop_around_table(sim::Drive{});
   poses.resize(scans);
   std::mt19937_64 rng(6);
-  Pipeline pipeline(p, make_engine("opencl", p, options));
+  Pipeline pipeline = esoc::make_pipeline("opencl", p, options);
   for (std::size_t i = 0; i < poses.size(); ++i) pipeline.process(i, sim::scan(world, poses[i], sim::Lidar{}, rng), poses[i]);
   return pipeline.map(Frame::World);
 }
@@ -225,7 +225,7 @@ TEST(Pipeline, TruncatedProgramBinaryIsAnErrorNotACrash) {
 
 TEST(Pipeline, WorldExportAppliesTheLastTriggeredPose) {
   Params p;
-  Pipeline pipeline = make_pipeline("reference", p);
+  Pipeline pipeline = pipeline_on("reference", p);
   Pose3 pose = Pose3::Identity();
   pose.translation() = Eigen::Vector3d(10, 20, 0.4);
   pipeline.process(0, {0.5f, 0.5f, 0.1f}, pose);

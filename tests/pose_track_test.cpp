@@ -3,19 +3,15 @@
 // tree that finds the LiDAR's mount.
 #include <cmath>
 
-#include "frame_tree.hpp"
-#include "pose_track.hpp"
-#include "support.hpp"
+#include "core/frame_tree.hpp"
+#include "core/pose_track.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {
 
 Pose3 pose(double x, double y, double z, double yaw, double pitch = 0) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
-                   .toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
+  return pose_xyz_rpy(x, y, z, 0, pitch, yaw);
 }
 
 double distance(const Pose3& a, const Pose3& b) {

@@ -3,14 +3,14 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "esoc_hash.h"
-#include "folder_source.hpp"
-#include "pcd.hpp"
-#include "pipeline.hpp"
-#include "sequence.hpp"
-#include "summary.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "common/esoc_hash.h"
+#include "io/folder_source.hpp"
+#include "io/pcd.hpp"
+#include "core/pipeline.hpp"
+#include "io/sequence.hpp"
+#include "core/summary.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {
@@ -74,7 +74,7 @@ struct BalmRun {
 
 BalmRun map_balm(const std::string& backend, const Params& p, const std::string& folder = "balm_indoor_5m") {
   const Sequence seq = Sequence::open(test_data(folder));
-  Pipeline pipeline = make_pipeline(backend, p);
+  Pipeline pipeline = pipeline_on(backend, p);
   BalmRun run;
   FolderSource source(seq);
   for (Scan scan; source.next(scan);) run.records.push_back(pipeline.process(scan.index, scan.xyz, *scan.pose));

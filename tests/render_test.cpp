@@ -2,8 +2,8 @@
 // length and the height ramp.
 #include <gtest/gtest.h>
 
-#include "legend.hpp"
-#include "raster.hpp"
+#include "render/legend.hpp"
+#include "render/raster.hpp"
 
 namespace esoc::render {
 namespace {

@@ -5,12 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "param_table.hpp"
-#include "pcd.hpp"
-#include "poses.hpp"
-#include "run_record.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "core/param_table.hpp"
+#include "io/pcd.hpp"
+#include "io/poses.hpp"
+#include "io/run_record.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

@@ -3,13 +3,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "folder_source.hpp"
-#include "kitti_bin.hpp"
-#include "pcd.hpp"
-#include "pose_pairing.hpp"
-#include "poses.hpp"
-#include "sequence.hpp"
-#include "support.hpp"
+#include "io/folder_source.hpp"
+#include "io/kitti_bin.hpp"
+#include "io/pcd.hpp"
+#include "io/pose_pairing.hpp"
+#include "io/poses.hpp"
+#include "io/sequence.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

@@ -4,8 +4,8 @@
 #include <limits>
 #include <random>
 
-#include "pose.hpp"
-#include "support.hpp"
+#include "core/pose.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

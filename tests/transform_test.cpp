@@ -2,8 +2,8 @@
 // poses lands on the same map points after the map transform.
 #include <cmath>
 
-#include "pose.hpp"
-#include "support.hpp"
+#include "core/pose.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {
@@ -56,10 +56,7 @@ TEST(RelativeMotion, IsTheInverseOfThePoseChangeInFrameJ) {
 }
 
 TEST(Planar, YawIsTheHeadingOfTheLidarXAxis) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()))
-                   .toRotationMatrix();
-  p.translation() = Eigen::Vector3d(4, 5, 6);
+  const Pose3 p = pose_xyz_rpy(4, 5, 6, 0, 0.1, 0.7);
   const PlanarPose q = planar(p);
   EXPECT_DOUBLE_EQ(q.x, 4);
   EXPECT_DOUBLE_EQ(q.y, 5);

@@ -15,7 +15,7 @@ add_library(esoc::fpga_model ALIAS esoc_fpga_model)
 target_include_directories(esoc_fpga_model PUBLIC model)
 target_link_libraries(esoc_fpga_model PUBLIC esoc::core)
 add_executable(esoc-fpga-model model/main.cpp)
-target_link_libraries(esoc-fpga-model PRIVATE esoc::fpga_model esoc::cli_support esoc::io)
+target_link_libraries(esoc-fpga-model PRIVATE esoc::fpga_model esoc::cli_support esoc::opencl esoc::io)
 if(ESOC_BUILD_TESTS)
   # The paper's configuration and the hash program must fit the Cyclone V; a
   # doubled map must not.

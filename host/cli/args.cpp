@@ -1,8 +1,8 @@
-#include "args.hpp"
+#include "cli/args.hpp"
 
 #include <cmath>
 
-#include "text.hpp"
+#include "io/text.hpp"
 
 namespace esoc::cli {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "app/usage_error.hpp"
+
 namespace esoc::cli {
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using app::UsageError;
 
 class Args {
  public:

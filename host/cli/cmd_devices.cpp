@@ -1,12 +1,12 @@
 #include <cstdio>
 
-#include "args.hpp"
-#include "cl_runtime.hpp"
-#include "commands.hpp"
-#include "opencl_hash_backend.hpp"
-#include "opencl_paper_backend.hpp"
-#include "params_flags.hpp"
-#include "program_file.hpp"
+#include "cli/args.hpp"
+#include "opencl/cl_runtime.hpp"
+#include "cli/commands.hpp"
+#include "opencl/opencl_hash_backend.hpp"
+#include "opencl/opencl_paper_backend.hpp"
+#include "cli/params_flags.hpp"
+#include "opencl/program_file.hpp"
 
 namespace esoc::cli {
 

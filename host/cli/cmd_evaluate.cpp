@@ -3,20 +3,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "args.hpp"
-#include "atomic_file.hpp"
-#include "commands.hpp"
-#include "evaluate.hpp"
-#include "input_flags.hpp"
-#include "input_source.hpp"
-#include "output_paths.hpp"
-#include "pose_pairing.hpp"
-#include "params_flags.hpp"
-#include "map_engine.hpp"
-#include "poses.hpp"
-#include "sequence.hpp"
-#include "trajectory_error.hpp"
-#include "world_file.hpp"
+#include "cli/args.hpp"
+#include "io/atomic_file.hpp"
+#include "cli/commands.hpp"
+#include "eval/evaluate.hpp"
+#include "cli/input_flags.hpp"
+#include "app/input.hpp"
+#include "app/outputs.hpp"
+#include "io/pose_pairing.hpp"
+#include "cli/params_flags.hpp"
+#include "core/map_engine.hpp"
+#include "io/poses.hpp"
+#include "io/sequence.hpp"
+#include "eval/trajectory_error.hpp"
+#include "io/world_file.hpp"
 
 namespace esoc::cli {
 namespace fs = std::filesystem;
@@ -77,7 +77,7 @@ std::optional<eval::TrajectoryError> score_trajectory(const RunRecord* record, c
 
 // The ground truth of every scan: a folder pairs the file like its poses; a
 // bag's scans pair with its lines by index (KITTI) or by time (TUM).
-std::vector<Pose3> truth_poses(const Input& opened, const InputFlags& in, const std::string& gt_path) {
+std::vector<Pose3> truth_poses(const Input& opened, const InputSpec& in, const std::string& gt_path) {
   if (opened.sequence()) {
     SequenceOptions gso = in.sequence;
     gso.poses = gt_path, gso.format = PoseFormat::Auto;
@@ -103,7 +103,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   const RunRecord* record = recorded.run();
   const std::vector<std::string> tokens = record ? with_recorded_params(given, *record) : given;
   Args args(tokens, {});
-  const InputFlags in = read_input_flags(args, record);
+  const InputSpec in = read_input_flags(args, record);
   std::string world_path = args.text("world", "");
   std::string gt_path = args.text("gt-poses", "");
   const std::string calib_path = args.text("gt-calib", "");
@@ -126,9 +126,9 @@ int run_evaluate(const std::vector<std::string>& given) {
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
   const Input opened(in, !gt_path.empty());  // a map made by registration alone
-  check_outputs({{"out", out}}, [&](const auto& each) {
+  app::check_outputs({{"out", out}}, [&](const auto& each) {
     opened.for_each_file(each);
-    input_files({map_path, world_path, gt_path, calib_path})(each);
+    app::input_files({map_path, world_path, gt_path, calib_path})(each);
   });
   std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
   if (!calib_path.empty()) {

@@ -1,16 +1,16 @@
 #include <cstdio>
 
-#include "args.hpp"
-#include "commands.hpp"
-#include "input_flags.hpp"
-#include "input_source.hpp"
-#include "output_paths.hpp"
-#include "params_flags.hpp"
-#include "png.hpp"
-#include "raster.hpp"
-#include "reference.hpp"
-#include "poses.hpp"
-#include "sequence.hpp"
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
+#include "app/input.hpp"
+#include "app/outputs.hpp"
+#include "cli/params_flags.hpp"
+#include "io/png.hpp"
+#include "render/raster.hpp"
+#include "eval/reference.hpp"
+#include "io/poses.hpp"
+#include "io/sequence.hpp"
 
 namespace esoc::cli {
 
@@ -20,13 +20,13 @@ int run_render(const std::vector<std::string>& given) {
   const RunRecord* record = recorded.run();
   Args args(record ? with_recorded_params(given, *record) : given, {});
   const std::string out = args.required("out");
-  const InputFlags in = read_input_flags(args, record);
+  const InputSpec in = read_input_flags(args, record);
   const std::uint64_t circles = args.count("circles", 6);
   const std::uint64_t pixels = args.count("pixels", 900);
   const Params params = read_params(args);  // range and gate, to place the scope circles
   args.finish(1);
   if (pixels < 64 || pixels > 8192) throw UsageError("--pixels: expected 64 to 8192");
-  check_outputs({{"out", out}}, input_files({map_path}));
+  app::check_outputs({{"out", out}}, app::input_files({map_path}));
 
   render::TopDown scene;
   scene.map = recorded.xyz;

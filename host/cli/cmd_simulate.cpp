@@ -5,17 +5,17 @@
 
 #include <unistd.h>
 
-#include "args.hpp"
-#include "atomic_file.hpp"
-#include "commands.hpp"
-#include "kitti_bin.hpp"
-#include "odometry.hpp"
-#include "poses.hpp"
-#include "progress.hpp"
-#include "lidar.hpp"
-#include "street.hpp"
-#include "trajectory.hpp"
-#include "world_file.hpp"
+#include "cli/args.hpp"
+#include "io/atomic_file.hpp"
+#include "cli/commands.hpp"
+#include "io/kitti_bin.hpp"
+#include "sim/odometry.hpp"
+#include "io/poses.hpp"
+#include "app/progress.hpp"
+#include "sim/lidar.hpp"
+#include "sim/street.hpp"
+#include "sim/trajectory.hpp"
+#include "io/world_file.hpp"
 
 namespace esoc::cli {
 namespace fs = std::filesystem;
@@ -71,7 +71,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
     fs::create_directories(tmp / "velodyne");
     const sim::World world = street ? sim::street(seed) : sim::furnished_room(seed);
     std::mt19937_64 rng(seed);
-    Progress progress("simulate", poses.size());
+    app::Progress progress("simulate", poses.size());
     std::string times;
     for (std::size_t i = 0; i < poses.size(); ++i) {
       char name[32];

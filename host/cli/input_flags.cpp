@@ -1,12 +1,12 @@
-#include "input_flags.hpp"
+#include "cli/input_flags.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "output_set.hpp"
-#include "param_table.hpp"
-#include "pcd.hpp"
-#include "text.hpp"
+#include "io/output_set.hpp"
+#include "core/param_table.hpp"
+#include "io/pcd.hpp"
+#include "io/text.hpp"
 
 namespace esoc::cli {
 namespace {
@@ -19,8 +19,8 @@ bool gives(const std::vector<std::string>& tokens, const std::string& name) {
 
 }  // namespace
 
-InputFlags read_input_flags(Args& args, const RunRecord* record) {
-  InputFlags f;
+InputSpec read_input_flags(Args& args, const RunRecord* record) {
+  InputSpec f;
   const bool recorded_bag = record && record->bag;
   const std::string folder = args.text("input", record && !recorded_bag ? record->input : "");
   const std::string bag = args.text("bag", recorded_bag ? record->input : "");

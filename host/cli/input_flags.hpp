@@ -8,23 +8,19 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
-#include "run_record.hpp"
-#include "sequence.hpp"
+#include "cli/args.hpp"
+#include "app/input.hpp"
+#include "io/run_record.hpp"
 
 namespace esoc::cli {
 
-struct InputFlags {
-  std::string input;  // a folder or (bag true) a bag; empty when neither given nor recorded
-  SequenceOptions sequence;
-  bool bag = false;
-  std::string cloud_topic, odom_topic, imu_topic;
-  std::string lidar_mount;  // "x,y,z,roll,pitch,yaw" (m, degrees); empty: from the bag's /tf_static
-};
+using app::Input;
+using app::InputSpec;
+
 
 // --input and the pose pairing flags, or --bag and its topic flags; the
 // record's values where a flag is not given.
-InputFlags read_input_flags(Args& args, const RunRecord* record = nullptr);
+InputSpec read_input_flags(Args& args, const RunRecord* record = nullptr);
 
 // A map's points and, when it has one, its run record.
 struct RecordedMap {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "args.hpp"
-#include "params.hpp"
+#include "cli/args.hpp"
+#include "core/params.hpp"
 
 namespace esoc::cli {
 

@@ -1,5 +1,5 @@
-#include "commands.hpp"
-#include "params_flags.hpp"
+#include "cli/commands.hpp"
+#include "cli/params_flags.hpp"
 
 namespace esoc::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "backend.hpp"
+#include "core/backend.hpp"
 
 #include <stdexcept>
 

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "esoc_counters.h"
-#include "params.hpp"
+#include "common/esoc_counters.h"
+#include "core/params.hpp"
 
 namespace esoc {
 

@@ -1,4 +1,4 @@
-#include "elevation.hpp"
+#include "core/elevation.hpp"
 
 #include <cfloat>
 #include <cmath>

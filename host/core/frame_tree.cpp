@@ -1,4 +1,4 @@
-#include "frame_tree.hpp"
+#include "core/frame_tree.hpp"
 
 namespace esoc {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 

@@ -1,4 +1,4 @@
-#include "gate.hpp"
+#include "core/gate.hpp"
 
 #include <cmath>
 

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "params.hpp"
-#include "pose.hpp"
+#include "core/params.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 

@@ -6,12 +6,14 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
-#include "backend.hpp"
-#include "esoc_hash.h"
-#include "esoc_register.h"
-#include "huge_pages.hpp"
+#include "core/backend.hpp"
+#include "common/esoc_hash.h"
+#include "common/esoc_register.h"
+#include "core/huge_pages.hpp"
 
 namespace esoc {
 
@@ -79,5 +81,10 @@ class HashBackend : public Backend {
   // The map, world frame, in key order (hash_map_points).
   virtual std::vector<float> read_map() = 0;
 };
+
+// A new, empty hash backend of the run's kind for other parameters (the
+// backend factory's, bound to the run's backend name and device): what
+// registration's coarse levels build their maps on.
+using HashBackendMaker = std::function<std::unique_ptr<HashBackend>(const Params&)>;
 
 }  // namespace esoc

@@ -1,4 +1,4 @@
-#include "hash_backend.hpp"
+#include "core/hash_backend.hpp"
 
 #include <algorithm>
 #include <cstdint>

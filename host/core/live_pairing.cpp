@@ -1,4 +1,4 @@
-#include "live_pairing.hpp"
+#include "core/live_pairing.hpp"
 
 namespace esoc {
 namespace {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "pose_track.hpp"
+#include "core/pose_track.hpp"
 
 namespace esoc {
 

@@ -1,4 +1,4 @@
-#include "map_engine.hpp"
+#include "core/map_engine.hpp"
 
 namespace esoc {
 
@@ -11,12 +11,6 @@ std::vector<float> transform_points(const std::vector<float>& xyz, const Pose3& 
     out[i + 2] = static_cast<float>(p.z());
   }
   return out;
-}
-
-RegistrationResult MapEngine::align(const std::vector<float>&, const Pose3& prior, PriorSource) {
-  RegistrationResult r;
-  r.pose = prior;
-  return r;
 }
 
 }  // namespace esoc

@@ -7,10 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "backend.hpp"
-#include "gate.hpp"
-#include "pose.hpp"
-#include "registration.hpp"
+#include "core/backend.hpp"
+#include "core/gate.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 
@@ -34,11 +33,6 @@ class MapEngine {
   virtual Counters finish(StageTimes* times) = 0;
   // The map (packed xyz) in `frame`; `map_pose` is the last triggered scan's.
   virtual std::vector<float> map(Frame frame, const Pose3& map_pose) = 0;
-  // Whether align() registers scans to the map (the hash engine with
-  // registration on); otherwise it returns the prior as it is.
-  virtual bool registers() const { return false; }
-  virtual RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior,
-                                   PriorSource source = PriorSource::Odometry);
 };
 
 // Points of a map (packed xyz) under a rigid transform, in double.

@@ -1,4 +1,4 @@
-#include "paper_backend.hpp"
+#include "core/paper_backend.hpp"
 
 #include <stdexcept>
 

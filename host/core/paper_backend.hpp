@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "backend.hpp"
-#include "esoc_point.h"
+#include "core/backend.hpp"
+#include "common/esoc_point.h"
 
 namespace esoc {
 

@@ -1,4 +1,4 @@
-#include "paper_engine.hpp"
+#include "core/paper_engine.hpp"
 
 namespace esoc {
 

@@ -3,8 +3,8 @@
 // quadrants' voxels.
 #pragma once
 
-#include "map_engine.hpp"
-#include "paper_backend.hpp"
+#include "core/map_engine.hpp"
+#include "core/paper_backend.hpp"
 
 namespace esoc {
 

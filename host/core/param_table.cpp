@@ -1,5 +1,6 @@
-#include "param_table.hpp"
+#include "core/param_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -149,5 +150,42 @@ bool engine_uses(Engine engine, ParamGroup group) {
 }
 
 Params engine_defaults(Engine engine) { return engine == Engine::Hash ? hash_engine_defaults(Params{}) : Params{}; }
+
+Params resolve_params(const std::vector<ParamSetting>& settings) {
+  const auto& fields = param_fields();
+  auto set = [](Params& p, const ParamField& f, const std::string& text) {
+    try {
+      f.set(p, text);
+    } catch (const std::invalid_argument& e) {
+      throw ParamError(std::string("--") + f.name + ": " + e.what());
+    }
+  };
+  auto given = [&](const char* name) {
+    return std::any_of(settings.begin(), settings.end(), [&](const ParamSetting& s) { return s.name == name; });
+  };
+  Params p;
+  for (const ParamSetting& s : settings)
+    if (!find_param(s.name)) throw ParamError("--" + s.name + ": not a parameter");
+  set(p, fields.front(), "paper");
+  for (const ParamSetting& s : settings)
+    if (s.name == fields.front().name) set(p, fields.front(), s.text);
+  for (const ParamSetting& s : settings) {
+    const ParamField& f = *find_param(s.name);
+    if (f.group == ParamGroup::Engine) continue;
+    if (!engine_uses(p.engine, f.group))
+      throw ParamError(std::string("--") + f.name + " is a " + group_name(f.group) + " parameter; --engine " +
+                       fields.front().get(p) + " does not use it");
+    set(p, f, s.text);
+  }
+  if (p.engine == Engine::Hash && !given("leaf")) p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
+  if (p.engine == Engine::Hash && !given("registration-degeneracy"))
+    p.registration_degeneracy = default_registration_degeneracy(p.odometry_drift);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ParamError(e.what());
+  }
+  return p;
+}
 
 }  // namespace esoc

@@ -4,10 +4,11 @@
 // generated from it, so they cannot disagree.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "params.hpp"
+#include "core/params.hpp"
 
 namespace esoc {
 
@@ -44,6 +45,23 @@ bool engine_uses(Engine engine, ParamGroup group);
 
 // Defaults of an engine: the paper's, or the hash engine's capacities.
 Params engine_defaults(Engine engine);
+
+// A parameter given by name (the flag without "--") as text.
+struct ParamSetting {
+  std::string name, text;
+};
+
+// The parameters of a run, the one place every default is worked out: the
+// engine's defaults (the engine first: it sets the others'), each setting
+// through the table, then the defaults that follow from other parameters
+// for those not given (the hash engine's voxel side from its range, the
+// bound on weakly seen directions from the odometry's drift); validated.
+// Throws ParamError naming the flag ("--range: ...") for an unknown name, a
+// bad value, a parameter the engine does not use, or a failed check.
+struct ParamError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+Params resolve_params(const std::vector<ParamSetting>& settings);
 
 // A double as the shortest text that reads back to the same value.
 std::string exact_text(double v);

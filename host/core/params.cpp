@@ -1,4 +1,4 @@
-#include "params.hpp"
+#include "core/params.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,22 +1,28 @@
-#include "pipeline.hpp"
+#include "core/pipeline.hpp"
 
 #include <chrono>
 #include <stdexcept>
 
-#include "elevation.hpp"
+#include "core/elevation.hpp"
 
 namespace esoc {
 
-Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine)
-    : params_(params), engine_(std::move(engine)), gate_(params), prior_(params.odometry_jump_m, params.odometry_drift) {
+Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine, std::unique_ptr<Registrar> registrar)
+    : params_(params),
+      engine_(std::move(engine)),
+      registrar_(std::move(registrar)),
+      gate_(params),
+      prior_(params.odometry_jump_m, params.odometry_drift) {
   params_.validate();
+  if ((params_.registration != Registration::Off) != (registrar_ != nullptr))
+    throw std::logic_error("a pipeline registers exactly when its parameters say so");
 }
 
 ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry) {
   // Checked before the gate: a scan too large for the device is an error
   // wherever it is in the sequence, not only where the gate maps it.
   require_raw_fits(params_, raw.size() / 3);
-  if (!odometry && !engine_->registers())
+  if (!odometry && !registrar_)
     throw std::invalid_argument("no odometry pose, and no registration to map the scan without one");
   ScanRecord r;
   r.index = index;
@@ -26,19 +32,15 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   const std::vector<float>& xyz = corrected(raw);
   // The gate decides on the registered pose (every scan is registered).
-  if (engine_->registers()) {
-    bool jumped = false;
-    PriorSource source = PriorSource::Odometry;
-    const Pose3 prior = prior_.predict(odometry, &jumped, &source);
-    r.registration = engine_->align(xyz, prior, source);
-    r.registration.odometry_jump = jumped;
+  if (registrar_) {
+    r.registration = registrar_->register_scan(xyz, prior_.predict(odometry));
     r.pose = r.registration.pose;
   } else {
     r.pose = *odometry;
   }
   const ScanPose at{r.pose, map_pose_, planar(r.pose), gate_.map_frame()};
   r.outcome = gate_.decide(at.planar);
-  if (engine_->registers()) prior_.update(r.pose, odometry, r.outcome != Outcome::Skipped);
+  if (registrar_) prior_.update(r.pose, odometry, r.outcome != Outcome::Skipped);
   if (r.outcome == Outcome::Skipped) {
     if (r.registration.ran) {
       engine_->finish(&r.device_ms);  // registration's times

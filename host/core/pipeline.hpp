@@ -1,14 +1,16 @@
-// One scan at a time through the gate and a backend (semantics steps 1-8).
+// One scan at a time (semantics steps 1-8): the motion prior, registration,
+// the gate, the engine.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "gate.hpp"
-#include "map_engine.hpp"
-#include "motion_prior.hpp"
-#include "pose.hpp"
+#include "core/gate.hpp"
+#include "core/map_engine.hpp"
+#include "core/pose.hpp"
+#include "core/registration/motion_prior.hpp"
+#include "core/registration/registrar.hpp"
 
 namespace esoc {
 
@@ -26,11 +28,13 @@ struct ScanRecord {
 
 class Pipeline {
  public:
-  Pipeline(const Params& params, std::unique_ptr<MapEngine> engine);
+  // `registrar`: with registration on (params.registration), the registrar
+  // on the engine's map; none otherwise. opencl/backend_factory builds both.
+  Pipeline(const Params& params, std::unique_ptr<MapEngine> engine, std::unique_ptr<Registrar> registrar = nullptr);
 
   // Processes one scan (packed xyz, LiDAR frame, as the sensor reports it)
-  // with its odometry pose: registered to the map from the motion prior when
-  // the engine registers (then the odometry may be missing), taken as it is
+  // with its odometry pose: registered to the map from the motion prior
+  // with registration (then the odometry may be missing), taken as it is
   // otherwise.
   ScanRecord process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry);
 
@@ -48,6 +52,7 @@ class Pipeline {
 
   Params params_;
   std::unique_ptr<MapEngine> engine_;
+  std::unique_ptr<Registrar> registrar_;  // after the engine: it aligns to the engine's map
   Gate gate_;
   MotionPrior prior_;
   bool started_ = false;

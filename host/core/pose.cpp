@@ -1,8 +1,21 @@
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 #include <cmath>
 
 namespace esoc {
+
+Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Pose3 pose_xyz_rpy(double x, double y, double z, double roll, double pitch, double yaw) {
+  Pose3 p = Pose3::Identity();
+  p.linear() = rotation_rpy(roll, pitch, yaw);
+  p.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
 
 PlanarPose planar(const Pose3& pose) {
   const auto& r = pose.linear();

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "esoc_point.h"
+#include "common/esoc_point.h"
 
 namespace esoc {
 
@@ -21,6 +21,12 @@ PlanarPose planar(const Pose3& pose);
 // `pose` turned about the world's z axis so that its yaw (as planar) is
 // `yaw`: the orientation from an IMU's heading, the rest from the odometry.
 Pose3 with_yaw(const Pose3& pose, double yaw);
+
+// The rotation of a roll, pitch and yaw (radians): about x, then y, then z,
+// Rz(yaw) Ry(pitch) Rx(roll), as ROS's fixed-axis angles.
+Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw);
+// A pose at (x, y, z) turned by rotation_rpy.
+Pose3 pose_xyz_rpy(double x, double y, double z, double roll, double pitch, double yaw);
 
 // Angle wrapped to (-pi, pi].
 double wrap_angle(double a);

@@ -1,4 +1,4 @@
-#include "pose_track.hpp"
+#include "core/pose_track.hpp"
 
 #include <algorithm>
 

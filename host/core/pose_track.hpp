@@ -10,7 +10,7 @@
 #include <optional>
 #include <utility>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 

@@ -1,9 +1,9 @@
-#include "reference_backend.hpp"
+#include "core/reference_backend.hpp"
 
 #include <algorithm>
 #include <chrono>
 
-#include "reference_stages.hpp"
+#include "core/reference_stages.hpp"
 
 namespace esoc {
 

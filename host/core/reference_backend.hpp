@@ -2,8 +2,8 @@
 // host memory; its "device time" is the stage's wall time.
 #pragma once
 
-#include "hash_backend.hpp"
-#include "paper_backend.hpp"
+#include "core/hash_backend.hpp"
+#include "core/paper_backend.hpp"
 
 namespace esoc {
 

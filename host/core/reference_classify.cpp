@@ -3,9 +3,9 @@
 // for SIMD (host/CMakeLists.txt): esoc_hash_classify has no branches, so the
 // loop vectorises, four or eight points at a time, with the same IEEE single
 // operations in each lane as the scalar code (bit for bit the same result).
-#include "reference_stages.hpp"
+#include "core/reference_stages.hpp"
 
-#include "esoc_hash.h"
+#include "common/esoc_hash.h"
 
 namespace esoc::reference {
 

@@ -1,4 +1,4 @@
-#include "reference_stages.hpp"
+#include "core/reference_stages.hpp"
 
 #include <algorithm>
 #include <vector>

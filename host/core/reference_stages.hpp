@@ -5,8 +5,8 @@
 
 #include <cstdint>
 
-#include "hash_backend.hpp"
-#include "paper_backend.hpp"
+#include "core/hash_backend.hpp"
+#include "core/paper_backend.hpp"
 
 namespace esoc::reference {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 

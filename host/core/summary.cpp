@@ -1,4 +1,4 @@
-#include "summary.hpp"
+#include "core/summary.hpp"
 
 namespace esoc {
 

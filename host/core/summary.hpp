@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "latency_histogram.hpp"
-#include "pipeline.hpp"
+#include "core/latency_histogram.hpp"
+#include "core/pipeline.hpp"
 
 namespace esoc {
 
@@ -37,6 +37,8 @@ class SummaryBuilder {
   SummaryBuilder();
   void add(const ScanRecord& r);
   Summary summary() const;
+  // The totals so far without the latency statistics (no work to make).
+  const Summary& counts() const { return totals_; }
 
  private:
   Summary totals_;  // all but the latency

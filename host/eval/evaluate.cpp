@@ -1,8 +1,8 @@
-#include "evaluate.hpp"
+#include "eval/evaluate.hpp"
 
 #include <memory>
 
-#include "nearest.hpp"
+#include "eval/nearest.hpp"
 
 namespace esoc::eval {
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "quality.hpp"
-#include "reference.hpp"
-#include "world.hpp"
+#include "eval/quality.hpp"
+#include "eval/reference.hpp"
+#include "sim/world.hpp"
 
 namespace esoc::eval {
 

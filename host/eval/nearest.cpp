@@ -1,4 +1,4 @@
-#include "nearest.hpp"
+#include "eval/nearest.hpp"
 
 #include <cmath>
 #include <limits>

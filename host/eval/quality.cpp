@@ -1,8 +1,8 @@
-#include "quality.hpp"
+#include "eval/quality.hpp"
 
 #include <stdexcept>
 
-#include "nearest.hpp"
+#include "eval/nearest.hpp"
 
 namespace esoc::eval {
 

@@ -1,8 +1,8 @@
-#include "reference.hpp"
+#include "eval/reference.hpp"
 
-#include "elevation.hpp"
-#include "gate.hpp"
-#include "nearest.hpp"
+#include "core/elevation.hpp"
+#include "core/gate.hpp"
+#include "eval/nearest.hpp"
 
 namespace esoc::eval {
 

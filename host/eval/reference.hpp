@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "params.hpp"
-#include "pose.hpp"
-#include "scan_source.hpp"
-#include "voxel_grid.hpp"
+#include "core/params.hpp"
+#include "core/pose.hpp"
+#include "core/scan_source.hpp"
+#include "eval/voxel_grid.hpp"
 
 namespace esoc::eval {
 

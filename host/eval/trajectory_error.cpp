@@ -1,4 +1,4 @@
-#include "trajectory_error.hpp"
+#include "eval/trajectory_error.hpp"
 
 #include <cmath>
 #include <stdexcept>

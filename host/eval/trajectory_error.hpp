@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::eval {
 

@@ -1,11 +1,11 @@
-#include "voxel_grid.hpp"
+#include "eval/voxel_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "esoc_hash.h"
+#include "common/esoc_hash.h"
 
 namespace esoc::eval {
 namespace {

@@ -1,4 +1,4 @@
-#include "cloud_layout.hpp"
+#include "io/cloud_layout.hpp"
 
 #include <array>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "folder_source.hpp"
+#include "io/folder_source.hpp"
 
 #include <algorithm>
 

@@ -2,8 +2,8 @@
 // as a ScanSource, in order, each with its paired pose and time.
 #pragma once
 
-#include "scan_source.hpp"
-#include "sequence.hpp"
+#include "core/scan_source.hpp"
+#include "io/sequence.hpp"
 
 namespace esoc {
 

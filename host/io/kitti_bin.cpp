@@ -1,4 +1,4 @@
-#include "kitti_bin.hpp"
+#include "io/kitti_bin.hpp"
 
 #include <sys/stat.h>
 
@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace esoc {
 

@@ -1,4 +1,4 @@
-#include "lzf.hpp"
+#include "io/lzf.hpp"
 
 #include <cerrno>
 #include <climits>

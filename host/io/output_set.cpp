@@ -1,4 +1,4 @@
-#include "output_set.hpp"
+#include "io/output_set.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 namespace {

@@ -1,4 +1,4 @@
-#include "pcd.hpp"
+#include "io/pcd.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,10 +9,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "checked_size.hpp"
-#include "lzf.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checked_size.hpp"
+#include "io/lzf.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 namespace {

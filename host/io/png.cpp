@@ -1,4 +1,4 @@
-#include "png.hpp"
+#include "io/png.hpp"
 
 #include <csetjmp>
 #include <ostream>
@@ -6,7 +6,7 @@
 
 #include <png.h>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace esoc {
 namespace {

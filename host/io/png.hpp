@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "raster.hpp"
+#include "render/raster.hpp"
 
 namespace esoc {
 

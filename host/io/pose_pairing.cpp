@@ -1,4 +1,4 @@
-#include "pose_pairing.hpp"
+#include "io/pose_pairing.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "poses.hpp"
+#include "io/poses.hpp"
 
 namespace esoc {
 

@@ -1,13 +1,14 @@
-#include "poses.hpp"
+#include "io/poses.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 namespace {
@@ -264,6 +265,21 @@ void write_tum_poses(const std::string& path, const std::vector<double>& times, 
     PoseWriter w(out, PoseFormat::Tum);
     for (std::size_t i = 0; i < poses.size(); ++i) w.add(times.at(i), poses[i]);
   });
+}
+
+Pose3 parse_mount(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    char* end = nullptr;
+    const double d = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end || !std::isfinite(d))
+      throw std::invalid_argument("'" + part + "' is not a number; expected x,y,z,roll,pitch,yaw (m, degrees)");
+    v.push_back(d);
+  }
+  if (v.size() != 6) throw std::invalid_argument("expected six numbers x,y,z,roll,pitch,yaw (m, degrees)");
+  const double r = M_PI / 180;
+  return pose_xyz_rpy(v[0], v[1], v[2], v[3] * r, v[4] * r, v[5] * r);
 }
 
 }  // namespace esoc

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 
@@ -89,5 +89,9 @@ void write_kitti_poses(const std::string& path, const std::vector<Pose3>& poses)
 
 // Writes poses as TUM lines (t x y z qx qy qz qw), one time per pose, atomically.
 void write_tum_poses(const std::string& path, const std::vector<double>& times, const std::vector<Pose3>& poses);
+
+// "x,y,z,roll,pitch,yaw" (metres, degrees) as the LiDAR's pose on the robot
+// (rotation_rpy); throws std::invalid_argument saying what was expected.
+Pose3 parse_mount(const std::string& text);
 
 }  // namespace esoc

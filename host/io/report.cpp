@@ -1,12 +1,12 @@
-#include "report.hpp"
+#include "io/report.hpp"
 
 #include <cmath>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
-#include "param_table.hpp"
-#include "summary.hpp"
+#include "core/param_table.hpp"
+#include "core/summary.hpp"
 
 namespace esoc {
 namespace {

@@ -4,8 +4,8 @@
 #include <ostream>
 #include <string>
 
-#include "pipeline.hpp"
-#include "summary.hpp"
+#include "core/pipeline.hpp"
+#include "core/summary.hpp"
 
 namespace esoc {
 

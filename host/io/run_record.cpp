@@ -1,4 +1,4 @@
-#include "run_record.hpp"
+#include "io/run_record.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "param_table.hpp"
+#include "core/param_table.hpp"
 
 namespace esoc {
 namespace {

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "gate.hpp"
-#include "params.hpp"
+#include "core/gate.hpp"
+#include "core/params.hpp"
 
 namespace esoc {
 

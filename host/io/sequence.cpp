@@ -1,4 +1,4 @@
-#include "sequence.hpp"
+#include "io/sequence.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kitti_bin.hpp"
-#include "pcd.hpp"
-#include "pose_pairing.hpp"
-#include "text.hpp"
+#include "io/kitti_bin.hpp"
+#include "io/pcd.hpp"
+#include "io/pose_pairing.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "poses.hpp"
+#include "io/poses.hpp"
 
 namespace esoc {
 

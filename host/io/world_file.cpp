@@ -1,12 +1,12 @@
-#include "world_file.hpp"
+#include "io/world_file.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 

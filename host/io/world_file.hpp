@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "world.hpp"
+#include "sim/world.hpp"
 
 namespace esoc {
 

@@ -6,10 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "cl_device.hpp"
-#include "hash_backend.hpp"
-#include "map_engine.hpp"
-#include "paper_backend.hpp"
+#include "opencl/cl_device.hpp"
+#include "core/hash_backend.hpp"
+#include "core/map_engine.hpp"
+#include "core/pipeline.hpp"
+#include "core/paper_backend.hpp"
 
 namespace esoc {
 
@@ -19,8 +20,19 @@ std::unique_ptr<PaperBackend> make_paper_backend(const std::string& name, const 
 std::unique_ptr<HashBackend> make_hash_backend(const std::string& name, const Params& params,
                                                const OpenClOptions& options = {});
 
+// Throws std::invalid_argument("<what>: expected opencl or reference, ...")
+// unless `name` is a backend's.
+void check_backend_name(const std::string& name, const std::string& what = "backend");
+
+// New hash backends of the kind `name` names, on `options`' device.
+HashBackendMaker hash_backend_maker(const std::string& name, const OpenClOptions& options = {});
+
 // The engine params.engine names, on that backend.
 std::unique_ptr<MapEngine> make_engine(const std::string& backend, const Params& params,
                                        const OpenClOptions& options = {});
+
+// The pipeline of a run: that engine and, with registration on, the
+// registrar on its map, whose coarse levels run on the same kind of backend.
+Pipeline make_pipeline(const std::string& backend, const Params& params, const OpenClOptions& options = {});
 
 }  // namespace esoc

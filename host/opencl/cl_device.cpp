@@ -1,11 +1,11 @@
-#include "cl_device.hpp"
+#include "opencl/cl_device.hpp"
 
 #include <cstring>
 #include <stdexcept>
 
-#include "cl_runtime.hpp"
-#include "program_cache.hpp"
-#include "program_file.hpp"
+#include "opencl/cl_runtime.hpp"
+#include "opencl/program_cache.hpp"
+#include "opencl/program_file.hpp"
 
 namespace esoc {
 namespace {

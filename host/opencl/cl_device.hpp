@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "backend.hpp"
-#include "cl.hpp"
-#include "esoc_point.h"
+#include "core/backend.hpp"
+#include "opencl/cl.hpp"
+#include "common/esoc_point.h"
 
 namespace esoc {
 

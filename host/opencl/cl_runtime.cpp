@@ -1,4 +1,4 @@
-#include "cl_runtime.hpp"
+#include "opencl/cl_runtime.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cl.hpp"
+#include "opencl/cl.hpp"
 
 namespace esoc::cl_runtime {
 

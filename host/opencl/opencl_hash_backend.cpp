@@ -1,9 +1,9 @@
-#include "opencl_hash_backend.hpp"
+#include "opencl/opencl_hash_backend.hpp"
 
 #include <exception>
 #include <stdexcept>
 
-#include "cl_runtime.hpp"
+#include "opencl/cl_runtime.hpp"
 
 extern const char esoc_hash_cl_source[];
 

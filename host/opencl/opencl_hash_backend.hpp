@@ -7,8 +7,8 @@
 // a scan's work-groups, and so its spread over the cores, stay the same.
 #pragma once
 
-#include "cl_device.hpp"
-#include "hash_backend.hpp"
+#include "opencl/cl_device.hpp"
+#include "core/hash_backend.hpp"
 
 namespace esoc {
 

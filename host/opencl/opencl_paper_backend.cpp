@@ -1,6 +1,6 @@
-#include "opencl_paper_backend.hpp"
+#include "opencl/opencl_paper_backend.hpp"
 
-#include "cl_runtime.hpp"
+#include "opencl/cl_runtime.hpp"
 
 extern const char esoc_paper_cl_source[];
 

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "cl_device.hpp"
-#include "paper_backend.hpp"
+#include "opencl/cl_device.hpp"
+#include "core/paper_backend.hpp"
 
 namespace esoc {
 

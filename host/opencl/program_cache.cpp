@@ -1,4 +1,4 @@
-#include "program_cache.hpp"
+#include "opencl/program_cache.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "cl_device.hpp"
-#include "program_file.hpp"
+#include "opencl/cl_device.hpp"
+#include "opencl/program_file.hpp"
 
 namespace esoc {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "cl.hpp"
+#include "opencl/cl.hpp"
 
 namespace esoc {
 

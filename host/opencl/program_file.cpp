@@ -1,11 +1,11 @@
-#include "program_file.hpp"
+#include "opencl/program_file.hpp"
 
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/text.hpp"
 
 namespace esoc {
 namespace {

@@ -1,4 +1,4 @@
-#include "legend.hpp"
+#include "render/legend.hpp"
 
 #include <cmath>
 #include <cstdio>

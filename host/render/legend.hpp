@@ -3,7 +3,7 @@
 // (digits, '.', '-', 'm' and space are all it needs).
 #pragma once
 
-#include "raster.hpp"
+#include "render/raster.hpp"
 
 namespace esoc::render {
 

@@ -1,6 +1,6 @@
-#include "raster.hpp"
+#include "render/raster.hpp"
 
-#include "legend.hpp"
+#include "render/legend.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "bag_check.hpp"
+#include "ros/bag_check.hpp"
 
 #include <bzlib.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "bag_source.hpp"
+#include "ros/bag_source.hpp"
 
 #include <cstdint>
 #include <map>
@@ -11,12 +11,12 @@
 #include <rosbag/view.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "bag_check.hpp"
-#include "frame_tree.hpp"
-#include "pose_track.hpp"
-#include "ros_messages.hpp"
-#include "serialized_check.hpp"
-#include "serialized_message.hpp"
+#include "ros/bag_check.hpp"
+#include "core/frame_tree.hpp"
+#include "core/pose_track.hpp"
+#include "ros/ros_messages.hpp"
+#include "ros/serialized_check.hpp"
+#include "ros/serialized_message.hpp"
 
 namespace esoc::ros1 {
 namespace {

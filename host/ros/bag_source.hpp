@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "scan_source.hpp"
+#include "core/scan_source.hpp"
 
 namespace rosbag {
 class Bag;

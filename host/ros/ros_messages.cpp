@@ -1,11 +1,11 @@
-#include "ros_messages.hpp"
+#include "ros/ros_messages.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
-#include "cloud_layout.hpp"
+#include "io/cloud_layout.hpp"
 
 namespace esoc::ros1 {
 namespace {

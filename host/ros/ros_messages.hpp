@@ -15,7 +15,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::ros1 {
 

@@ -1,4 +1,4 @@
-#include "serialized_check.hpp"
+#include "ros/serialized_check.hpp"
 
 #include <cstring>
 #include <stdexcept>

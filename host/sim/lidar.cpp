@@ -1,4 +1,4 @@
-#include "lidar.hpp"
+#include "sim/lidar.hpp"
 
 #include <cmath>
 #include <vector>

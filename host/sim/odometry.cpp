@@ -1,4 +1,4 @@
-#include "odometry.hpp"
+#include "sim/odometry.hpp"
 
 #include <cmath>
 #include <random>

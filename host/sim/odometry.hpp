@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::sim {
 

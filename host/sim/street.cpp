@@ -1,4 +1,4 @@
-#include "street.hpp"
+#include "sim/street.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "pose.hpp"
-#include "world.hpp"
+#include "core/pose.hpp"
+#include "sim/world.hpp"
 
 namespace esoc::sim {
 

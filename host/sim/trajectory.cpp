@@ -1,4 +1,4 @@
-#include "trajectory.hpp"
+#include "sim/trajectory.hpp"
 
 #include <cmath>
 
@@ -7,13 +7,8 @@ namespace {
 
 // The LiDAR's pose: the robot's planar pose, then the sensor's mounting tilt.
 Pose3 pose_at(double x, double y, double yaw, const Drive& d) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(d.mount_pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(d.mount_roll_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, d.sensor_height_m);
-  return p;
+  return pose_xyz_rpy(x, y, d.sensor_height_m, d.mount_roll_deg * M_PI / 180.0, d.mount_pitch_deg * M_PI / 180.0,
+                      yaw);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::sim {
 

@@ -7,7 +7,7 @@
 
 #include <exception>
 
-#include "bag_source.hpp"
+#include "ros/bag_source.hpp"
 #include "fuzz_input.hpp"
 
 // One rosbag::Bag reopened for every input: a new one looks rosbag's

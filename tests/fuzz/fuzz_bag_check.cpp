@@ -4,7 +4,7 @@
 // look-up for every input).
 #include <exception>
 
-#include "bag_check.hpp"
+#include "ros/bag_check.hpp"
 #include "fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

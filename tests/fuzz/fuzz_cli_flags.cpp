@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
-#include "input_flags.hpp"
-#include "params_flags.hpp"
+#include "cli/args.hpp"
+#include "cli/input_flags.hpp"
+#include "cli/params_flags.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

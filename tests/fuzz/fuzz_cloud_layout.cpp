@@ -6,7 +6,7 @@
 #include <exception>
 #include <vector>
 
-#include "cloud_layout.hpp"
+#include "io/cloud_layout.hpp"
 
 namespace {
 

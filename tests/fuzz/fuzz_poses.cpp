@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "fuzz_input.hpp"
-#include "poses.hpp"
+#include "io/poses.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

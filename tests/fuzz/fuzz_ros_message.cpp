@@ -7,9 +7,9 @@
 #include <exception>
 #include <vector>
 
-#include "ros_messages.hpp"
-#include "serialized_check.hpp"
-#include "serialized_message.hpp"
+#include "ros/ros_messages.hpp"
+#include "ros/serialized_check.hpp"
+#include "ros/serialized_message.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

@@ -3,7 +3,7 @@
 // pass in each compression and map alike; each corruption that would make
 // rosbag allocate gigabytes or read past its buffers is refused naming the
 // bag and the byte, by the command too (exit 1, nothing written).
-#include "bag_check.hpp"
+#include "ros/bag_check.hpp"
 
 #include <nav_msgs/Odometry.h>
 #include <ros/serialization.h>
@@ -15,10 +15,10 @@
 #include <fstream>
 
 #include "bag_writer.hpp"
-#include "pcd.hpp"
-#include "serialized_check.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "io/pcd.hpp"
+#include "ros/serialized_check.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

@@ -10,14 +10,14 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
-#include "bag_source.hpp"
+#include "ros/bag_source.hpp"
 #include "bag_writer.hpp"
-#include "pcd.hpp"
-#include "atomic_file.hpp"
-#include "poses.hpp"
-#include "sequence.hpp"
-#include "support.hpp"
-#include "text.hpp"
+#include "io/pcd.hpp"
+#include "io/atomic_file.hpp"
+#include "io/poses.hpp"
+#include "io/sequence.hpp"
+#include "support/support.hpp"
+#include "io/text.hpp"
 
 namespace esoc::test {
 namespace {

@@ -9,8 +9,8 @@
 #include <sensor_msgs/Imu.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "ros_messages.hpp"
-#include "sequence.hpp"
+#include "ros/ros_messages.hpp"
+#include "io/sequence.hpp"
 
 namespace esoc::test {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <sensor_msgs/PointCloud2.h>
 
-#include "pose.hpp"
+#include "core/pose.hpp"
 
 namespace esoc::test {
 

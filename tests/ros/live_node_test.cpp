@@ -18,13 +18,13 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
 
-#include "bag_source.hpp"
+#include "ros/bag_source.hpp"
 #include "bag_writer.hpp"
-#include "pcd.hpp"
-#include "ros_messages.hpp"
+#include "io/pcd.hpp"
+#include "ros/ros_messages.hpp"
 #include "ros_processes.hpp"
-#include "serialized_message.hpp"
-#include "support.hpp"
+#include "ros/serialized_message.hpp"
+#include "support/support.hpp"
 
 namespace esoc::test {
 namespace {

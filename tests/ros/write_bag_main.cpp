@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string>
 
-#include "args.hpp"
+#include "cli/args.hpp"
 #include "bag_writer.hpp"
-#include "sequence.hpp"
+#include "io/sequence.hpp"
 
 int main(int argc, char** argv) {
   using namespace esoc;

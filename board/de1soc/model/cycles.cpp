@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "esoc_hash.h"
-#include "esoc_register.h"
+#include "common/esoc_hash.h"
+#include "common/esoc_register.h"
 
 namespace esoc::fpga {
 

@@ -6,8 +6,8 @@
 // a board run measures it.
 #pragma once
 
-#include "gate.hpp"
-#include "reference_backend.hpp"
+#include "core/gate.hpp"
+#include "core/reference_backend.hpp"
 
 namespace esoc::fpga {
 

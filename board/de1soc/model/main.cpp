@@ -10,19 +10,20 @@
 #include <cstdio>
 #include <map>
 
-#include "args.hpp"
+#include "cli/args.hpp"
 #include "cycles.hpp"
-#include "input_source.hpp"
-#include "hash_engine.hpp"
-#include "input_flags.hpp"
-#include "param_table.hpp"
-#include "paper_engine.hpp"
-#include "reference_backend.hpp"
-#include "params_flags.hpp"
-#include "pipeline.hpp"
+#include "app/input.hpp"
+#include "core/hash_engine.hpp"
+#include "cli/input_flags.hpp"
+#include "core/param_table.hpp"
+#include "core/paper_engine.hpp"
+#include "core/reference_backend.hpp"
+#include "cli/params_flags.hpp"
+#include "core/pipeline.hpp"
+#include "opencl/backend_factory.hpp"
 #include "resources.hpp"
-#include "sequence.hpp"
-#include "summary.hpp"
+#include "io/sequence.hpp"
+#include "core/summary.hpp"
 
 namespace esoc::fpga {
 namespace {
@@ -77,7 +78,7 @@ void print_cycles(const std::map<std::string, std::vector<double>>& cycles) {
   }
 }
 
-int paper_cycles(const cli::Input& seq, const std::string& input, const Params& p, const CycleAssumptions& a) {
+int paper_cycles(const app::Input& seq, const std::string& input, const Params& p, const CycleAssumptions& a) {
   auto backend = std::make_unique<ReferencePaperBackend>(p);
   ReferencePaperBackend& ref = *backend;
   Pipeline pipeline(p, std::make_unique<PaperEngine>(p, std::move(backend)));
@@ -100,9 +101,9 @@ int paper_cycles(const cli::Input& seq, const std::string& input, const Params& 
   return 0;
 }
 
-int hash_cycles(const cli::Input& seq, const std::string& input, const Params& p) {
+int hash_cycles(const app::Input& seq, const std::string& input, const Params& p) {
   const HashAssumptions a;
-  Pipeline pipeline(p, std::make_unique<HashEngine>(p, std::make_unique<ReferenceHashBackend>(p)));
+  Pipeline pipeline = make_pipeline("reference", p);
   std::map<std::string, std::vector<double>> cycles;
   HashStageCycles sums;
   std::uint32_t map_before = 0;
@@ -141,7 +142,7 @@ int hash_cycles(const cli::Input& seq, const std::string& input, const Params& p
 }
 
 int run_cycles(cli::Args& args) {
-  const cli::InputFlags in = cli::read_input_flags(args);
+  const app::InputSpec in = cli::read_input_flags(args);
   const std::string& input = in.input;
   CycleAssumptions a;
   a.voxel_units = static_cast<int>(args.count("voxel-units", 1));
@@ -149,7 +150,7 @@ int run_cycles(cli::Args& args) {
   args.finish();
   if (input.empty()) throw cli::UsageError("--input or --bag is required");
   if (a.voxel_units < 1 || a.voxel_units > 4) throw cli::UsageError("--voxel-units: expected 1 to 4");
-  const cli::Input seq(in, p.registration != Registration::Off);
+  const app::Input seq(in, p.registration != Registration::Off);
   return p.engine == Engine::Hash ? hash_cycles(seq, input, p) : paper_cycles(seq, input, p, a);
 }
 }  // namespace

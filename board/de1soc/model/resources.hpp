@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "params.hpp"
+#include "core/params.hpp"
 
 namespace esoc::fpga {
 

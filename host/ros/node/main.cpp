@@ -1,7 +1,7 @@
 // esoc_lam_node: see mapping_node.hpp. Exit 2 on a bad parameter.
 #include <ros/ros.h>
 
-#include "mapping_node.hpp"
+#include "ros/node/mapping_node.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "esoc_lam");

@@ -1,4 +1,4 @@
-#include "mapping_node.hpp"
+#include "ros/node/mapping_node.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,14 +7,12 @@
 #include <diagnostic_msgs/KeyValue.h>
 #include <geometry_msgs/TransformStamped.h>
 
-#include "args.hpp"
-#include "backend_factory.hpp"
-#include "input_source.hpp"
-#include "param_table.hpp"
-#include "params_flags.hpp"
-#include "ros_messages.hpp"
-#include "serialized_check.hpp"
-#include "summary.hpp"
+#include "core/param_table.hpp"
+#include "io/poses.hpp"
+#include "opencl/backend_factory.hpp"
+#include "ros/ros_messages.hpp"
+#include "ros/serialized_check.hpp"
+#include "core/summary.hpp"
 
 namespace esoc::ros1 {
 namespace {
@@ -77,23 +75,26 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
   text("registered_frame", o.registered_frame);
   std::string mount;
   text("lidar_mount", mount);
-  if (!mount.empty()) o.mount = cli::parse_mount(mount);
+  if (!mount.empty()) {
+    try {
+      o.mount = parse_mount(mount);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("~lidar_mount: ") + e.what());
+    }
+  }
   count("publish_every", o.publish_every);
   count("queue_size", o.queue_size);
   if (nh.hasParam("odom_wait") && (!nh.getParam("odom_wait", o.odom_wait_s) || !(o.odom_wait_s >= 0)))
     throw std::invalid_argument("~odom_wait: expected seconds >= 0");
-  if (o.backend != "opencl" && o.backend != "reference")
-    throw std::invalid_argument("~backend: expected opencl or reference, found '" + o.backend + "'");
-  // The map parameters through the CLI's own parser: the same names, checks and defaults.
-  std::vector<std::string> tokens;
+  check_backend_name(o.backend, "~backend");
+  // The map parameters through the one table: the same names, checks and defaults as the command line's.
+  std::vector<ParamSetting> settings;
   for (const ParamField& f : param_fields()) {
     std::string value;
     text(underscored(f.name).c_str(), value);
-    if (!value.empty()) tokens.insert(tokens.end(), {"--" + std::string(f.name), value});
+    if (!value.empty()) settings.push_back({f.name, value});
   }
-  cli::Args args(tokens, {});
-  o.params = cli::read_params(args);
-  args.finish();
+  o.params = resolve_params(settings);
   if (o.odom_topic.empty() && o.params.registration == Registration::Off)
     throw std::invalid_argument("~odom_topic is empty: without registration the scans need odometry");
   if (!o.imu_topic.empty() && o.odom_topic.empty())
@@ -104,14 +105,13 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
 MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options)
     : private_nh_(private_nh),
       options_(options),
-      pipeline_(options.params, make_engine(options.backend, options.params, [&] {
+      pipeline_(make_pipeline(options.backend, options.params, [&] {
                   OpenClOptions cl;
                   cl.device = options.device;
                   return cl;
                 }())),
       tf_listener_(tf_buffer_),
-      pairing_(options.queue_size, options.odom_wait_s, !options.odom_topic.empty(), !options.imu_topic.empty()),
-      drops_(drop_counts(Counters{}).size(), 0) {
+      pairing_(options.queue_size, options.odom_wait_s, !options.odom_topic.empty(), !options.imu_topic.empty()) {
   map_pub_ = private_nh.advertise<sensor_msgs::PointCloud2>("map", 1, true);
   diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   pose_pub_ = private_nh.advertise<nav_msgs::Odometry>("pose", 10);
@@ -288,11 +288,8 @@ void MappingNode::map_one(PendingScan& scan) {
   }
   ++processed_;
   last_stamp_ = stamp;
-  const auto d = drop_counts(r.counters);
-  for (std::size_t i = 0; i < d.size(); ++i) drops_[i] += d[i].second;
-  if (r.registration.ran && r.registration.fallback) ++fallbacks_;
+  totals_.add(r);
   if (r.registration.odometry_jump) {
-    ++odometry_jumps_;
     ROS_WARN("esoc_lam: %s: the odometry stepped more than %.2f m since the last scan; predicted without it",
              scan.name.c_str(), options_.params.odometry_jump_m);
   }
@@ -379,14 +376,16 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
               kv("time_resets", n(c.time_resets)),
               kv("dropped_time_reset", n(c.dropped_reset)),
               kv("master_reconnections", n(master_watch_ ? master_watch_->reconnections() : 0))};
+  const Summary& totals = totals_.counts();
   if (r && r->registration.ran) {
+    std::size_t fallbacks = 0;
+    for (const auto& [reason, count] : totals.registration.fallbacks) fallbacks += count;
     s.values.push_back(kv("registration_iterations", n(r->registration.iterations)));
     s.values.push_back(kv("registration_fallback", r->registration.fallback ? r->registration.fallback : "no"));
-    s.values.push_back(kv("registration_fallbacks", n(fallbacks_)));
-    s.values.push_back(kv("odometry_jumps", n(odometry_jumps_)));
+    s.values.push_back(kv("registration_fallbacks", n(fallbacks)));
+    s.values.push_back(kv("odometry_jumps", n(totals.registration.odometry_jumps)));
   }
-  static const auto names = drop_counts(Counters{});
-  for (std::size_t i = 0; i < drops_.size(); ++i) s.values.push_back(kv("drops_" + names[i].first, n(drops_[i])));
+  for (const auto& [name, count] : totals.drops) s.values.push_back(kv("drops_" + name, n(count)));
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
   a.status.push_back(s);

@@ -25,10 +25,11 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
-#include "live_pairing.hpp"
-#include "master_watch.hpp"
-#include "pipeline.hpp"
-#include "serialized_message.hpp"
+#include "core/live_pairing.hpp"
+#include "ros/node/master_watch.hpp"
+#include "core/pipeline.hpp"
+#include "core/summary.hpp"
+#include "ros/serialized_message.hpp"
 
 namespace esoc::ros1 {
 
@@ -87,8 +88,8 @@ class MappingNode {
 
   // The worker's own (no lock).
   std::optional<Pose3> mount_;
-  std::size_t processed_ = 0, integrated_ = 0, no_mount_ = 0, failed_ = 0, fallbacks_ = 0, odometry_jumps_ = 0;
-  std::vector<std::uint64_t> drops_;
+  std::size_t processed_ = 0, integrated_ = 0, no_mount_ = 0, failed_ = 0;
+  SummaryBuilder totals_;  // drops and registration over the processed scans
   // The last kLatencyWindow scans, rings: subscription to publication, and
   // the pipeline's share of it (the rest is waiting for the odometry after
   // the scan's stamp, and the queue).

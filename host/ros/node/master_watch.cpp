@@ -1,4 +1,4 @@
-#include "master_watch.hpp"
+#include "ros/node/master_watch.hpp"
 
 #include <chrono>
 #include <string>

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace esoc::cli {
+namespace esoc::app {
 
 struct Output {
   std::string flag;  // "out", "report", ...: for the message
@@ -33,4 +33,4 @@ void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs)
 // `inputs`.
 void check_snapshot_dir(const std::string& dir, const InputFiles& inputs);
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

@@ -1,4 +1,4 @@
-#include "support.hpp"
+#include "support/support.hpp"
 
 #include <sys/wait.h>
 
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "backend_factory.hpp"
+#include "opencl/backend_factory.hpp"
 
 namespace esoc::test {
 
@@ -35,10 +35,10 @@ std::unique_ptr<HashBackend> make_hash(const std::string& name, const Params& pa
   return make_hash_backend(name, params);
 }
 
-Pipeline make_pipeline(const std::string& name, const Params& params) {
+Pipeline pipeline_on(const std::string& name, const Params& params) {
   OpenClOptions options;
   options.onchip = name == "opencl-onchip";
-  return Pipeline(params, make_engine(options.onchip ? "opencl" : name, params, options));
+  return esoc::make_pipeline(options.onchip ? "opencl" : name, params, options);
 }
 
 StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cloud) {

@@ -1,4 +1,4 @@
-#include "motion_prior.hpp"
+#include "core/registration/motion_prior.hpp"
 
 #include <cmath>
 
@@ -28,29 +28,22 @@ Pose3 planar_part(const Pose3& motion) {
 
 }  // namespace
 
-Pose3 MotionPrior::predict(const std::optional<Pose3>& odometry, bool* jumped, PriorSource* source) const {
-  PriorSource ignored;
-  PriorSource& from = source ? *source : ignored;
-  if (jumped) *jumped = false;
+Prior MotionPrior::predict(const std::optional<Pose3>& odometry) const {
   if (!last_) {
-    from = odometry ? PriorSource::Odometry : PriorSource::None;
-    return odometry ? *odometry : Pose3::Identity();
+    if (odometry) return {*odometry, PriorSource::Odometry, false};
+    return {Pose3::Identity(), PriorSource::None, false};
   }
+  bool jumped = false;
   if (odometry && last_odometry_) {
     if (steps_from_last(odometry)) {
-      from = PriorSource::Odometry;
       if (drift_ == OdometryDrift::Planar)
-        return orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry);
-      return orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry));
+        return {orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry), PriorSource::Odometry, false};
+      return {orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry)), PriorSource::Odometry, false};
     }
-    if (jumped) *jumped = true;
+    jumped = true;
   }
-  if (before_last_) {
-    from = PriorSource::Motion;
-    return orthonormal(*last_ * planar_part(before_last_->inverse() * *last_));
-  }
-  from = PriorSource::None;
-  return *last_;
+  if (before_last_) return {orthonormal(*last_ * planar_part(before_last_->inverse() * *last_)), PriorSource::Motion, jumped};
+  return {*last_, PriorSource::None, jumped};
 }
 
 bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry) const {

@@ -9,18 +9,27 @@
 #include <string>
 #include <vector>
 
-#include "input_flags.hpp"
-#include "run_record.hpp"
-#include "scan_source.hpp"
-#include "sequence.hpp"
+#include "io/run_record.hpp"
+#include "core/scan_source.hpp"
+#include "io/sequence.hpp"
 
-namespace esoc::cli {
+namespace esoc::app {
+
+// What to read: a folder (its pose pairing) or a bag (its topics, the mount).
+struct InputSpec {
+  std::string input;  // a folder or (bag true) a bag; empty when neither given nor recorded
+  SequenceOptions sequence;
+  bool bag = false;
+  std::string cloud_topic, odom_topic, imu_topic;
+  std::string lidar_mount;  // "x,y,z,roll,pitch,yaw" (m, degrees); empty: from the bag's /tf_static
+};
+
 
 class Input {
  public:
   // Opens (and checks) the input; `poses_optional`: an input without poses
   // is accepted (registration alone, or ground truth given).
-  Input(const InputFlags& flags, bool poses_optional);
+  Input(const InputSpec& flags, bool poses_optional);
 
   // A new pass over the scans from the first; at most `limit` (0: all).
   std::unique_ptr<ScanSource> scans(std::size_t limit = 0) const;
@@ -42,7 +51,7 @@ class Input {
  private:
   void collect() const;
 
-  InputFlags flags_;
+  InputSpec flags_;
   bool poses_optional_;
   std::unique_ptr<Sequence> sequence_;
   std::string cloud_topic_, odom_topic_;  // a bag's, as resolved
@@ -53,8 +62,5 @@ class Input {
   mutable std::vector<double> times_;
 };
 
-// "x,y,z,roll,pitch,yaw" (metres, degrees) as the LiDAR's pose on the robot;
-// throws UsageError naming --lidar-mount.
-Pose3 parse_mount(const std::string& text);
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

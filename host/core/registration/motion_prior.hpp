@@ -19,8 +19,8 @@
 
 #include <optional>
 
-#include "params.hpp"
-#include "pose.hpp"
+#include "core/params.hpp"
+#include "core/pose.hpp"
 
 namespace esoc {
 
@@ -32,12 +32,18 @@ enum class PriorSource {
   None,      // no motion known yet: the last pose itself
 };
 
+// A prediction: the pose, what it rests on, and whether the odometry's step
+// was ignored as a jump.
+struct Prior {
+  Pose3 pose = Pose3::Identity();
+  PriorSource source = PriorSource::None;
+  bool odometry_jump = false;
+};
+
 class MotionPrior {
  public:
   MotionPrior(double jump_m, OdometryDrift drift) : jump_m_(jump_m), drift_(drift) {}
-  // `jumped` (optional) says whether the odometry's step was ignored;
-  // `source` (optional) what the prediction rests on.
-  Pose3 predict(const std::optional<Pose3>& odometry, bool* jumped = nullptr, PriorSource* source = nullptr) const;
+  Prior predict(const std::optional<Pose3>& odometry) const;
   // The pose the scan was registered at, its odometry if any, and whether
   // the gate triggered on it.
   void update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe);

@@ -1,4 +1,4 @@
-#include "output_paths.hpp"
+#include "app/outputs.hpp"
 
 #include <sys/stat.h>
 
@@ -7,10 +7,10 @@
 #include <optional>
 #include <set>
 
-#include "args.hpp"
-#include "atomic_file.hpp"
+#include "app/usage_error.hpp"
+#include "io/atomic_file.hpp"
 
-namespace esoc::cli {
+namespace esoc::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -99,4 +99,4 @@ void check_snapshot_dir(const std::string& dir, const InputFiles& inputs) {
   sweep_stale_temporaries_in(dir);
 }
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

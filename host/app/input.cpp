@@ -1,27 +1,34 @@
-#include "input_source.hpp"
+#include "app/input.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
-#include "args.hpp"
-#include "folder_source.hpp"
+#include "app/usage_error.hpp"
+#include "io/poses.hpp"
+#include "io/folder_source.hpp"
 #ifdef ESOC_HAVE_ROS
-#include "bag_source.hpp"
+#include "ros/bag_source.hpp"
 #endif
 
-namespace esoc::cli {
+namespace esoc::app {
 namespace {
 
 #ifdef ESOC_HAVE_ROS
-ros1::BagOptions bag_options(const InputFlags& f, bool poses_optional) {
+ros1::BagOptions bag_options(const InputSpec& f, bool poses_optional) {
   ros1::BagOptions o;
   o.path = f.input;
   o.cloud_topic = f.cloud_topic;
   o.odom_topic = f.odom_topic;
   o.imu_topic = f.imu_topic;
-  if (!f.lidar_mount.empty()) o.mount = parse_mount(f.lidar_mount);
+  if (!f.lidar_mount.empty()) {
+    try {
+      o.mount = parse_mount(f.lidar_mount);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--lidar-mount: ") + e.what());
+    }
+  }
   o.poses_optional = poses_optional;
   return o;
 }
@@ -34,28 +41,7 @@ ros1::BagOptions bag_options(const InputFlags& f, bool poses_optional) {
 
 }  // namespace
 
-Pose3 parse_mount(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) {
-    char* end = nullptr;
-    const double d = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end || !std::isfinite(d))
-      throw UsageError("--lidar-mount: '" + part + "' is not a number; expected x,y,z,roll,pitch,yaw (m, degrees)");
-    v.push_back(d);
-  }
-  if (v.size() != 6) throw UsageError("--lidar-mount: expected six numbers x,y,z,roll,pitch,yaw (m, degrees)");
-  const double r = M_PI / 180;
-  Pose3 p = Pose3::Identity();
-  p.linear() = (Eigen::AngleAxisd(v[5] * r, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(v[4] * r, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(v[3] * r, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  p.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return p;
-}
-
-Input::Input(const InputFlags& flags, bool poses_optional) : flags_(flags), poses_optional_(poses_optional) {
+Input::Input(const InputSpec& flags, bool poses_optional) : flags_(flags), poses_optional_(poses_optional) {
   if (!flags.bag) {
     SequenceOptions so = flags.sequence;
     so.poses_optional = poses_optional;
@@ -149,4 +135,4 @@ void Input::record(RunRecord& r) const {
   r.lidar_mount = flags_.lidar_mount;
 }
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "gate.hpp"
-#include "hash_backend.hpp"
-#include "paper_backend.hpp"
-#include "params.hpp"
-#include "pipeline.hpp"
+#include "core/gate.hpp"
+#include "core/hash_backend.hpp"
+#include "core/paper_backend.hpp"
+#include "core/params.hpp"
+#include "core/pipeline.hpp"
 
 namespace esoc {
 inline void PrintTo(Outcome o, std::ostream* os) { *os << outcome_name(o); }
@@ -33,7 +33,7 @@ std::unique_ptr<PaperBackend> make_backend(const std::string& name, const Params
 // The hash engine's backend "reference" or "opencl".
 std::unique_ptr<HashBackend> make_hash(const std::string& name, const Params& params);
 // A pipeline of the engine in params on the named backend.
-Pipeline make_pipeline(const std::string& name, const Params& params);
+Pipeline pipeline_on(const std::string& name, const Params& params);
 
 // Runs the scan stages (scope limiter, scatter, voxel filter) on `cloud`.
 StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cloud);

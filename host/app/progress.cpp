@@ -1,10 +1,10 @@
-#include "progress.hpp"
+#include "app/progress.hpp"
 
 #include <cstdio>
 
 #include <unistd.h>
 
-namespace esoc::cli {
+namespace esoc::app {
 
 Progress::Progress(std::string what, std::size_t total)
     : what_(std::move(what)), total_(total), enabled_(::isatty(STDERR_FILENO) == 1) {}
@@ -17,4 +17,4 @@ void Progress::done() {
   if (enabled_) std::fputs("\r\033[K", stderr);
 }
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <string>
 
-namespace esoc::cli {
+namespace esoc::app {
 
 class Progress {
  public:
@@ -18,4 +18,4 @@ class Progress {
   bool enabled_;
 };
 
-}  // namespace esoc::cli
+}  // namespace esoc::app

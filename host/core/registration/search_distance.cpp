@@ -1,0 +1,25 @@
+#include "core/registration/search_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace esoc {
+
+// Not below the flag, nor below a voxel side, the planes' scale
+// (docs/registration.md, step 3, has the street that needs it).
+SearchDistance::SearchDistance(const Params& params)
+    : least_(std::max(params.registration_distance_m, params.hash_leaf_m)), most_(2.0 * params.hash_leaf_m) {}
+
+double SearchDistance::for_prior(PriorSource source) const {
+  if (source == PriorSource::None) return most_;  // a car may have moved a metre
+  if (deviations_ == 0) return least_;
+  const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
+  return std::clamp(3.0 * sigma, least_, most_);
+}
+
+void SearchDistance::learn(double deviation_m) {
+  deviation_sq_sum_ += deviation_m * deviation_m;
+  ++deviations_;
+}
+
+}  // namespace esoc
