@@ -35,6 +35,18 @@ add_library(esoc::lzf ALIAS esoc_lzf)
 
 include(cmake/FindRosPackages.cmake)
 
+# The default capacities, in one place: the host's parameter defaults
+# (core/params.hpp), the HLS components and the aoc targets all read the
+# header made from these. The hash engine takes the raw capacity after the
+# scope limiter (no decimation) and its own map capacity.
+set(ESOC_RAW_CAPACITY 262144 CACHE STRING "points of one raw scan")
+set(ESOC_INPUT_CAPACITY 16384 CACHE STRING "paper engine: points after the scope limiter (4.3)")
+set(ESOC_QUADRANT_CAPACITY 2048 CACHE STRING "paper engine: points per quadrant")
+set(ESOC_VOXEL_CAPACITY 256 CACHE STRING "paper engine: voxels per quadrant")
+set(ESOC_MAP_CAPACITY 16384 CACHE STRING "paper engine: map points")
+set(ESOC_HASH_MAP_CAPACITY 2097152 CACHE STRING "hash engine: map voxels")
+configure_file(cmake/esoc_capacities.h.in "${PROJECT_BINARY_DIR}/generated/esoc_capacities.h" @ONLY)
+
 add_subdirectory(kernels)
 add_subdirectory(host)
 

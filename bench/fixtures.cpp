@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/hash_engine.hpp"
 #include "opencl/backend_factory.hpp"
 #include "core/param_table.hpp"
 #include "sim/lidar.hpp"
@@ -56,9 +57,7 @@ std::vector<float> ball_cloud(std::size_t n, float radius, std::uint64_t seed) {
 }
 
 Params params_for(const std::string& engine, double range) {
-  Params p = engine_defaults(engine == "hash" ? Engine::Hash : Engine::Paper);
-  p.max_range_m = range;
-  return p;
+  return resolve_params({{"engine", engine}, {"range", exact_text(range)}});
 }
 
 const RegistrationCases& registration_cases() {
@@ -92,7 +91,18 @@ const RegistrationCases& registration_cases() {
 
 Stepper::Stepper(const std::string& backend, const Params& params)
     : params_(params), engine_(make_engine(backend, params)) {
+  if (params.engine == Engine::Hash && params.registration != Registration::Off)
+    registrar_ = std::make_unique<Registrar>(params, static_cast<HashEngine&>(*engine_), hash_backend_maker(backend));
   times_.fill(-1.0);
+}
+
+RegistrationResult Stepper::align(const std::vector<float>& xyz, const Pose3& prior) {
+  if (!registrar_) {
+    RegistrationResult r;
+    r.pose = prior;
+    return r;
+  }
+  return registrar_->register_scan(xyz, Prior{prior, PriorSource::Odometry, false});
 }
 
 void Stepper::step(const std::vector<float>& xyz, const Pose3& pose) {
@@ -104,7 +114,7 @@ void Stepper::step(const std::vector<float>& xyz, const Pose3& pose) {
 }
 
 RegistrationResult Stepper::step_registered(const std::vector<float>& xyz, const Pose3& prior) {
-  const RegistrationResult r = engine_->align(xyz, prior);
+  const RegistrationResult r = align(xyz, prior);
   step(xyz, r.pose);
   return r;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/map_engine.hpp"
+#include "core/registration/registrar.hpp"
 #include "core/pose.hpp"
 
 namespace esoc::bench {
@@ -53,7 +54,7 @@ class Stepper {
   // through `warmup`, the hash engine with synthetic voxels 50 m away.
   void prefill(std::size_t voxels, const ScanSet& warmup);
   // Aligns a scan to the map from `prior` (the map unchanged).
-  RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior) { return engine_->align(xyz, prior); }
+  RegistrationResult align(const std::vector<float>& xyz, const Pose3& prior);
   // Aligns, then runs the scan at the registered pose, as the pipeline does.
   RegistrationResult step_registered(const std::vector<float>& xyz, const Pose3& prior);
   std::vector<float> map() { return engine_->map(Frame::World, last_pose_); }
@@ -65,6 +66,7 @@ class Stepper {
  private:
   Params params_;
   std::unique_ptr<MapEngine> engine_;
+  std::unique_ptr<Registrar> registrar_;  // the hash engine's with registration on
   Pose3 last_pose_ = Pose3::Identity();
   bool started_ = false;
   Counters counters_{};

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "esoc_bench.hpp"
+#include "core/registration/point_choice.hpp"
 #include "fixtures.hpp"
 #include "core/registration/registrar.hpp"
 
@@ -132,7 +133,7 @@ struct PeerInput {
     const RegistrationCases& c = registration_cases();
     PeerInput p;
     p.map = local_map("reference", c.params).map();
-    for (const auto& scan : c.queries.scans) p.points.push_back(registration_points(c.params, scan));
+    for (const auto& scan : c.queries.scans) p.points.push_back(choose_registration_points(c.params, scan).xyz);
     return p;
   }();
   return in;

@@ -15,6 +15,7 @@
 #include "esoc_bench.hpp"
 #include "fixtures.hpp"
 #include "sim/lidar.hpp"
+#include "core/param_table.hpp"
 #include "core/pipeline.hpp"
 #include "sim/street.hpp"
 #include "eval/trajectory_error.hpp"
@@ -31,9 +32,7 @@ constexpr double kKittiElevationError = 0.205;  // degrees
 
 Street make_street(double elevation_error_deg) {
   Street out;
-  out.params = params_for("hash", 30.0);
-  out.params.hash_leaf_m = default_hash_leaf_m(30.0);
-  out.params.floor_z_m = -100;
+  out.params = resolve_params({{"engine", "hash"}, {"range", "30"}, {"floor", "-100"}});
   out.params.elevation_correction_deg = elevation_error_deg;
   const sim::World world = sim::street(1);
   sim::Lidar sensor = sim::sixty_four_beams();

@@ -30,30 +30,21 @@ component hls_avalon_slave_component void esoc_quadrant_scatter(
     hls_avalon_slave_register_argument float scale, hls_avalon_slave_register_argument std::int32_t floor_fixed,
     ihc::stream_out<esoc_p3i>& q1, ihc::stream_out<esoc_p3i>& q2, ihc::stream_out<esoc_p3i>& q3,
     ihc::stream_out<esoc_p3i>& q4, EsocCounterMaster& counters) {
-  std::uint32_t count[4] = {0, 0, 0, 0}, dropped[4] = {0, 0, 0, 0}, floor_cut = 0;
+  esoc_scatter s{};
   for (std::uint32_t i = 0; i < n; ++i) {
-    const esoc_p3i p = esoc_to_fixed(kept.read(), scale);
-    if (p.z < floor_fixed) {
-      ++floor_cut;
-      continue;
-    }
-    const int q = esoc_quadrant(p);
-    if (count[q] == ESOC_QUAD_CAP) {
-      ++dropped[q];
-      continue;
-    }
-    ++count[q];
-    switch (q) {  // the quadrant_selector's one-hot flags q1..q4
-      case 0: q1.write(p); break;
+    esoc_p3i p;
+    switch (esoc_scatter_point(kept.read(), scale, floor_fixed, ESOC_QUAD_CAP, &s, &p)) {
+      case 0: q1.write(p); break;  // the quadrant_selector's one-hot flags q1..q4
       case 1: q2.write(p); break;
       case 2: q3.write(p); break;
-      default: q4.write(p); break;
+      case 3: q4.write(p); break;
+      default: break;  // below the floor, or its quadrant full
     }
   }
-  counters[ESOC_C_FLOOR] = floor_cut;
+  counters[ESOC_C_FLOOR] = s.floor_cut;
   for (int q = 0; q < 4; ++q) {
-    counters[ESOC_C_QUAD_COUNT + q] = count[q];
-    counters[ESOC_C_QUAD_DROP + q] = dropped[q];
+    counters[ESOC_C_QUAD_COUNT + q] = s.count[q];
+    counters[ESOC_C_QUAD_DROP + q] = s.dropped[q];
   }
 }
 

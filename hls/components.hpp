@@ -11,19 +11,20 @@
 #include "HLS/hls.h"
 #include "common/esoc_counters.h"
 #include "common/esoc_point.h"
+#include "generated/esoc_capacities.h"
 
 // Capacities are compile-time constants, as the on-chip memories they size.
 #ifndef ESOC_INPUT_CAP
-#define ESOC_INPUT_CAP 16384u
+#define ESOC_INPUT_CAP ESOC_DEFAULT_INPUT_CAP
 #endif
 #ifndef ESOC_QUAD_CAP
-#define ESOC_QUAD_CAP 2048u
+#define ESOC_QUAD_CAP ESOC_DEFAULT_QUAD_CAP
 #endif
 #ifndef ESOC_VOXEL_CAP
-#define ESOC_VOXEL_CAP 256u
+#define ESOC_VOXEL_CAP ESOC_DEFAULT_VOXEL_CAP
 #endif
 #ifndef ESOC_MAP_CAP
-#define ESOC_MAP_CAP 16384u
+#define ESOC_MAP_CAP ESOC_DEFAULT_MAP_CAP
 #endif
 
 

@@ -9,7 +9,7 @@
 #include "core/pipeline.hpp"
 #include "core/pose.hpp"
 #include "sim/lidar.hpp"
-#include "support.hpp"
+#include "support/support.hpp"
 #include "sim/trajectory.hpp"
 
 namespace esoc::test {
@@ -88,7 +88,7 @@ TEST(HlsComponents, WholeDriveMapsEqualTheReference) {
   sensor.range_noise_m = 0.01;
   std::vector<std::vector<float>> scans;
   for (const auto& pose : poses) scans.push_back(sim::scan(world, pose, sensor, rng));
-  Pipeline ref = make_pipeline("reference", p);
+  Pipeline ref = pipeline_on("reference", p);
   std::vector<Counters> expected;
   for (std::size_t i = 0; i < scans.size(); ++i) expected.push_back(ref.process(i, scans[i], poses[i]).counters);
   Pipeline hls(p, std::make_unique<PaperEngine>(p, std::make_unique<hls::HlsBackend>(p)));

@@ -95,6 +95,7 @@ target_link_libraries(esoc_sim PUBLIC esoc::core)
 # Map quality: error against the truth, coverage, the naive baseline.
 find_package(nanoflann REQUIRED)
 add_library(esoc_eval STATIC
+  eval/camera_truth.cpp
   eval/evaluate.cpp
   eval/nearest.cpp
   eval/quality.cpp
@@ -139,6 +140,7 @@ target_include_directories(esoc_cli_support PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_cli_support PUBLIC esoc::app esoc::core esoc::io)
 
 add_executable(esoc-lam
+  cli/cmd_compile.cpp
   cli/cmd_devices.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_map.cpp

@@ -57,7 +57,7 @@ add_library(esoc::kernel_source ALIAS esoc_kernel_source)
 # The per-point headers, shared by the kernels and the CPU reference.
 add_library(esoc_point_headers INTERFACE)
 add_library(esoc::point_headers ALIAS esoc_point_headers)
-target_include_directories(esoc_point_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(esoc_point_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
 # docs/semantics.md: float work without contraction, so that every backend agrees bit
 # for bit (an FMA rounds once where the kernels round twice). Without errno
 # from math functions, the rounding to integer (esoc_compat.h) is one

@@ -23,18 +23,18 @@ row() {  # label input range [map flags]: evaluate takes the map's settings from
   $lam evaluate "$map" --input "$2" --row "$1" --out "${map%.pcd}.json" | tail -n 1
 }
 for r in 2 5; do
-  row "simulated clean, ${r} m" "$work/clean" "$r" --transform planar
+  row "simulated clean, ${r} m" "$work/clean" "$r" --map-transform planar
   row "simulated clean, hash engine, ${r} m" "$work/clean" "$r" --engine hash --registration off
   row "simulated clean, hash + 6-DoF registration, ${r} m" "$work/clean" "$r" --engine hash
-  row "simulated realistic drift, ${r} m" "$work/drift" "$r" --transform planar
+  row "simulated realistic drift, ${r} m" "$work/drift" "$r" --map-transform planar
   row "simulated realistic drift, hash engine, ${r} m" "$work/drift" "$r" --engine hash --registration off
   row "simulated realistic drift, hash + planar registration, ${r} m" "$work/drift" "$r" --engine hash \
     --registration planar
   row "simulated realistic drift, hash + 6-DoF registration, ${r} m" "$work/drift" "$r" --engine hash
-  row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" "$r" --transform planar
-  row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" "$r" --transform 6dof
-  row "BALM (real), planar, ${r} m" "$balm" "$r" --transform planar
-  row "BALM (real), 6-DoF, ${r} m" "$balm" "$r" --transform 6dof
+  row "simulated 8 deg tilt, planar, ${r} m" "$work/tilted" "$r" --map-transform planar
+  row "simulated 8 deg tilt, 6-DoF, ${r} m" "$work/tilted" "$r" --map-transform 6dof
+  row "BALM (real), planar, ${r} m" "$balm" "$r" --map-transform planar
+  row "BALM (real), 6-DoF, ${r} m" "$balm" "$r" --map-transform 6dof
   row "BALM (real), hash engine, ${r} m" "$balm" "$r" --engine hash --registration off
   row "BALM (real), hash + 6-DoF registration, ${r} m" "$balm" "$r" --engine hash
 done

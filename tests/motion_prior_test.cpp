@@ -23,31 +23,31 @@ TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
   prior.update(keyframe, at(1, 0, 0.1), true);
   // A skipped scan whose registration moved it 3 cm: not carried on.
   prior.update(at(1.13, 0.0, 0.12), at(1.1, 0, 0.1), false);
-  PriorSource source = PriorSource::None;
   const Pose3 odometry = at(1.2, 0, 0.1);
-  EXPECT_TRUE(near(prior.predict(odometry, nullptr, &source), keyframe * (at(1, 0, 0.1).inverse() * odometry)));
-  EXPECT_EQ(source, PriorSource::Odometry);
+  const Prior p = prior.predict(odometry);
+  EXPECT_TRUE(near(p.pose, keyframe * (at(1, 0, 0.1).inverse() * odometry)));
+  EXPECT_EQ(p.source, PriorSource::Odometry);
   // A keyframe moves the count on.
   const Pose3 next = at(1.21, 0.01, 0.1);
   prior.update(next, odometry, true);
-  EXPECT_TRUE(near(prior.predict(at(1.3, 0, 0.1)), next * (odometry.inverse() * at(1.3, 0, 0.1))));
+  EXPECT_TRUE(near(prior.predict(at(1.3, 0, 0.1)).pose, next * (odometry.inverse() * at(1.3, 0, 0.1))));
 }
 
 TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
   MotionPrior prior(kJump, OdometryDrift::Planar);
   prior.update(at(0, 0, 0), at(0, 0, 0), true);
   prior.update(at(0.1, 0, 0), at(0.1, 0, 0), true);
-  bool jumped = false;
-  PriorSource source = PriorSource::None;
   const Pose3 reset = at(10, 0, 0);  // the odometry starts over elsewhere
-  EXPECT_TRUE(near(prior.predict(reset, &jumped, &source), at(0.2, 0, 0)));  // the last motion again
-  EXPECT_TRUE(jumped);
-  EXPECT_EQ(source, PriorSource::Motion);
+  const Prior jump = prior.predict(reset);
+  EXPECT_TRUE(near(jump.pose, at(0.2, 0, 0)));  // the last motion again
+  EXPECT_TRUE(jump.odometry_jump);
+  EXPECT_EQ(jump.source, PriorSource::Motion);
   const Pose3 registered = at(0.19, 0, 0);
   prior.update(registered, reset, false);  // skipped, yet the count starts here
-  EXPECT_TRUE(near(prior.predict(at(10.1, 0, 0), &jumped, &source), registered * at(0.1, 0, 0)));
-  EXPECT_FALSE(jumped);
-  EXPECT_EQ(source, PriorSource::Odometry);
+  const Prior after = prior.predict(at(10.1, 0, 0));
+  EXPECT_TRUE(near(after.pose, registered * at(0.1, 0, 0)));
+  EXPECT_FALSE(after.odometry_jump);
+  EXPECT_EQ(after.source, PriorSource::Odometry);
 }
 
 // A tilted sensor on a ground robot, its keyframe registered off its
@@ -68,7 +68,7 @@ TEST(MotionPrior, WithPlanarDriftOnlyTheCorrectionsXYAndYawCarryOn) {
   for (const OdometryDrift drift : {OdometryDrift::Planar, OdometryDrift::SixDof}) {
     MotionPrior prior(kJump, drift);
     prior.update(keyframe, odometry, true);
-    const Pose3 got = prior.predict(next);
+    const Pose3 got = prior.predict(next).pose;
     if (drift == OdometryDrift::SixDof) {
       EXPECT_TRUE(near(got, keyframe * (odometry.inverse() * next)));
       continue;
@@ -82,13 +82,14 @@ TEST(MotionPrior, WithPlanarDriftOnlyTheCorrectionsXYAndYawCarryOn) {
 
 TEST(MotionPrior, WithoutOdometryTheLastScanToScanMotionRepeats) {
   MotionPrior prior(kJump, OdometryDrift::Planar);
-  PriorSource source = PriorSource::Odometry;
-  EXPECT_TRUE(near(prior.predict(std::nullopt, nullptr, &source), Pose3::Identity()));
-  EXPECT_EQ(source, PriorSource::None);
+  const Prior first = prior.predict(std::nullopt);
+  EXPECT_TRUE(near(first.pose, Pose3::Identity()));
+  EXPECT_EQ(first.source, PriorSource::None);
   prior.update(at(0, 0, 0), std::nullopt, true);
   prior.update(at(0.1, 0, 0.05), std::nullopt, false);  // skipped scans count for the velocity
-  EXPECT_TRUE(near(prior.predict(std::nullopt, nullptr, &source), at(0.1, 0, 0.05) * at(0.1, 0, 0.05)));
-  EXPECT_EQ(source, PriorSource::Motion);
+  const Prior again = prior.predict(std::nullopt);
+  EXPECT_TRUE(near(again.pose, at(0.1, 0, 0.05) * at(0.1, 0, 0.05)));
+  EXPECT_EQ(again.source, PriorSource::Motion);
 }
 
 }  // namespace

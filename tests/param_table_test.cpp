@@ -55,7 +55,7 @@ TEST(ParamTable, BadValuesAreRefusedNamingWhatWasExpected) {
   Params p;
   EXPECT_THROW(field("range").set(p, "2m"), std::invalid_argument);
   EXPECT_THROW(field("map-capacity").set(p, "1.5"), std::invalid_argument);
-  EXPECT_THROW(field("transform").set(p, "3d"), std::invalid_argument);
+  EXPECT_THROW(field("map-transform").set(p, "3d"), std::invalid_argument);
   EXPECT_THROW(field("engine").set(p, "octree"), std::invalid_argument);
 }
 
@@ -64,7 +64,7 @@ TEST(ParamTable, AFlagTheEngineDoesNotUseIsAUsageErrorNamingIt) {
   EXPECT_NE(run("map --input x --out y --engine hash --quadrant-capacity 7").find(
                 "--quadrant-capacity is a paper engine parameter; --engine hash does not use it"),
             std::string::npos);
-  EXPECT_NE(run("map --input x --out y --engine hash --transform 6dof").find("--transform is a paper engine"),
+  EXPECT_NE(run("map --input x --out y --engine hash --map-transform 6dof").find("--map-transform is a paper engine"),
             std::string::npos);
   EXPECT_NE(run("map --input x --out y --leaf 0.2").find("--leaf is a hash engine parameter; --engine paper"),
             std::string::npos);

@@ -155,6 +155,4 @@ TEST(Registration, AWeaklySeenRollIsWeighedAsTheScansInformationAgainstThePriors
 }
 
 }  // namespace
-
-}  // namespace
 }  // namespace esoc::test

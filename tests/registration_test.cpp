@@ -7,6 +7,7 @@
 
 #include "sim/lidar.hpp"
 #include "sim/trajectory.hpp"
+#include "core/registration/point_choice.hpp"
 #include "support/registration.hpp"
 #include "support/support.hpp"
 
@@ -23,7 +24,7 @@ TEST(Registration, SystemsAndPosesAreEqualOnBothBackends) {
   std::uniform_real_distribution<double> d(-0.04, 0.04), a(-1.0, 1.0);
   for (int k = 0; k < 4; ++k) {
     const Pose3 truth = loop[5 + 4 * k];
-    const std::vector<float> points = registration_points(p, scan_at(world, truth, 200 + k, 0.02));
+    const std::vector<float> points = choose_registration_points(p, scan_at(world, truth, 200 + k, 0.02)).xyz;
     ref->backend().set_registration_points(points);
     cl->backend().set_registration_points(points);
     const Pose3 at = moved(truth, d(rng), d(rng), d(rng), a(rng), a(rng), a(rng));

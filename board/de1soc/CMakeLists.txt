@@ -37,11 +37,13 @@ message(STATUS "esoc-lam: aoc found at ${ESOC_AOC}; board ${ESOC_AOC_BOARD}")
 set(kernels "${PROJECT_SOURCE_DIR}/kernels")
 # The paper's capacities unless configured otherwise; no -fp-relaxed or -fpc,
 # which would reorder or fuse float operations and break bit-exactness.
-set(ESOC_AOC_CAPACITIES -DESOC_INPUT_CAP=16384u -DESOC_QUAD_CAP=2048u -DESOC_VOXEL_CAP=256u -DESOC_MAP_CAP=16384u
-    CACHE STRING "capacity definitions the paper bitstream is built with")
-# The hash engine's defaults (input = raw capacity, 2^21 map voxels).
-set(ESOC_AOC_HASH_CAPACITIES -DESOC_INPUT_CAP=262144u -DESOC_QUAD_CAP=2048u -DESOC_VOXEL_CAP=256u
-    -DESOC_MAP_CAP=2097152u CACHE STRING "capacity definitions the hash bitstream is built with")
+# The host's default capacities (the root CMakeLists.txt), so that a
+# bitstream takes the parameters a run has without capacity flags.
+set(ESOC_AOC_CAPACITIES -DESOC_INPUT_CAP=${ESOC_INPUT_CAPACITY}u -DESOC_QUAD_CAP=${ESOC_QUADRANT_CAPACITY}u
+    -DESOC_VOXEL_CAP=${ESOC_VOXEL_CAPACITY}u -DESOC_MAP_CAP=${ESOC_MAP_CAPACITY}u)
+# The hash engine's (input = raw capacity).
+set(ESOC_AOC_HASH_CAPACITIES -DESOC_INPUT_CAP=${ESOC_RAW_CAPACITY}u -DESOC_QUAD_CAP=${ESOC_QUADRANT_CAPACITY}u
+    -DESOC_VOXEL_CAP=${ESOC_VOXEL_CAPACITY}u -DESOC_MAP_CAP=${ESOC_HASH_MAP_CAPACITY}u)
 
 # Emulator, report and hardware targets of one program: paper (esoc_aocx,
 # esoc_aoc_report, esoc_aocx_emulator, as before) or hash (esoc_hash_aocx, ...).

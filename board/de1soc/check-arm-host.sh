@@ -26,8 +26,8 @@ rm -rf "$work" && mkdir -p "$work"
 build/host/esoc-lam simulate --out "$work/seq" --scans 200 --seed 2 --range-noise 0.01 --tilt 3 > /dev/null
 status=0
 for transform in planar 6dof; do
-  build/host/esoc-lam map --backend reference --transform "$transform" --input "$work/seq" --out "$work/x86-$transform.pcd" > /dev/null
-  qemu-arm build-arm/host/esoc-lam map --backend reference --transform "$transform" --input "$work/seq" \
+  build/host/esoc-lam map --backend reference --map-transform "$transform" --input "$work/seq" --out "$work/x86-$transform.pcd" > /dev/null
+  qemu-arm build-arm/host/esoc-lam map --backend reference --map-transform "$transform" --input "$work/seq" \
     --out "$work/arm-$transform.pcd" > "$work/arm-$transform.txt"
   if cmp -s "$work/x86-$transform.pcd" "$work/arm-$transform.pcd"; then
     echo "armhf host under qemu: $transform map equals the x86 map bit for bit ($(grep '^map:' "$work/arm-$transform.txt"))"

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.hpp"
+#include "eval/camera_truth.hpp"
 #include "io/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "eval/evaluate.hpp"
@@ -131,12 +132,7 @@ int run_evaluate(const std::vector<std::string>& given) {
     app::input_files({map_path, world_path, gt_path, calib_path})(each);
   });
   std::vector<Pose3> truth = gt_path.empty() ? opened.poses() : truth_poses(opened, in, gt_path);
-  if (!calib_path.empty()) {
-    // KITTI's truth is its camera's: the LiDAR's pose is Tr^-1 T Tr, in the
-    // LiDAR's frame at the first pose.
-    const Pose3 tr = read_kitti_calibration(calib_path);
-    for (Pose3& t : truth) t = tr.inverse() * t * tr;
-  }
+  if (!calib_path.empty()) truth = eval::lidar_truth(truth, read_kitti_calibration(calib_path));  // KITTI's is its camera's
   std::vector<Pose3> odometry = opened.has_poses() ? opened.poses() : truth;
   // The scans the map was made from: the record's (a run with --max-scans
   // made fewer), unless a gate flag asks what another gate would have mapped.

@@ -75,12 +75,12 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("match", Paper, "M", match_m, "map update match tolerance per axis"),
       ESOC_COUNT("quadrant-capacity", Paper, "N", quadrant_capacity, "points per quadrant"),
       ESOC_COUNT("voxel-capacity", Paper, "N", voxel_capacity, "voxels per quadrant"),
-      {"transform", ParamGroup::Paper, "planar|6dof",
+      {"map-transform", ParamGroup::Paper, "planar|6dof",
        "map transform: planar (the paper) or the full relative pose (tilted sensors)", false,
-       [](const Params& p) { return std::string(p.six_dof ? "6dof" : "planar"); },
+       [](const Params& p) { return std::string(p.map_transform_6dof ? "6dof" : "planar"); },
        [](Params& p, const std::string& t) {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
-         p.six_dof = t == "6dof";
+         p.map_transform_6dof = t == "6dof";
        }},
       ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side; beyond 10 m of range, range / 100 unless given"),
       ESOC_COUNT("min-points", Hash, "N", hash_min_points,

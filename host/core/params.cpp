@@ -105,7 +105,7 @@ double default_hash_leaf_m(double max_range_m) { return std::max(Params{}.hash_l
 Params hash_engine_defaults(Params p) {
   p.engine = Engine::Hash;
   p.input_capacity = p.raw_capacity;
-  p.map_capacity = 1u << 21;
+  p.map_capacity = ESOC_DEFAULT_HASH_MAP_CAP;
   p.registration = Registration::SixDof;
   return p;
 }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "generated/esoc_capacities.h"
+
 namespace esoc {
 
 enum class Engine {
@@ -56,15 +58,15 @@ struct Params {
   double elevation_correction_deg = 0.0;
   double neighbour_m = 0.100;        // voxel neighbourhood per axis (4.3.3)
   double match_m = 0.035;            // map match tolerance per axis (4.3.4)
-  std::uint32_t raw_capacity = 262144;     // points of one raw scan (device buffer)
-  std::uint32_t input_capacity = 16384;    // after the scope limiter (4.3)
-  std::uint32_t quadrant_capacity = 2048;  // per quadrant
-  std::uint32_t voxel_capacity = 256;      // voxels per quadrant
-  std::uint32_t map_capacity = 16384;      // map points
+  std::uint32_t raw_capacity = ESOC_DEFAULT_RAW_CAP;        // points of one raw scan (device buffer)
+  std::uint32_t input_capacity = ESOC_DEFAULT_INPUT_CAP;    // after the scope limiter (4.3)
+  std::uint32_t quadrant_capacity = ESOC_DEFAULT_QUAD_CAP;  // per quadrant
+  std::uint32_t voxel_capacity = ESOC_DEFAULT_VOXEL_CAP;    // voxels per quadrant
+  std::uint32_t map_capacity = ESOC_DEFAULT_MAP_CAP;        // map points
   double gate_translation_m = 0.10;  // gate per axis (4.2.2)
   double gate_rotation_deg = 1.0;    // gate on yaw (4.2.2)
   double revisit_m = 0.10;           // revisit radius per axis (semantics step 1)
-  bool six_dof = false;              // map transform: planar (paper) or full 6-DoF
+  bool map_transform_6dof = false;   // paper engine map transform: planar (the paper) or the full relative pose
   double hash_leaf_m = 0.10;         // hash engine: voxel side (the paper's 100 mm neighbourhood)
   // Hash engine: a new voxel of fewer points, next to a voxel of the scan with
   // at least this many, is taken for range outliers of that surface and stays

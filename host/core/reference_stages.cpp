@@ -100,26 +100,18 @@ void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffer
 
 void quadrant_scatter(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
-  std::uint32_t count[4] = {0, 0, 0, 0}, dropped[4] = {0, 0, 0, 0}, floor_cut = 0;
+  esoc_scatter s{};
   const float scale = p.scale_f();
   const esoc_i32 floor_fixed = p.floor_fixed();
   for (std::uint32_t i = 0; i < c[ESOC_C_KEPT]; ++i) {
-    const esoc_p3i v = esoc_to_fixed(load(b.kept, i), scale);
-    if (v.z < floor_fixed) {
-      ++floor_cut;
-      continue;
-    }
-    const int q = esoc_quadrant(v);
-    if (count[q] == p.quadrant_capacity) {
-      ++dropped[q];
-      continue;
-    }
-    store(b.quadrants, std::size_t{p.quadrant_capacity} * q + count[q]++, v);
+    esoc_p3i v;
+    const int q = esoc_scatter_point(load(b.kept, i), scale, floor_fixed, p.quadrant_capacity, &s, &v);
+    if (q >= 0) store(b.quadrants, std::size_t{p.quadrant_capacity} * q + s.count[q] - 1, v);
   }
-  c[ESOC_C_FLOOR] = floor_cut;
+  c[ESOC_C_FLOOR] = s.floor_cut;
   for (int q = 0; q < 4; ++q) {
-    c[ESOC_C_QUAD_COUNT + q] = count[q];
-    c[ESOC_C_QUAD_DROP + q] = dropped[q];
+    c[ESOC_C_QUAD_COUNT + q] = s.count[q];
+    c[ESOC_C_QUAD_DROP + q] = s.dropped[q];
   }
 }
 

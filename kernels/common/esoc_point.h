@@ -65,6 +65,33 @@ ESOC_FN int esoc_quadrant(esoc_p3i p) {
   return p.y >= 0 ? 1 : 2;
 }
 
+/* Quadrant scatter's counts over one scan (4.3.2, semantics step 3). */
+typedef struct {
+  esoc_u32 count[4];   /* points in each quadrant's memory */
+  esoc_u32 dropped[4]; /* points a full quadrant could not take */
+  esoc_u32 floor_cut;  /* points below the floor */
+} esoc_scatter;
+
+/* One kept point through the scatter: its fixed-point form in *p and the
+ * quadrant whose memory takes it (at index count[q] - 1), or -1 when it is
+ * below the floor or its quadrant holds `capacity` points already (counted
+ * in *s either way). Input order is kept within each quadrant. */
+ESOC_FN int esoc_scatter_point(esoc_p3f v, float scale, esoc_i32 floor_fixed, esoc_u32 capacity, esoc_scatter *s,
+                               esoc_p3i *p) {
+  *p = esoc_to_fixed(v, scale);
+  if (p->z < floor_fixed) {
+    ++s->floor_cut;
+    return -1;
+  }
+  int q = esoc_quadrant(*p);
+  if (s->count[q] == capacity) {
+    ++s->dropped[q];
+    return -1;
+  }
+  ++s->count[q];
+  return q;
+}
+
 ESOC_FN esoc_i32 esoc_abs_diff(esoc_i32 a, esoc_i32 b) { return a > b ? a - b : b - a; }
 
 /* Voxel filter (4.3.3): per-axis neighbourhood of the anchor, inclusive. */

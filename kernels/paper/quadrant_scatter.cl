@@ -5,26 +5,15 @@
 ESOC_TASK __kernel void quadrant_scatter(__global const float *restrict kept, float scale, int floor_fixed,
                                          __global int *restrict quadrants, __global uint *restrict counters) {
   uint n = counters[ESOC_C_KEPT];
-  uint count[4] = {0, 0, 0, 0};
-  uint dropped[4] = {0, 0, 0, 0};
-  uint floor_cut = 0;
+  esoc_scatter s = {{0, 0, 0, 0}, {0, 0, 0, 0}, 0};
   for (uint i = 0; i < n; ++i) {
-    esoc_p3i p = esoc_to_fixed(esoc_load_p3f(kept, i), scale);
-    if (p.z < floor_fixed) {
-      ++floor_cut;
-      continue;
-    }
-    int q = esoc_quadrant(p);
-    if (count[q] < ESOC_QUAD_CAP) {
-      esoc_store_p3i(quadrants, (uint)q * ESOC_QUAD_CAP + count[q], p);
-      ++count[q];
-    } else {
-      ++dropped[q];
-    }
+    esoc_p3i p;
+    int q = esoc_scatter_point(esoc_load_p3f(kept, i), scale, floor_fixed, ESOC_QUAD_CAP, &s, &p);
+    if (q >= 0) esoc_store_p3i(quadrants, (uint)q * ESOC_QUAD_CAP + s.count[q] - 1, p);
   }
-  counters[ESOC_C_FLOOR] = floor_cut;
+  counters[ESOC_C_FLOOR] = s.floor_cut;
   for (int q = 0; q < 4; ++q) {
-    counters[ESOC_C_QUAD_COUNT + q] = count[q];
-    counters[ESOC_C_QUAD_DROP + q] = dropped[q];
+    counters[ESOC_C_QUAD_COUNT + q] = s.count[q];
+    counters[ESOC_C_QUAD_DROP + q] = s.dropped[q];
   }
 }
