@@ -18,6 +18,8 @@ foreach(name
     sequence_test
     real_data_test
     cli_test
+    cli_kill_test
+    cli_registration_test
     param_table_test
     run_record_test
     render_test
@@ -48,7 +50,9 @@ target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main
 gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
 # The command-line tests run the built binary.
-add_dependencies(cli_test esoc-lam)
+foreach(name cli_test cli_kill_test cli_registration_test)
+  add_dependencies(${name} esoc-lam)
+endforeach()
 
 # The ROS parts (when built with ROS): bags written through the rosbag API.
 if(ESOC_ROS)

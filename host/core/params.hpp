@@ -14,10 +14,9 @@ enum class Engine {
 };
 
 // Registration keeps the prior when fewer scan points than this (or than
-// 5 % of them) find a plane: too little of the scan sees the map. With 50,
-// BALM's sparse 5 m scans (0-210 correspondences) took a 4 cm, 0.4 degree
-// false correction that every later prior carried: 47.5 % of the map off its
-// surface against 0.22 % without registration; with 200 they fall back.
+// 5 % of them) find a plane: too little of the scan sees the map, and a
+// false correction would carry into every later prior (docs/registration.md,
+// "Why the thresholds are what they are").
 constexpr std::uint32_t kMinCorrespondences = 200;
 
 // What an odometry's error can be: it decides what of the correction

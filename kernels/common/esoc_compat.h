@@ -65,9 +65,9 @@ typedef std::uint64_t esoc_u64;
 /* semantics step 3: round half to even, for |v| < 2^31, from the truncating
  * float-to-int conversion: v minus its integer part is exact, and the tie rule
  * is a select. No libm call, no double logic on the FPGA, and no branches on
- * PoCL 3.1, which expands convert_int_rte and rint into branches (this form
- * made hash_points 0.45 -> 0.34 ms per 5 m scan there). The form for OpenCL
- * C, i++ and compilers other than GCC. */
+ * PoCL 3.1, which expands convert_int_rte and rint into branches
+ * (docs/performance.md has the figure). The form for OpenCL C, i++ and
+ * compilers other than GCC. */
 ESOC_FN esoc_i32 esoc_round_by_truncation(float v) {
   esoc_i32 t = (esoc_i32)v;
   float f = v - (float)t; /* in (-1, 1) */
