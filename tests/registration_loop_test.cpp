@@ -100,7 +100,7 @@ TEST(Registration, TheRealisticLoopsMapIsAtLeastFiveTimesBetter) {
 // Within 2 m a scan sees a wall and a table: what registration solves there
 // is noisy, and must not add up from scan to scan (the prior counts the
 // odometry from the last keyframe and keeps its height, roll and pitch,
-// motion_prior.hpp), nor slide where a voxel face cuts a wall
+// core/registration/motion_prior.hpp), nor slide where a voxel face cuts a wall
 // (esoc_fit_plane).
 TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
   const RealisticLoop loop;
