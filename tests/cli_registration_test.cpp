@@ -31,13 +31,6 @@ namespace fs = std::filesystem;
 using Result = CliResult;
 Result run(const std::string& args) { return run_cli(args); }
 
-// A short simulated sequence, made once per test.
-std::string simulated(const std::string& name, int scans) {
-  const std::string dir = temp_dir(name) + "/seq";
-  const Result r = run("simulate --out " + dir + " --scans " + std::to_string(scans) + " --seed 4");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return dir;
-}
 
 TEST(CliRegistration, ASequenceWithoutPosesMapsWithRegistrationAloneAndIsScored) {
   const std::string seq = simulated("noposes", 120);

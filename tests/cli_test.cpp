@@ -30,13 +30,6 @@ namespace fs = std::filesystem;
 using Result = CliResult;
 Result run(const std::string& args) { return run_cli(args); }
 
-// A short simulated sequence, made once per test.
-std::string simulated(const std::string& name, int scans) {
-  const std::string dir = temp_dir(name) + "/seq";
-  const Result r = run("simulate --out " + dir + " --scans " + std::to_string(scans) + " --seed 4");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return dir;
-}
 
 TEST(Cli, MapWritesTheSameMapOnBothBackendsAndAReport) {
   const std::string seq = simulated("sim", 90);

@@ -126,4 +126,11 @@ Params small_capacities() {
   return p;
 }
 
+std::string simulated(const std::string& name, int scans) {
+  const std::string dir = temp_dir(name) + "/seq";
+  const CliResult r = run_cli("simulate --out " + dir + " --scans " + std::to_string(scans) + " --seed 4");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return dir;
+}
+
 }  // namespace esoc::test

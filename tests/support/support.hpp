@@ -51,6 +51,10 @@ struct CliResult {
 };
 CliResult run_cli(const std::string& args);
 
+// A short simulated room sequence (seed 4) of `scans` scans, in a fresh
+// folder named for the test.
+std::string simulated(const std::string& name, int scans);
+
 // The tests' scratch root: in the build tree, so that two builds' suites
 // running at once (CI's clone beside a working tree) never share files.
 std::string scratch_root();
