@@ -5,6 +5,7 @@
 #include <random>
 
 #include "eval/trajectory_error.hpp"
+#include "core/param_table.hpp"
 #include "io/sequence.hpp"
 #include "support/registration.hpp"
 #include "support/support.hpp"
@@ -96,12 +97,9 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
 // drifts in all six directions.
 TEST(Registration, BalmsDriftedPosesAreRecoveredWithTheWallsInView) {
   const Balm balm("balm_indoor_15m");
-  Params p = reg_params();
-  p.max_range_m = 15;
-  p.map_capacity = 1 << 20;
-  p.floor_z_m = -100;
-  p.odometry_drift = OdometryDrift::SixDof;
-  p.registration_degeneracy = default_registration_degeneracy(p.odometry_drift);
+  // As the command line maps it with these flags (the 5 m tests' voxel side).
+  const Params p = resolve_params({{"engine", "hash"}, {"range", "15"}, {"leaf", "0.1"}, {"map-capacity", "1048576"},
+                                   {"floor", "-100"}, {"odometry-drift", "6dof"}});
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);
