@@ -64,7 +64,7 @@ const RegistrationCases& registration_cases() {
   static RegistrationCases cases = [] {
     RegistrationCases c;
     c.params = params_for("hash", 5.0);
-    c.params.registration = Registration::SixDof;
+    c.params.registration.mode = Registration::SixDof;
     const sim::World world = sim::furnished_room(1);
     const std::vector<Pose3> loop = sim::loop_around_table(sim::Drive{});
     std::mt19937_64 rng(7);
@@ -91,7 +91,7 @@ const RegistrationCases& registration_cases() {
 
 Stepper::Stepper(const std::string& backend, const Params& params)
     : params_(params), engine_(make_engine(backend, params)) {
-  if (params.engine == Engine::Hash && params.registration != Registration::Off)
+  if (params.engine == Engine::Hash && params.registration.mode != Registration::Off)
     registrar_ = std::make_unique<Registrar>(params, static_cast<HashEngine&>(*engine_), hash_backend_maker(backend));
   times_.fill(-1.0);
 }
@@ -127,9 +127,9 @@ void Stepper::prefill(std::size_t voxels, const ScanSet& warmup) {
   // Grids of cell centres one voxel apart, in scope and above the floor cut,
   // seen from poses 100 m and more from the loop: one new voxel per centre,
   // each repeated to the minimum points a voxel needs.
-  const double leaf = params_.hash_leaf_m, half = 0.95 * params_.max_range_m / std::sqrt(3.0);
+  const double leaf = params_.hash.leaf_m, half = 0.95 * params_.scan.max_range_m / std::sqrt(3.0);
   const int side = static_cast<int>(2 * half / leaf), height = static_cast<int>(half / leaf);
-  const std::size_t repeat = params_.hash_min_points, max_cells = params_.input_capacity / repeat;
+  const std::size_t repeat = params_.hash.min_points, max_cells = params_.scan.input_capacity / repeat;
   for (int chunk = 0; map_size() < voxels; ++chunk) {
     std::vector<float> grid;
     std::size_t cells = 0;

@@ -77,7 +77,7 @@ Stepper local_map(const std::string& backend, const Params& params) {
 void esoc_align(benchmark::State& state, std::string backend, double degeneracy) {
   const RegistrationCases& c = registration_cases();
   Params params = c.params;
-  params.registration_degeneracy = degeneracy;
+  params.registration.degeneracy = degeneracy;
   Stepper s = local_map(backend, params);
   std::vector<Pose3> got;
   double fallbacks = 0, iterations = 0;
@@ -133,7 +133,7 @@ struct PeerInput {
     const RegistrationCases& c = registration_cases();
     PeerInput p;
     p.map = local_map("reference", c.params).map();
-    for (const auto& scan : c.queries.scans) p.points.push_back(choose_registration_points(c.params, scan).xyz);
+    for (const auto& scan : c.queries.scans) p.points.push_back(choose_registration_points(c.params.scan, c.params.registration.points, scan).xyz);
     return p;
   }();
   return in;

@@ -33,7 +33,7 @@ constexpr double kKittiElevationError = 0.205;  // degrees
 Street make_street(double elevation_error_deg) {
   Street out;
   out.params = resolve_params({{"engine", "hash"}, {"range", "30"}, {"floor", "-100"}});
-  out.params.elevation_correction_deg = elevation_error_deg;
+  out.params.scan.elevation_correction_deg = elevation_error_deg;
   const sim::World world = sim::street(1);
   sim::Lidar sensor = sim::sixty_four_beams();
   sensor.range_noise_m = 0.02;

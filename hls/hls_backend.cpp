@@ -16,10 +16,10 @@ void check_capacity(const char* name, std::uint32_t param, std::uint32_t built) 
 }  // namespace
 
 HlsBackend::HlsBackend(const Params& params) : params_(params), taps_(allocate_buffers(params)) {
-  check_capacity("ESOC_INPUT_CAP", params.input_capacity, ESOC_INPUT_CAP);
-  check_capacity("ESOC_QUAD_CAP", params.quadrant_capacity, ESOC_QUAD_CAP);
-  check_capacity("ESOC_VOXEL_CAP", params.voxel_capacity, ESOC_VOXEL_CAP);
-  check_capacity("ESOC_MAP_CAP", params.map_capacity, ESOC_MAP_CAP);
+  check_capacity("ESOC_INPUT_CAP", params.scan.input_capacity, ESOC_INPUT_CAP);
+  check_capacity("ESOC_QUAD_CAP", params.paper.quadrant_capacity, ESOC_QUAD_CAP);
+  check_capacity("ESOC_VOXEL_CAP", params.paper.voxel_capacity, ESOC_VOXEL_CAP);
+  check_capacity("ESOC_MAP_CAP", params.scan.map_capacity, ESOC_MAP_CAP);
   if (params.engine != Engine::Paper) throw std::invalid_argument("the HLS components implement the paper's engine only");
   if (g_instance) throw std::logic_error("one HlsBackend at a time: the map handler's memory is static");
   g_instance = true;
@@ -33,7 +33,7 @@ void HlsBackend::scope_limit(const float* xyz, std::uint32_t n) {
   static float none = 0;
   EsocRawMaster raw(n ? const_cast<float*>(xyz) : &none, static_cast<int>(sizeof(float) * (n ? 3 * n : 1)));
   EsocCounterMaster counters(taps_.counters.data(), sizeof(taps_.counters));
-  esoc_scope_limit(raw, n, params_.max_range_sq(), kept_, counters);
+  esoc_scope_limit(raw, n, params_.scan.max_range_sq(), kept_, counters);
 }
 
 void HlsBackend::quadrant_scatter() {
@@ -45,7 +45,7 @@ void HlsBackend::quadrant_scatter() {
     in.write(p);
   }
   EsocCounterMaster counters(taps_.counters.data(), sizeof(taps_.counters));
-  esoc_quadrant_scatter(in, n, params_.scale_f(), params_.floor_fixed(), quadrants_[0], quadrants_[1], quadrants_[2],
+  esoc_quadrant_scatter(in, n, params_.scan.scale_f(), params_.scan.floor_fixed(), quadrants_[0], quadrants_[1], quadrants_[2],
                         quadrants_[3], counters);
 }
 
@@ -55,16 +55,16 @@ void HlsBackend::voxel_filter() {
     const std::uint32_t n = taps_.counters[ESOC_C_QUAD_COUNT + q];
     for (std::uint32_t i = 0; i < n; ++i) {
       const esoc_p3i p = quadrants_[q].read();
-      const std::size_t at = 3 * (std::size_t{params_.quadrant_capacity} * q + i);
+      const std::size_t at = 3 * (std::size_t{params_.paper.quadrant_capacity} * q + i);
       taps_.quadrants[at] = p.x, taps_.quadrants[at + 1] = p.y, taps_.quadrants[at + 2] = p.z;
       in.write(p);
     }
     EsocCounterMaster counters(taps_.counters.data(), sizeof(taps_.counters));
     ihc::stream_out<esoc_p3i> voxels;
-    esoc_voxel_filter(in, n, q, params_.neighbour_fixed(), voxels, counters);
+    esoc_voxel_filter(in, n, q, params_.paper.neighbour_fixed(params_.scan), voxels, counters);
     for (std::uint32_t v = 0; v < taps_.counters[ESOC_C_VOXEL_COUNT + q]; ++v) {
       const esoc_p3i p = voxels.read();
-      const std::size_t at = 3 * (std::size_t{params_.voxel_capacity} * q + v);
+      const std::size_t at = 3 * (std::size_t{params_.paper.voxel_capacity} * q + v);
       taps_.voxels[at] = p.x, taps_.voxels[at + 1] = p.y, taps_.voxels[at + 2] = p.z;
     }
   }
@@ -76,7 +76,7 @@ void HlsBackend::run_map_handler(std::uint32_t command, const esoc_motion& motio
   if (command == kEsocMapInit || command == kEsocMapUpdate) {
     for (std::uint32_t q = 0; q < 4; ++q) {
       for (std::uint32_t v = 0; v < taps_.counters[ESOC_C_VOXEL_COUNT + q]; ++v, ++count) {
-        const std::size_t at = 3 * (std::size_t{params_.voxel_capacity} * q + v);
+        const std::size_t at = 3 * (std::size_t{params_.paper.voxel_capacity} * q + v);
         in.write({taps_.voxels[at], taps_.voxels[at + 1], taps_.voxels[at + 2]});
       }
     }
@@ -84,7 +84,7 @@ void HlsBackend::run_map_handler(std::uint32_t command, const esoc_motion& motio
   ihc::stream_in<esoc_p3f> no_points;
   ihc::stream_out<esoc_p3f> unused;
   EsocCounterMaster counters(taps_.counters.data(), sizeof(taps_.counters));
-  esoc_map_handler(command, in, count, params_.inv_scale(), params_.match_tolerance(), motion, rigid, no_points, unused,
+  esoc_map_handler(command, in, count, params_.scan.inv_scale(), params_.paper.match_tolerance(), motion, rigid, no_points, unused,
                    counters);
 }
 

@@ -18,10 +18,10 @@ namespace {
 // The parameters the components were compiled for.
 Params built() {
   Params p;
-  p.input_capacity = ESOC_INPUT_CAP;
-  p.quadrant_capacity = ESOC_QUAD_CAP;
-  p.voxel_capacity = ESOC_VOXEL_CAP;
-  p.map_capacity = ESOC_MAP_CAP;
+  p.scan.input_capacity = ESOC_INPUT_CAP;
+  p.paper.quadrant_capacity = ESOC_QUAD_CAP;
+  p.paper.voxel_capacity = ESOC_VOXEL_CAP;
+  p.scan.map_capacity = ESOC_MAP_CAP;
   return p;
 }
 
@@ -63,7 +63,7 @@ TEST(HlsComponents, MapHandlerMatchesReferenceOnSeededMaps) {
     Pose3 k = Pose3::Identity();
     k.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d(0.1, -0.2, 1).normalized()).toRotationMatrix();
     const esoc_rigid r = relative_rigid(Pose3::Identity(), k);
-    const auto map = random_cloud(seed, std::min<std::size_t>(5000, p.map_capacity - 10), 2.0f);
+    const auto map = random_cloud(seed, std::min<std::size_t>(5000, p.scan.map_capacity - 10), 2.0f);
     const auto scan = random_cloud(seed + 100, 6000, 2.0f);
     auto ref = make_backend("reference", p);
     hls::HlsBackend hls(p);
@@ -104,7 +104,7 @@ TEST(HlsComponents, EveryCapacityOverflowIsCountedLikeTheReference) {
   std::vector<float> scan;
   for (int i = 0; i < 90000; ++i) scan.insert(scan.end(), {xy(rng), xy(rng), z(rng)});
   std::vector<float> full_map;  // far from every voxel: no match, no room
-  for (std::uint32_t i = 0; i + 5 < p.map_capacity; ++i) full_map.insert(full_map.end(), {50.0f + i, 50.0f, 0.0f});
+  for (std::uint32_t i = 0; i + 5 < p.scan.map_capacity; ++i) full_map.insert(full_map.end(), {50.0f + i, 50.0f, 0.0f});
   auto ref = make_backend("reference", p);
   hls::HlsBackend hls(p);
   for (PaperBackend* b : {ref.get(), static_cast<PaperBackend*>(&hls)}) {
@@ -123,7 +123,7 @@ TEST(HlsComponents, EveryCapacityOverflowIsCountedLikeTheReference) {
 
 TEST(HlsComponents, RefuseParametersTheyWereNotBuiltFor) {
   Params p = built();
-  p.map_capacity += 1;
+  p.scan.map_capacity += 1;
   EXPECT_THROW(hls::HlsBackend{p}, std::invalid_argument);
 }
 

@@ -57,7 +57,7 @@ TEST(Accuracy, SixDofIsNoWorseThanPlanarWithATiltedSensor) {
   tilted.mount_pitch_deg = 8.0;
   const Simulated s = simulate(tilted, {}, 0.0);
   Params planar, six_dof;
-  six_dof.map_transform_6dof = true;
+  six_dof.paper.map_transform_6dof = true;
   const eval::Evaluation a = map_and_evaluate(s, planar), b = map_and_evaluate(s, six_dof);
   EXPECT_LE(b.map.error_share, a.map.error_share);
   EXPECT_LE(b.map.error_share, 0.01);

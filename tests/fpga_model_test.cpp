@@ -26,7 +26,7 @@ TEST(Budget, PaperConfigurationFitsWithRoomToSpare) {
 
 TEST(Budget, ConfigurationsThatCannotFitAreNamed) {
   Params big;
-  big.map_capacity = 32768;
+  big.scan.map_capacity = 32768;
   const Budget b = budget(big, DesignOptions{});
   EXPECT_FALSE(b.fits());
   ASSERT_EQ(b.problems().size(), 1u);
@@ -34,7 +34,7 @@ TEST(Budget, ConfigurationsThatCannotFitAreNamed) {
   DesignOptions four;
   four.voxel_units = 4;
   Params wide;
-  wide.quadrant_capacity = 8192;
+  wide.paper.quadrant_capacity = 8192;
   EXPECT_FALSE(budget(wide, four).fits());
   EXPECT_TRUE(budget(Params{}, four).fits());
 }

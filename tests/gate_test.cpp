@@ -11,33 +11,33 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 TEST(Gate, FirstScanInitialisesTheMap) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   EXPECT_EQ(g.decide({3.0, -2.0, 1.0}), Outcome::Init);
 }
 
 TEST(Gate, SmallMotionIsSkipped) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({0, 0, 0});
   EXPECT_EQ(g.decide({0.099, 0.0, 0}), Outcome::Skipped);
   EXPECT_EQ(g.decide({0.0, -0.099, 0.99 * kDeg}), Outcome::Skipped);
 }
 
 TEST(Gate, TenCentimetresOnEitherAxisTrigger) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({0, 0, 0});
   EXPECT_EQ(g.decide({0.1001, 0, 0}), Outcome::Integrated);
   EXPECT_EQ(g.decide({0.1001, -0.1001, 0}), Outcome::Integrated);  // measured from the last triggered pose
 }
 
 TEST(Gate, SkippedScansDoNotMoveTheReference) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({0, 0, 0});
   EXPECT_EQ(g.decide({0.06, 0, 0}), Outcome::Skipped);
   EXPECT_EQ(g.decide({0.12, 0, 0}), Outcome::Integrated);  // 0.12 from the reference, not 0.06
 }
 
 TEST(Gate, OneDegreeTriggersAndATurnInPlaceIsARevisit) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({1, 1, 0});
   EXPECT_EQ(g.decide({1, 1, 0.5 * kDeg}), Outcome::Skipped);
   EXPECT_EQ(g.decide({1, 1, 1.0 * kDeg}), Outcome::Revisit);
@@ -46,14 +46,14 @@ TEST(Gate, OneDegreeTriggersAndATurnInPlaceIsARevisit) {
 }
 
 TEST(Gate, YawDifferenceWrapsAroundPi) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({0, 0, 179.7 * kDeg});
   EXPECT_EQ(g.decide({0, 0, -179.8 * kDeg}), Outcome::Skipped);  // 0.5 degrees
   EXPECT_EQ(g.decide({0, 0, -179.0 * kDeg}), Outcome::Revisit);  // 1.3 degrees
 }
 
 TEST(Gate, ReturningToAnIntegratedPositionIsARevisit) {
-  Gate g{Params{}};
+  Gate g{GateParams{}};
   g.decide({0, 0, 0});
   EXPECT_EQ(g.decide({0.5, 0, 0}), Outcome::Integrated);
   EXPECT_EQ(g.decide({1.0, 0, 0}), Outcome::Integrated);
@@ -63,7 +63,7 @@ TEST(Gate, ReturningToAnIntegratedPositionIsARevisit) {
 
 TEST(Gate, RevisitsAreNotRememberedAsIntegrated) {
   Params p;
-  Gate g{p};
+  Gate g{p.gate};
   g.decide({0, 0, 0});
   EXPECT_EQ(g.decide({0.05, 0.05, 2 * kDeg}), Outcome::Revisit);
   // (0.16, 0.05) is 0.11 from (0.05, 0.05), which was only a revisit: it is

@@ -20,10 +20,10 @@ namespace {
 
 Params hash_params() {
   Params p = hash_engine_defaults(Params{});
-  p.max_range_m = 5.0;
-  p.input_capacity = 50000;
-  p.map_capacity = 100000;
-  p.hash_min_points = 1;  // the hand-made scans below put one point in a voxel
+  p.scan.max_range_m = 5.0;
+  p.scan.input_capacity = 50000;
+  p.scan.map_capacity = 100000;
+  p.hash.min_points = 1;  // the hand-made scans below put one point in a voxel
   return p;
 }
 
@@ -64,7 +64,7 @@ TEST(HashEngine, KernelsMatchReferenceOnSeededScansAndPoses) {
   for (std::uint64_t k = 0; k < 6; ++k) steps.push_back({random_cloud(k + 1, 20000, 6.0f), pose_at(u(rng), u(rng), a(rng), tilt(rng))});
   expect_backends_agree(hash_params(), steps);
   Params sparse = hash_params();
-  sparse.hash_min_points = 2;  // random points in 6 m: many voxels of one point
+  sparse.hash.min_points = 2;  // random points in 6 m: many voxels of one point
   expect_backends_agree(sparse, steps);
 }
 
@@ -97,7 +97,7 @@ TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
     for (float b : {0.0f, 1.5f, -0.05f, nan}) xyz.insert(xyz.end(), {a, b, 0.2f, b, a, -0.1f, 0.3f, b, a});
   // Leaf 1 mm, 1048.5 m from the origin: the cells straddle the key range's end (2^20).
   Params p = hash_params();
-  p.hash_leaf_m = 0.001;
+  p.hash.leaf_m = 0.001;
   const Pose3 poses[] = {pose_at(0.3, -0.2, 1.1, 0.2), pose_at(1048.5, -1048.5, 0.3, 0.1)};
   for (int k = 0; k < 2; ++k) {
     const esoc_rigid m = rigid_of(poses[k]);
@@ -106,12 +106,12 @@ TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
     for (std::uint32_t first = 0; first < n; first += reference::DecidedChunk::kPoints) {
       const std::uint32_t size = std::min(n - first, reference::DecidedChunk::kPoints);  // the last chunk is partial
       reference::DecidedChunk simd;
-      reference::classify_chunk(xyz.data() + 3 * first, size, p.max_range_sq(), m, p.scale_f(), p.floor_fixed(),
-                                p.hash_inv_leaf(), simd);
+      reference::classify_chunk(xyz.data() + 3 * first, size, p.scan.max_range_sq(), m, p.scan.scale_f(), p.scan.floor_fixed(),
+                                p.hash.inv_leaf(), simd);
       for (std::uint32_t j = 0; j < size; ++j) {
         const std::uint32_t i = first + j;
-        const esoc_hash_point one = esoc_hash_classify({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, p.max_range_sq(),
-                                                       m, p.scale_f(), p.floor_fixed(), p.hash_inv_leaf());
+        const esoc_hash_point one = esoc_hash_classify({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, p.scan.max_range_sq(),
+                                                       m, p.scan.scale_f(), p.scan.floor_fixed(), p.hash.inv_leaf());
         ASSERT_EQ(simd.status[j], one.status) << "point " << i;
         ASSERT_EQ(simd.key[j], one.key) << "point " << i;
         ASSERT_EQ(simd.x[j], one.x) << "point " << i;
@@ -130,9 +130,9 @@ TEST(HashEngine, VectorisedDecisionsEqualThePerPointFunctionBitForBit) {
 
 TEST(HashEngine, AScaleThatWouldOverflowWorldCoordinatesIsRefused) {
   Params p = hash_params();
-  p.scale = 10000;
+  p.scan.scale = 10000;
   EXPECT_NO_THROW(p.validate());
-  p.scale = 20000;  // 100 km would be 2e9 units: past 2^30
+  p.scan.scale = 20000;  // 100 km would be 2e9 units: past 2^30
   try {
     p.validate();
     ADD_FAILURE() << "scale 20000 accepted";
@@ -140,7 +140,7 @@ TEST(HashEngine, AScaleThatWouldOverflowWorldCoordinatesIsRefused) {
     EXPECT_NE(std::string(e.what()).find("parameter scale"), std::string::npos) << e.what();
   }
   p.engine = Engine::Paper;  // the paper's map is sensor-local: range * scale bounds it
-  p.registration = Registration::Off;
+  p.registration.mode = Registration::Off;
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -157,16 +157,16 @@ TEST(HashEngine, PointsBeyondTheWorldLimitAreCountedAsKeyRange) {
 
 TEST(HashEngine, OverflowsAreCountedLikeTheReference) {
   Params p = hash_params();
-  p.input_capacity = 5000;  // decimation
-  p.map_capacity = 700;     // a full map
+  p.scan.input_capacity = 5000;  // decimation
+  p.scan.map_capacity = 700;     // a full map
   const std::vector<Step> steps = {{random_cloud(8, 30000, 4.0f), Pose3::Identity()},
                                    {random_cloud(9, 30000, 4.0f), pose_at(0.5, 0, 0.2)}};
   expect_backends_agree(p, steps);
   const auto [counters, map] = run("reference", p, steps);
   EXPECT_GT(counters[0][ESOC_C_INPUT_CAP], 0u);
-  EXPECT_LE(counters[0][ESOC_C_KEPT], p.input_capacity);
+  EXPECT_LE(counters[0][ESOC_C_KEPT], p.scan.input_capacity);
   EXPECT_GT(counters[1][ESOC_C_MAP_DROP], 0u);
-  EXPECT_EQ(map.size() / 3, p.map_capacity);
+  EXPECT_EQ(map.size() / 3, p.scan.map_capacity);
   EXPECT_EQ(counters[1][ESOC_C_MAP_MATCHED] + counters[1][ESOC_C_MAP_APPENDED] + counters[1][ESOC_C_MAP_DROP],
             counters[1][ESOC_C_SCAN_VOXELS]);
 }
@@ -188,7 +188,7 @@ TEST(HashEngine, ASparseVoxelNextToADenseOneIsDroppedAndAnIsolatedOneIsKept) {
   // kept. A second scan's sparse voxel in the mapped cell (5, 5, 5) is
   // matched, and its lone point in (2, 1, 1), dense-free this time, mapped.
   Params p = hash_params();
-  p.hash_min_points = 3;
+  p.hash.min_points = 3;
   const std::vector<Step> steps = {{{0.11f, 0.12f, 0.13f, 0.15f, 0.18f, 0.19f, 0.12f, 0.14f, 0.16f,  // (1, 1, 1)
                                      0.21f, 0.15f, 0.15f,                                          // (2, 1, 1)
                                      0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f,                     // (0, 0, 0)
@@ -208,7 +208,7 @@ TEST(HashEngine, ASparseVoxelNextToADenseOneIsDroppedAndAnIsolatedOneIsKept) {
   const std::vector<int> expected_mm = {126, 146, 160, 250, 150, 150, 350, 150, 150, 550, 550, 550};
   ASSERT_EQ(map.size(), expected_mm.size());
   for (std::size_t i = 0; i < map.size(); ++i) EXPECT_EQ(map[i], expected_mm[i] * 0.001f) << i;
-  p.hash_min_points = 0;
+  p.hash.min_points = 0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
@@ -270,7 +270,7 @@ TEST(HashEngine, LargeTablesStartOnAHugePageAndAGrownMapKeepsItsVoxels) {
 // two scans mapped one after the other, on both backends.
 TEST(HashEngine, PlanesAreFittedAgainAfterTheScanNumbersStartOver) {
   Params p = hash_params();
-  p.registration_points = 4096;
+  p.registration.points = 4096;
   auto wall = [](float from, float to) {
     std::vector<float> xyz;
     for (float y = from; y < to; y += 0.02f)
@@ -307,8 +307,8 @@ TEST(HashEngine, PlanesAreFittedAgainAfterTheScanNumbersStartOver) {
 // backends, each once, and the planes give the same registration system.
 TEST(HashEngine, PlanesFittedAtOnceEqualThoseFittedInTurn) {
   Params p = hash_params();
-  p.max_range_m = 10;
-  p.registration_points = 16384;
+  p.scan.max_range_m = 10;
+  p.registration.points = 16384;
   std::vector<float> wall;
   for (float y = -4.0f; y < 4.0f; y += 0.05f)
     for (float z = -0.3f; z < 3.0f; z += 0.05f) wall.insert(wall.end(), {3.0f, y, z + 0.02f * std::sin(7 * y)});
@@ -339,11 +339,11 @@ TEST(HashEngine, AVoxelAtTheKeyRangesEndHasNoNeighbourAcrossIt) {
   // below, 2 km away: three points there must not make the lone point at the
   // lowest z an outlier, on either backend.
   Params p = hash_params();
-  p.hash_leaf_m = 0.001;
-  p.max_range_m = 1100;
-  p.registration = Registration::Off;  // its lever arms are bounded to 200 m
-  p.floor_z_m = -1100;
-  p.hash_min_points = 3;
+  p.hash.leaf_m = 0.001;
+  p.scan.max_range_m = 1100;
+  p.registration.mode = Registration::Off;  // its lever arms are bounded to 200 m
+  p.scan.floor_z_m = -1100;
+  p.hash.min_points = 3;
   const std::vector<Step> steps = {{{0.0005f, 0.0005f, -1048.5755f, 0.0005f, -0.0005f, 1048.5755f,
                                      0.0005f, -0.0005f, 1048.5755f, 0.0005f, -0.0005f, 1048.5755f},
                                     Pose3::Identity()}};
@@ -389,7 +389,7 @@ TEST(HashEngine, PipelineMapsEqualOnBothBackendsAndAreNoLessAccurateThanThePaper
     return pipeline.map(Frame::World);
   };
   Params hash = hash_engine_defaults(Params{});
-  hash.map_capacity = 1 << 16;
+  hash.scan.map_capacity = 1 << 16;
   const auto hash_ref = map_with("reference", hash);
   EXPECT_TRUE(same_bits(hash_ref, map_with("opencl", hash)));
   const auto score = [&](const std::vector<float>& map) {

@@ -15,10 +15,16 @@ Pose3 at(double x, double y, double yaw) { return planar_pose(x, y, yaw); }
   return ::testing::AssertionFailure() << "\n" << a.matrix() << "\n!=\n" << b.matrix();
 }
 
-constexpr double kJump = 1.0;
+// A jump bound of 1 m and `drift`.
+RegistrationParams prior_params(OdometryDrift drift) {
+  RegistrationParams p;
+  p.odometry_jump_m = 1.0;
+  p.odometry_drift = drift;
+  return p;
+}
 
 TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
-  MotionPrior prior(kJump, OdometryDrift::Planar);
+  MotionPrior prior(prior_params(OdometryDrift::Planar));
   const Pose3 keyframe = at(1.00, 0.02, 0.1);  // registered a little off its odometry
   prior.update(keyframe, at(1, 0, 0.1), true);
   // A skipped scan whose registration moved it 3 cm: not carried on.
@@ -34,7 +40,7 @@ TEST(MotionPrior, OdometryIsCountedFromTheLastKeyframe) {
 }
 
 TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
-  MotionPrior prior(kJump, OdometryDrift::Planar);
+  MotionPrior prior(prior_params(OdometryDrift::Planar));
   prior.update(at(0, 0, 0), at(0, 0, 0), true);
   prior.update(at(0.1, 0, 0), at(0.1, 0, 0), true);
   const Pose3 reset = at(10, 0, 0);  // the odometry starts over elsewhere
@@ -66,7 +72,7 @@ TEST(MotionPrior, WithPlanarDriftOnlyTheCorrectionsXYAndYawCarryOn) {
   correction.translation().z() = 0.01;
   const Pose3 keyframe = correction * odometry;
   for (const OdometryDrift drift : {OdometryDrift::Planar, OdometryDrift::SixDof}) {
-    MotionPrior prior(kJump, drift);
+    MotionPrior prior(prior_params(drift));
     prior.update(keyframe, odometry, true);
     const Pose3 got = prior.predict(next).pose;
     if (drift == OdometryDrift::SixDof) {
@@ -81,7 +87,7 @@ TEST(MotionPrior, WithPlanarDriftOnlyTheCorrectionsXYAndYawCarryOn) {
 }
 
 TEST(MotionPrior, WithoutOdometryTheLastScanToScanMotionRepeats) {
-  MotionPrior prior(kJump, OdometryDrift::Planar);
+  MotionPrior prior(prior_params(OdometryDrift::Planar));
   const Prior first = prior.predict(std::nullopt);
   EXPECT_TRUE(near(first.pose, Pose3::Identity()));
   EXPECT_EQ(first.source, PriorSource::None);

@@ -45,7 +45,7 @@ namespace {
 // Every point count a scan can have launches hash_points in one of the few
 // sizes the warm-up compiled: a scan of a new size compiles nothing.
 TEST(OpenClRuntime, EveryPointCountUpToTheRawCapacityLaunchesInAWarmedUpSize) {
-  const std::size_t capacity = Params{}.raw_capacity;
+  const std::size_t capacity = ScanParams{}.raw_capacity;
   const std::vector<std::size_t> sizes = ndrange_sizes(capacity);
   EXPECT_LE(sizes.size(), 8u);
   for (std::size_t n = 0; n <= capacity; ++n) {

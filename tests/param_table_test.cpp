@@ -155,7 +155,7 @@ TEST(ParamTable, TheReportHoldsEveryParameter) {
   const std::string report = read_file(dir + "/r.json");
   const Params p = [] {
     Params q = engine_defaults(Engine::Hash);
-    q.hash_min_points = 2;
+    q.hash.min_points = 2;
     return q;
   }();
   const auto params = nlohmann::json::parse(report).at("params");

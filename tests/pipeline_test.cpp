@@ -65,7 +65,7 @@ TEST(Pipeline, OpenClMapEqualsReferenceMapOnSimulatedSequence) {
 
 TEST(Pipeline, OpenClMapEqualsReferenceMapAtFiveMetresWithCapacityDrops) {
   Params p;
-  p.max_range_m = 5.0;
+  p.scan.max_range_m = 5.0;
   const MappedRun ref = map_simulated("reference", p, 80);
   const MappedRun cl = map_simulated("opencl", p, 80);
   expect_same_runs(ref, cl);
@@ -166,7 +166,7 @@ TEST(ProgramCache, EachBuildOptionSetHasItsOwnEntry) {
   const std::string dir = temp_dir("program_cache");
   const CacheDir on(dir);
   Params small = hash_engine_defaults(Params{});
-  small.input_capacity = 40000;
+  small.scan.input_capacity = 40000;
   OpenClHashBackend(hash_engine_defaults(Params{}), {});
   OpenClHashBackend(small, {});  // would fail its capacity check if it got the other's binary
   OpenClPaperBackend(Params{}, {});
@@ -200,7 +200,7 @@ TEST(Pipeline, PrecompiledProgramWithOtherCapacitiesIsRefused) {
   const std::string path = temp_dir("binary") + "/esoc_lam.bin";
   write_program_file(path, OpenClPaperBackend(Params{}, {}).binary());
   Params p;
-  p.voxel_capacity = 128;
+  p.paper.voxel_capacity = 128;
   OpenClOptions binary;
   binary.binary = path;
   try {

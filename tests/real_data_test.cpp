@@ -40,7 +40,7 @@ TEST(RealData, EveryNebulaScanParsesWithPointsCount) {
 TEST(RealData, EveryNebulaScanVoxelisesEquallyOnBothBackends) {
   for (const double range : {2.0, 10.0}) {
     Params p;
-    p.max_range_m = range;
+    p.scan.max_range_m = range;
     auto ref = make_backend("reference", p);
     auto cl = make_backend("opencl", p);
     for (const auto& path : nebula_scans()) {
@@ -87,9 +87,9 @@ BalmRun map_balm(const std::string& backend, const Params& p, const std::string&
 // within 3 % of Knuth's expectation at the load (a third here).
 TEST(RealData, BalmsMapKeysProbeLikeARandomHash) {
   Params p = hash_engine_defaults(Params{});
-  p.max_range_m = 15.0;
-  p.floor_z_m = -100.0;
-  p.registration = Registration::Off;
+  p.scan.max_range_m = 15.0;
+  p.scan.floor_z_m = -100.0;
+  p.registration.mode = Registration::Off;
   const std::vector<float> map = map_balm("reference", p, "balm_indoor_15m").map;
   std::uint32_t slots = 2;
   while (slots < 2 * map.size() / 3) slots <<= 1;
@@ -102,7 +102,7 @@ TEST(RealData, BalmsMapKeysProbeLikeARandomHash) {
   double probes = 0;
   std::uint32_t keys = 0;
   for (std::size_t i = 0; i < map.size(); i += 3) {
-    const esoc_u64 key = esoc_voxel_key(esoc_p3f{map[i], map[i + 1], map[i + 2]}, p.hash_inv_leaf());
+    const esoc_u64 key = esoc_voxel_key(esoc_p3f{map[i], map[i + 1], map[i + 2]}, p.hash.inv_leaf());
     const std::uint32_t slot = esoc_map_find(table.data(), key, mask);
     if (table[slot].key == key) continue;
     table[slot].key = key;
@@ -120,7 +120,7 @@ class Balm : public ::testing::TestWithParam<double> {};
 
 TEST_P(Balm, MapsToTheEndWithEqualMapsAndConsistentTotals) {
   Params p;
-  p.max_range_m = GetParam();
+  p.scan.max_range_m = GetParam();
   const BalmRun ref = map_balm("reference", p);
   const BalmRun cl = map_balm("opencl", p);
   ASSERT_EQ(ref.records.size(), 24u);

@@ -73,11 +73,11 @@ TEST(Registration, BalmsFloorOnlyScansHoldXYAndYawAndLowerTheHeightError) {
     return std::sqrt(sum / balm.truth.size());
   };
   Params p = reg_params();
-  p.floor_z_m = -100;  // the sensor's frame is not level: no floor cut
+  p.scan.floor_z_m = -100;  // the sensor's frame is not level: no floor cut
   // A hand-held sensor's odometry, as the drift added; at the ground robot's
   // bound, which holds x, y and yaw on every scan (at the hand-held one,
   // 0.005, two scans solve one of them from the floor's unevenness).
-  p.odometry_drift = OdometryDrift::SixDof;
+  p.registration.odometry_drift = OdometryDrift::SixDof;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const std::vector<Pose3> odometry = drifted(balm.truth, seed);
     const std::vector<ScanRecord> records = balm.run(p, odometry);

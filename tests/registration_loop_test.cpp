@@ -106,7 +106,7 @@ TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
   const RealisticLoop loop;
   for (const Registration mode : {Registration::Planar, Registration::SixDof}) {
     Params p = reg_params(mode);
-    p.max_range_m = 2;
+    p.scan.max_range_m = 2;
     const double error = loop.map(p, &loop.odometry).first;
     std::printf("[ 2 m ] %s registration: %.2f %% of the map off the surface\n",
                 mode == Registration::Planar ? "planar" : "6-DoF", 100 * error);
@@ -122,9 +122,9 @@ TEST(Registration, AtTwoMetresRegistrationKeepsTheRealisticLoopsMapRight) {
 TEST(Registration, AtTwoMetresOnExactPosesRegistrationKeepsTheMapAsRight) {
   const RealisticLoop loop;
   Params p = reg_params(Registration::Off);
-  p.max_range_m = 2;
+  p.scan.max_range_m = 2;
   const double without = loop.map(p, &loop.truth).first;
-  p.registration = Registration::SixDof;
+  p.registration.mode = Registration::SixDof;
   const double with = loop.map(p, &loop.truth).first;
   std::printf("[ 2 m, exact poses ] %.2f %% of the map off the surface, %.2f %% without registration\n", 100 * with,
               100 * without);
@@ -158,7 +158,7 @@ TEST(Registration, AStandingSensorsRealScansAloneStayPut) {
     const Sequence seq = Sequence::open(test_data(c.folder), options);
     ASSERT_FALSE(seq.has_poses());
     Params p = reg_params();
-    p.max_range_m = 10;
+    p.scan.max_range_m = 10;
     std::vector<std::vector<float>> scans;
     for (std::size_t i = 0; i < seq.size(); ++i) scans.push_back(seq.load(i));
     std::vector<Pose3> poses[2];

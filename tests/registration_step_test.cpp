@@ -44,7 +44,7 @@ TEST(Registration, APlaneIsThroughItsNeighbourhoodNotThroughTheVoxelsPoint) {
 TEST(Registration, ADegeneracyBoundOutsideZeroToOneIsRefusedNamingIt) {
   for (const bool planar : {false, true}) {
     Params p = reg_params();
-    double& bound = planar ? p.registration_degeneracy_no_odometry : p.registration_degeneracy;
+    double& bound = planar ? p.registration.degeneracy_no_odometry : p.registration.degeneracy;
     const std::string name = planar ? "registration-degeneracy-no-odometry" : "registration-degeneracy:";
     for (const double bad : {0.0, -0.01, 1.0, std::nan("")}) {
       bound = bad;
@@ -71,7 +71,7 @@ TEST(Registration, TheStepBetweenTwoPosesMovesTheFirstOntoTheSecond) {
 TEST(Registration, ANegativeOrNonFiniteTiltErrorIsRefusedNamingIt) {
   Params p = reg_params();
   for (const double bad : {-0.001, std::nan(""), HUGE_VAL}) {
-    p.odometry_tilt_error_deg = bad;
+    p.registration.odometry_tilt_error_deg = bad;
     try {
       p.validate();
       ADD_FAILURE() << bad << " accepted";
@@ -79,7 +79,7 @@ TEST(Registration, ANegativeOrNonFiniteTiltErrorIsRefusedNamingIt) {
       EXPECT_NE(std::string(e.what()).find("odometry-tilt-error"), std::string::npos) << e.what();
     }
   }
-  p.odometry_tilt_error_deg = 0;
+  p.registration.odometry_tilt_error_deg = 0;
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -91,8 +91,8 @@ void set_term(RegistrationSystem& s, int a, int b, double v) {
 // The step with the default bounds, from an odometry prior or without one.
 RegistrationStep default_step(const RegistrationSystem& s, Registration mode, bool odometry) {
   const Params p;
-  return solve_step(s, mode, 1.0, odometry ? p.registration_degeneracy : p.registration_degeneracy_no_odometry,
-                    p.registration_degeneracy);
+  return solve_step(s, mode, 1.0, odometry ? p.registration.degeneracy : p.registration.degeneracy_no_odometry,
+                    p.registration.degeneracy);
 }
 
 TEST(Registration, TheStepSolvesWhatTheGeometryFixesAndHoldsTheRest) {
@@ -139,8 +139,8 @@ TEST(Registration, AWeaklySeenRollIsWeighedAsTheScansInformationAgainstThePriors
   OutOfPlanePrior prior;
   prior.error_m = 0.005;
   // The scan's information 300 * 0.02 / 1e-4 = 60000, the prior's 1 / 0.005^2 = 40000.
-  RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy,
-                                     p.registration_degeneracy, &prior);
+  RegistrationStep step = solve_step(s, Registration::SixDof, 1.0, p.registration.degeneracy,
+                                     p.registration.degeneracy, &prior);
   EXPECT_EQ(step.weighed, 1u);
   EXPECT_EQ(step.held, 1u);  // the yaw: x, y and yaw are the odometry's to drift in
   EXPECT_NEAR(step.delta(3), 0.01 * 0.6, 1e-6);
@@ -148,9 +148,9 @@ TEST(Registration, AWeaklySeenRollIsWeighedAsTheScansInformationAgainstThePriors
   // Already 0.01 rad off the prior, where the scan wants 0.01 more: the
   // prior pulls back by its share, 0.4 of the offset.
   prior.offset(3) = 0.01;
-  step = solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy, p.registration_degeneracy, &prior);
+  step = solve_step(s, Registration::SixDof, 1.0, p.registration.degeneracy, p.registration.degeneracy, &prior);
   EXPECT_NEAR(step.delta(3), 0.01 * 0.6 - 0.01 * 0.4, 1e-6);
-  EXPECT_EQ(solve_step(s, Registration::SixDof, 1.0, p.registration_degeneracy, p.registration_degeneracy).weighed,
+  EXPECT_EQ(solve_step(s, Registration::SixDof, 1.0, p.registration.degeneracy, p.registration.degeneracy).weighed,
             0u);  // no prior given: held
 }
 

@@ -89,7 +89,7 @@ TEST(Registration, AStreetSeenWithAnElevationErrorMapsOnceCorrected) {
   const std::vector<std::vector<float>> scans = street_scans(sensor, truth.size(), false);
   auto poses = [&](const char* backend, double correction_deg) {
     Params q = p;
-    q.elevation_correction_deg = correction_deg;
+    q.scan.elevation_correction_deg = correction_deg;
     Pipeline pipeline = pipeline_on(backend, q);
     std::vector<Pose3> out;
     for (std::size_t i = 0; i < scans.size(); ++i) out.push_back(pipeline.process(i, scans[i], std::nullopt).pose);

@@ -24,7 +24,7 @@ TEST(Registration, SystemsAndPosesAreEqualOnBothBackends) {
   std::uniform_real_distribution<double> d(-0.04, 0.04), a(-1.0, 1.0);
   for (int k = 0; k < 4; ++k) {
     const Pose3 truth = loop[5 + 4 * k];
-    const std::vector<float> points = choose_registration_points(p, scan_at(world, truth, 200 + k, 0.02)).xyz;
+    const std::vector<float> points = choose_registration_points(p.scan, p.registration.points, scan_at(world, truth, 200 + k, 0.02)).xyz;
     ref->backend().set_registration_points(points);
     cl->backend().set_registration_points(points);
     const Pose3 at = moved(truth, d(rng), d(rng), d(rng), a(rng), a(rng), a(rng));
@@ -45,8 +45,8 @@ TEST(Registration, AKnownOffsetBetweenTwoScansIsRecovered) {
   // cut): floor, walls and ceiling fix all six directions.
   const sim::World world = sim::furnished_room(3);
   Params p = reg_params();
-  p.floor_z_m = -5;
-  p.registration_iterations = 30;
+  p.scan.floor_z_m = -5;
+  p.registration.iterations = 30;
   const Pose3 a = moved(start(), 0, 0, 0, 0, 30, 15), b = moved(a, 0.10, 0.02, 0, 3);
   auto engine = mapped("reference", p, world, {a});
   const Pose3 prior = moved(b, 0.03, -0.02, 0.01, 0.5, 0.2, -0.2);
@@ -152,7 +152,7 @@ TEST(Registration, AWeaklySeenTiltIsWeighedAgainstTheOdometrysErrorNotHeld) {
   std::printf("tilt error weighed: %.3f -> %.3f degrees (%u directions weighed)\n", before, after, r.weighed);
   EXPECT_LT(after, 0.8 * before);
 
-  p.odometry_tilt_error_deg = 0;
+  p.registration.odometry_tilt_error_deg = 0;
   const RegistrationResult held = mapped("reference", p, world, {loop[0], loop[10]})->align(scan, prior);
   ASSERT_EQ(held.fallback, nullptr);
   EXPECT_EQ(held.weighed, 0u);

@@ -53,16 +53,16 @@ TEST(ScanStages, MatchReferenceWhenEveryCapacityOverflows) {
     const auto c = expect_scan_stages_match(p, random_cloud(seed, 5000, 2.0f)).counters;
     expect_points_accounted(c);
     EXPECT_GT(c[ESOC_C_INPUT_CAP], 0u);
-    EXPECT_LE(c[ESOC_C_KEPT], p.input_capacity);
+    EXPECT_LE(c[ESOC_C_KEPT], p.scan.input_capacity);
     EXPECT_GT(sum4(c, ESOC_C_QUAD_DROP), 0u);
     EXPECT_GT(sum4(c, ESOC_C_VOXEL_DROP), 0u);
-    for (int q = 0; q < 4; ++q) EXPECT_LE(c[ESOC_C_VOXEL_COUNT + q], p.voxel_capacity);
+    for (int q = 0; q < 4; ++q) EXPECT_LE(c[ESOC_C_VOXEL_COUNT + q], p.paper.voxel_capacity);
   }
 }
 
 TEST(ScanStages, DecimationKeepsEveryKthPointInScope) {
   Params p = small_capacities();
-  p.input_capacity = 100;
+  p.scan.input_capacity = 100;
   // 250 points in scope: k = ceil(250 / 100) = 3, so 84 are kept.
   std::vector<float> cloud;
   for (int i = 0; i < 250; ++i) cloud.insert(cloud.end(), {0.001f * i, 0.5f, 0.0f});
@@ -115,7 +115,7 @@ TEST(ScanStages, FixedPointRoundsHalfToEven) {
   // 62.5, 187.5 and 312.5 mm are exact in float: they round to 62, 188, 312.
   const std::vector<float> cloud = {0.0625f, 0.1875f, 0.3125f, -0.0625f, -0.1875f, -0.3125f};
   const auto b = expect_scan_stages_match(Params{}, cloud);
-  const std::size_t q3 = 3 * std::size_t{Params{}.quadrant_capacity} * 2;
+  const std::size_t q3 = 3 * std::size_t{PaperParams{}.quadrant_capacity} * 2;
   EXPECT_EQ(std::vector<int>(b.quadrants.begin(), b.quadrants.begin() + 3), (std::vector<int>{62, 188, 312}));
   EXPECT_EQ(std::vector<int>(b.quadrants.begin() + q3, b.quadrants.begin() + q3 + 3),
             (std::vector<int>{-62, -188, -312}));
@@ -176,7 +176,7 @@ TEST(VoxelFilter, CentroidTruncatesTowardZero) {
   const std::vector<float> cloud = {-0.5f, -0.5f, -0.101f, -0.5f, -0.5f, -0.100f};
   const auto b = expect_scan_stages_match(Params{}, cloud);
   ASSERT_EQ(b.counters[ESOC_C_VOXEL_COUNT + 2], 1u);
-  const std::size_t at = 3 * std::size_t{Params{}.voxel_capacity} * 2;
+  const std::size_t at = 3 * std::size_t{PaperParams{}.voxel_capacity} * 2;
   EXPECT_EQ(b.voxels[at + 2], -100);
 }
 
@@ -243,7 +243,7 @@ TEST(MapStages, MapCapacityDropsMatchReference) {
   run_scan_stages(*ref, scan);
   ref->map_update();
   const Counters c = ref->finish(nullptr);
-  EXPECT_EQ(c[ESOC_C_MAP_SIZE], p.map_capacity);
+  EXPECT_EQ(c[ESOC_C_MAP_SIZE], p.scan.map_capacity);
   EXPECT_GT(c[ESOC_C_MAP_DROP], 0u);
   EXPECT_EQ(c[ESOC_C_MAP_MATCHED] + c[ESOC_C_MAP_APPENDED] + c[ESOC_C_MAP_DROP], sum4(c, ESOC_C_VOXEL_COUNT));
 }

@@ -45,7 +45,7 @@ std::string snapshot_name(const std::string& dir, std::size_t index) {
 MapRunResult run_mapping(const MapRunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const Params& params = o.params;
-  const Input opened(o.input, params.registration != Registration::Off);  // registration alone maps without poses
+  const Input opened(o.input, params.registration.mode != Registration::Off);  // registration alone maps without poses
   // Before any work: a run killed after its commit point is finished, every
   // output can be written, and none is an input.
   recover_outputs(o.out);

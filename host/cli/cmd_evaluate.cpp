@@ -162,7 +162,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   const std::string truth_name = world_path.empty() ? "reference cloud" : world_path;
   std::printf("map %s against %s (%s poses; observed surface %zu points within %.2f m of %zu mapped scans)\n",
               map_path.c_str(), truth_name.c_str(), gt_path.empty() ? "sequence" : "ground-truth", e.observed_points,
-              params.max_range_m, e.mapped_scans);
+              params.scan.max_range_m, e.mapped_scans);
   print("map", mq);
   print("baseline", bq);
   if (traj) print(*traj, record->trajectory);

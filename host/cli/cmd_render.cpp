@@ -31,7 +31,7 @@ int run_render(const std::vector<std::string>& given) {
   render::TopDown scene;
   scene.map = recorded.xyz;
   scene.max_pixels = static_cast<int>(pixels);
-  scene.scope_radius_m = params.max_range_m;
+  scene.scope_radius_m = params.scan.max_range_m;
   if (!in.input.empty()) {
     // The run's own poses (registered, when it registered) if it wrote them.
     std::vector<Pose3> poses;

@@ -14,9 +14,9 @@ const char* stage_name(Stage s) {
 }
 
 void require_raw_fits(const Params& params, std::size_t n) {
-  if (n > params.raw_capacity)
+  if (n > params.scan.raw_capacity)
     throw std::length_error("scan of " + std::to_string(n) + " points exceeds the raw capacity of " +
-                            std::to_string(params.raw_capacity) + " (raise --raw-capacity)");
+                            std::to_string(params.scan.raw_capacity) + " (raise --raw-capacity)");
 }
 
 }  // namespace esoc

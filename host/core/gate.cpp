@@ -14,9 +14,9 @@ const char* outcome_name(Outcome o) {
   return "unknown";
 }
 
-Gate::Gate(const Params& params)
-    : translation_(params.gate_translation_m),
-      rotation_rad_(params.gate_rotation_deg * M_PI / 180.0),
+Gate::Gate(const GateParams& params)
+    : translation_(params.translation_m),
+      rotation_rad_(params.rotation_deg * M_PI / 180.0),
       revisit_(params.revisit_m) {}
 
 bool Gate::visited(const PlanarPose& pose) const {

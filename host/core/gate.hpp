@@ -14,7 +14,7 @@ const char* outcome_name(Outcome o);
 
 class Gate {
  public:
-  explicit Gate(const Params& params);
+  explicit Gate(const GateParams& params);
 
   // Decides what the pipeline does with a scan taken at `pose`, and records
   // the decision: triggered poses become the map's frame.

@@ -14,7 +14,7 @@ HashTables allocate_hash_tables(const Params& params) {
 std::uint32_t map_slots_needed(const Params& params, std::uint32_t map_size, std::uint32_t scan_points) {
   // A scan appends at most one voxel per point, and no more than the input
   // capacity; the table keeps a load of at most 1/2 through the merge.
-  const std::uint64_t most = std::uint64_t{map_size} + std::min(scan_points, params.input_capacity);
+  const std::uint64_t most = std::uint64_t{map_size} + std::min(scan_points, params.scan.input_capacity);
   std::uint64_t slots = kInitialMapSlots;
   while (slots < 2 * most) slots *= 2;
   return static_cast<std::uint32_t>(std::min<std::uint64_t>(slots, params.hash_map_slots()));

@@ -3,7 +3,7 @@
 namespace esoc {
 
 PaperEngine::PaperEngine(const Params& params, std::unique_ptr<PaperBackend> backend)
-    : six_dof_(params.map_transform_6dof), backend_(std::move(backend)) {}
+    : six_dof_(params.paper.map_transform_6dof), backend_(std::move(backend)) {}
 
 void PaperEngine::run(Outcome o, const std::vector<float>& xyz, const ScanPose& at) {
   if (o != Outcome::Init) {  // step 5: the map into the scan's frame

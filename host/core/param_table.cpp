@@ -59,63 +59,63 @@ const std::vector<ParamField>& param_fields() {
          if (t != "paper" && t != "hash") throw std::invalid_argument("expected paper or hash, found '" + t + "'");
          p = engine_defaults(t == "hash" ? Engine::Hash : Engine::Paper);
        }},
-      ESOC_NUMBER("gate-translation", Gate, "M", gate_translation_m, "a scan runs once it moved this far on x or y"),
-      ESOC_NUMBER("gate-rotation", Gate, "DEG", gate_rotation_deg, "... or turned this far"),
-      ESOC_NUMBER("revisit", Gate, "M", revisit_m, "within this of an integrated position per axis: a revisit"),
-      ESOC_NUMBER("range", Scan, "M", max_range_m, "scope limiter: keep points within this 3D range"),
-      ESOC_NUMBER("scale", Scan, "UNITS_PER_M", scale, "fixed-point units per metre"),
-      ESOC_NUMBER("floor", Scan, "Z_M", floor_z_m, "drop points below this height in the LiDAR frame"),
-      ESOC_NUMBER("elevation-correction", Scan, "DEG", elevation_correction_deg,
+      ESOC_NUMBER("gate-translation", Gate, "M", gate.translation_m, "a scan runs once it moved this far on x or y"),
+      ESOC_NUMBER("gate-rotation", Gate, "DEG", gate.rotation_deg, "... or turned this far"),
+      ESOC_NUMBER("revisit", Gate, "M", gate.revisit_m, "within this of an integrated position per axis: a revisit"),
+      ESOC_NUMBER("range", Scan, "M", scan.max_range_m, "scope limiter: keep points within this 3D range"),
+      ESOC_NUMBER("scale", Scan, "UNITS_PER_M", scan.scale, "fixed-point units per metre"),
+      ESOC_NUMBER("floor", Scan, "Z_M", scan.floor_z_m, "drop points below this height in the LiDAR frame"),
+      ESOC_NUMBER("elevation-correction", Scan, "DEG", scan.elevation_correction_deg,
                   "raise every point's elevation by this: the LiDAR's beams fire that far above what it "
                   "reports (KITTI's HDL-64E: 0.205)"),
-      ESOC_COUNT("raw-capacity", Scan, "N", raw_capacity, "points of one raw scan (a larger scan is an error)"),
-      ESOC_COUNT("input-capacity", Scan, "N", input_capacity, "points after the scope limiter (every k-th beyond)"),
-      ESOC_COUNT("map-capacity", Scan, "N", map_capacity, "map points (voxels of the hash engine)"),
-      ESOC_NUMBER("neighbour", Paper, "M", neighbour_m, "voxel filter neighbourhood per axis"),
-      ESOC_NUMBER("match", Paper, "M", match_m, "map update match tolerance per axis"),
-      ESOC_COUNT("quadrant-capacity", Paper, "N", quadrant_capacity, "points per quadrant"),
-      ESOC_COUNT("voxel-capacity", Paper, "N", voxel_capacity, "voxels per quadrant"),
+      ESOC_COUNT("raw-capacity", Scan, "N", scan.raw_capacity, "points of one raw scan (a larger scan is an error)"),
+      ESOC_COUNT("input-capacity", Scan, "N", scan.input_capacity, "points after the scope limiter (every k-th beyond)"),
+      ESOC_COUNT("map-capacity", Scan, "N", scan.map_capacity, "map points (voxels of the hash engine)"),
+      ESOC_NUMBER("neighbour", Paper, "M", paper.neighbour_m, "voxel filter neighbourhood per axis"),
+      ESOC_NUMBER("match", Paper, "M", paper.match_m, "map update match tolerance per axis"),
+      ESOC_COUNT("quadrant-capacity", Paper, "N", paper.quadrant_capacity, "points per quadrant"),
+      ESOC_COUNT("voxel-capacity", Paper, "N", paper.voxel_capacity, "voxels per quadrant"),
       {"map-transform", ParamGroup::Paper, "planar|6dof",
        "map transform: planar (the paper) or the full relative pose (tilted sensors)", false,
-       [](const Params& p) { return std::string(p.map_transform_6dof ? "6dof" : "planar"); },
+       [](const Params& p) { return std::string(p.paper.map_transform_6dof ? "6dof" : "planar"); },
        [](Params& p, const std::string& t) {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
-         p.map_transform_6dof = t == "6dof";
+         p.paper.map_transform_6dof = t == "6dof";
        }},
-      ESOC_NUMBER("leaf", Hash, "M", hash_leaf_m, "voxel side; beyond 10 m of range, range / 100 unless given"),
-      ESOC_COUNT("min-points", Hash, "N", hash_min_points,
+      ESOC_NUMBER("leaf", Hash, "M", hash.leaf_m, "voxel side; beyond 10 m of range, range / 100 unless given"),
+      ESOC_COUNT("min-points", Hash, "N", hash.min_points,
                  "a new voxel of fewer points next to one of at least N is taken for range outliers"),
       {"registration", ParamGroup::Registration, "off|planar|6dof",
        "align each scan to the map: not at all, x/y/yaw (ground robots), or the full pose", false,
        [](const Params& p) {
-         return std::string(p.registration == Registration::Off      ? "off"
-                            : p.registration == Registration::Planar ? "planar"
-                                                                     : "6dof");
+         return std::string(p.registration.mode == Registration::Off      ? "off"
+                            : p.registration.mode == Registration::Planar ? "planar"
+                                                                          : "6dof");
        },
        [](Params& p, const std::string& t) {
          if (t != "off" && t != "planar" && t != "6dof")
            throw std::invalid_argument("expected off, planar or 6dof, found '" + t + "'");
-         p.registration = t == "off" ? Registration::Off : t == "planar" ? Registration::Planar : Registration::SixDof;
+         p.registration.mode = t == "off" ? Registration::Off : t == "planar" ? Registration::Planar : Registration::SixDof;
        }},
-      ESOC_COUNT("registration-points", Registration, "N", registration_points,
+      ESOC_COUNT("registration-points", Registration, "N", registration.points,
                  "scan points registration aligns (every k-th in scope)"),
-      ESOC_COUNT("registration-iterations", Registration, "N", registration_iterations,
+      ESOC_COUNT("registration-iterations", Registration, "N", registration.iterations,
                  "most Gauss-Newton iterations per scan"),
-      ESOC_NUMBER("registration-distance", Registration, "M", registration_distance_m,
+      ESOC_NUMBER("registration-distance", Registration, "M", registration.distance_m,
                   "correspondence distance, at least a voxel side; grows with the priors' errors, up to two"),
-      ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration_degeneracy, degeneracy_help.c_str()),
-      ESOC_NUMBER("registration-degeneracy-no-odometry", Registration, "EIG", registration_degeneracy_no_odometry,
+      ESOC_NUMBER("registration-degeneracy", Registration, "EIG", registration.degeneracy, degeneracy_help.c_str()),
+      ESOC_NUMBER("registration-degeneracy-no-odometry", Registration, "EIG", registration.degeneracy_no_odometry,
                   "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
-      ESOC_NUMBER("odometry-jump", Registration, "M", odometry_jump_m,
+      ESOC_NUMBER("odometry-jump", Registration, "M", registration.odometry_jump_m,
                   "an odometry step longer than this between scans is ignored by the prior (a reset)"),
       {"odometry-drift", ParamGroup::Registration, "planar|6dof",
        "what the odometry errs in: x/y/yaw (ground robots; the prior keeps its z/roll/pitch) or all six", false,
-       [](const Params& p) { return std::string(p.odometry_drift == OdometryDrift::Planar ? "planar" : "6dof"); },
+       [](const Params& p) { return std::string(p.registration.odometry_drift == OdometryDrift::Planar ? "planar" : "6dof"); },
        [](Params& p, const std::string& t) {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
-         p.odometry_drift = t == "planar" ? OdometryDrift::Planar : OdometryDrift::SixDof;
+         p.registration.odometry_drift = t == "planar" ? OdometryDrift::Planar : OdometryDrift::SixDof;
        }},
-      ESOC_NUMBER("odometry-tilt-error", Registration, "DEG", odometry_tilt_error_deg,
+      ESOC_NUMBER("odometry-tilt-error", Registration, "DEG", registration.odometry_tilt_error_deg,
                   "with planar drift: how far the odometry's roll and pitch (and so its z) may be off; weakly "
                   "seen, they are weighed against it (0: held)"),
   };
@@ -177,9 +177,9 @@ Params resolve_params(const std::vector<ParamSetting>& settings) {
                        fields.front().get(p) + " does not use it");
     set(p, f, s.text);
   }
-  if (p.engine == Engine::Hash && !given("leaf")) p.hash_leaf_m = default_hash_leaf_m(p.max_range_m);
+  if (p.engine == Engine::Hash && !given("leaf")) p.hash.leaf_m = default_hash_leaf_m(p.scan.max_range_m);
   if (p.engine == Engine::Hash && !given("registration-degeneracy"))
-    p.registration_degeneracy = default_registration_degeneracy(p.odometry_drift);
+    p.registration.degeneracy = default_registration_degeneracy(p.registration.odometry_drift);
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

@@ -46,8 +46,9 @@ enum class Registration {
   SixDof,  // the full pose aligned
 };
 
-struct Params {
-  Engine engine = Engine::Paper;
+// The scope limiter, fixed point, floor cut and capacities: both engines
+// (semantics steps 2-3).
+struct ScanParams {
   double max_range_m = 2.0;          // scope limiter R (4.2.1)
   double scale = 1000.0;             // fixed-point units per metre (4.3.2: mm)
   double floor_z_m = -0.38;          // floor cut in the LiDAR frame (4.3.2)
@@ -55,42 +56,70 @@ struct Params {
   // LiDAR's beams fire that far above the elevations it reports (an
   // intrinsic calibration error; docs/registration.md).
   double elevation_correction_deg = 0.0;
-  double neighbour_m = 0.100;        // voxel neighbourhood per axis (4.3.3)
-  double match_m = 0.035;            // map match tolerance per axis (4.3.4)
-  std::uint32_t raw_capacity = ESOC_DEFAULT_RAW_CAP;        // points of one raw scan (device buffer)
-  std::uint32_t input_capacity = ESOC_DEFAULT_INPUT_CAP;    // after the scope limiter (4.3)
+  std::uint32_t raw_capacity = ESOC_DEFAULT_RAW_CAP;      // points of one raw scan (device buffer)
+  std::uint32_t input_capacity = ESOC_DEFAULT_INPUT_CAP;  // after the scope limiter (4.3)
+  std::uint32_t map_capacity = ESOC_DEFAULT_MAP_CAP;      // map points (voxels of the hash engine)
+
+  // The single-precision and fixed-point forms every backend receives.
+  float max_range_sq() const;
+  float scale_f() const;
+  float inv_scale() const;
+  std::int32_t floor_fixed() const;
+};
+
+// The odometry gate and the revisit rule (4.2.2, semantics step 1).
+struct GateParams {
+  double translation_m = 0.10;  // a scan runs once it moved this far per axis
+  double rotation_deg = 1.0;    // ... or turned this far in yaw
+  double revisit_m = 0.10;      // revisit radius per axis
+};
+
+// The paper engine's stages only (4.3.3-4.3.5).
+struct PaperParams {
+  double neighbour_m = 0.100;  // voxel neighbourhood per axis (4.3.3)
+  double match_m = 0.035;      // map match tolerance per axis (4.3.4)
   std::uint32_t quadrant_capacity = ESOC_DEFAULT_QUAD_CAP;  // per quadrant
   std::uint32_t voxel_capacity = ESOC_DEFAULT_VOXEL_CAP;    // voxels per quadrant
-  std::uint32_t map_capacity = ESOC_DEFAULT_MAP_CAP;        // map points
-  double gate_translation_m = 0.10;  // gate per axis (4.2.2)
-  double gate_rotation_deg = 1.0;    // gate on yaw (4.2.2)
-  double revisit_m = 0.10;           // revisit radius per axis (semantics step 1)
-  bool map_transform_6dof = false;   // paper engine map transform: planar (the paper) or the full relative pose
-  double hash_leaf_m = 0.10;         // hash engine: voxel side (the paper's 100 mm neighbourhood)
-  // Hash engine: a new voxel of fewer points, next to a voxel of the scan with
-  // at least this many, is taken for range outliers of that surface and stays
-  // out of the map (a lone outlier makes a voxel of its own, off the surface,
-  // and the first view stays); sparse voxels with no denser neighbour, far
+  bool map_transform_6dof = false;  // map transform: planar (the paper) or the full relative pose
+
+  std::int32_t neighbour_fixed(const ScanParams& scan) const;
+  float match_tolerance() const;
+};
+
+// The hash engine only (docs/hash-engine.md).
+struct HashParams {
+  double leaf_m = 0.10;  // voxel side (the paper's 100 mm neighbourhood)
+  // A new voxel of fewer points, next to a voxel of the scan with at least
+  // this many, is taken for range outliers of that surface and stays out of
+  // the map (a lone outlier makes a voxel of its own, off the surface, and
+  // the first view stays); sparse voxels with no denser neighbour, far
   // surfaces seen thinly, enter it (docs/hash-engine.md, step 7).
-  std::uint32_t hash_min_points = 3;
-  // Registration (the hash engine's default is 6-DoF): at most this many
-  // scan points (every k-th in scope), iterations, and the correspondence
-  // distance (it grows with the priors' errors, up to two voxel sides).
-  Registration registration = Registration::Off;
-  std::uint32_t registration_points = 2048;
-  std::uint32_t registration_iterations = 10;
-  double registration_distance_m = 0.10;
+  std::uint32_t min_points = 3;
+
+  float inv_leaf() const;
+};
+
+// The hash engine's scan-to-map registration (docs/registration.md).
+struct RegistrationParams {
+  // Off, or which directions are aligned (the hash engine's default is
+  // 6-DoF): at most `points` scan points (every k-th in scope), at most
+  // `iterations`, and the correspondence distance (it grows with the
+  // priors' errors, up to two voxel sides).
+  Registration mode = Registration::Off;
+  std::uint32_t points = 2048;
+  std::uint32_t iterations = 10;
+  double distance_m = 0.10;
   // A direction of the scaled normal equations whose eigenvalue per unit of
   // weight is below a bound is held at the prior (docs/registration.md,
-  // step 7); the command line takes the drift's unless it is given.
-  double registration_degeneracy = default_registration_degeneracy(OdometryDrift::Planar);
+  // step 7); resolve_params takes the drift's unless it is given.
+  double degeneracy = default_registration_degeneracy(OdometryDrift::Planar);
   // Without odometry the prior's x, y and yaw are a constant-velocity guess,
   // not a measurement: directions mostly of those take this bound instead.
   // A street fixes a car's length only through poles, parked cars and the
   // ends of blocks, weakly: held at 0.05, the guess never learns the car
   // sped up. Height, roll and pitch keep the bound above: a ground vehicle's
   // change little, and the guess keeps them.
-  double registration_degeneracy_no_odometry = 0.005;
+  double degeneracy_no_odometry = 0.005;
   // An odometry step longer than this between two scans is a reset or a
   // fault, not motion: the prior ignores it for that scan (counted).
   double odometry_jump_m = 1.0;
@@ -105,18 +134,22 @@ struct Params {
   // solve alone, they are weighed against it, not held (docs/registration.md,
   // step 7). 0 holds them.
   double odometry_tilt_error_deg = 0.1;
+};
+
+// Every parameter of a run, by concern; each module takes the groups it
+// reads (the gate its own, registration the scan's, the hash engine's and
+// its own). resolve_params (param_table.hpp) makes a run's.
+struct Params {
+  Engine engine = Engine::Paper;
+  ScanParams scan;
+  GateParams gate;
+  PaperParams paper;
+  HashParams hash;
+  RegistrationParams registration;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;
 
-  // The single-precision and fixed-point forms every backend receives.
-  float max_range_sq() const;
-  float scale_f() const;
-  float inv_scale() const;
-  std::int32_t floor_fixed() const;
-  std::int32_t neighbour_fixed() const;
-  float match_tolerance() const;
-  float hash_inv_leaf() const;
   // Hash engine tables, powers of two: the scan table above the input
   // capacity (n points make at most n voxels), the map table at least twice
   // the map capacity (load at most 1/2), so that linear probing always ends.

@@ -11,10 +11,10 @@ Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine, std:
     : params_(params),
       engine_(std::move(engine)),
       registrar_(std::move(registrar)),
-      gate_(params),
-      prior_(params.odometry_jump_m, params.odometry_drift) {
+      gate_(params.gate),
+      prior_(params.registration) {
   params_.validate();
-  if ((params_.registration != Registration::Off) != (registrar_ != nullptr))
+  if ((params_.registration.mode != Registration::Off) != (registrar_ != nullptr))
     throw std::logic_error("a pipeline registers exactly when its parameters say so");
 }
 
@@ -62,9 +62,9 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
 }
 
 const std::vector<float>& Pipeline::corrected(const std::vector<float>& raw) {
-  if (params_.elevation_correction_deg == 0) return raw;
+  if (params_.scan.elevation_correction_deg == 0) return raw;
   corrected_.assign(raw.begin(), raw.end());
-  correct_elevation(corrected_, params_.elevation_correction_deg);
+  correct_elevation(corrected_, params_.scan.elevation_correction_deg);
   return corrected_;
 }
 

@@ -80,7 +80,7 @@ void ReferenceHashBackend::hash_scan(const float* xyz, std::uint32_t n, const es
     tables_.scan.assign(params_.hash_scan_slots(), free_scan_slot());
     clear_fit_marks(tables_.map);
   }
-  const std::size_t voxels_at_most = std::min(n, params_.input_capacity);
+  const std::size_t voxels_at_most = std::min(n, params_.scan.input_capacity);
   if (tables_.sums.size() < voxels_at_most) tables_.sums.resize(voxels_at_most);
   const std::uint32_t slots = map_slots_needed(params_, counters_[ESOC_C_MAP_SIZE], n);
   if (slots > tables_.map.size()) tables_.map = rehash_map(tables_.map, slots);

@@ -23,7 +23,7 @@ void store(std::vector<std::int32_t>& b, std::size_t i, esoc_p3i p) {
 
 // Decimation needs the count in scope first; a scan that fits needs none.
 std::uint32_t scope_stride(const Params& p, const float* raw, std::uint32_t n) {
-  return esoc_scope_stride(raw, n, p.max_range_sq(), p.input_capacity);
+  return esoc_scope_stride(raw, n, p.scan.max_range_sq(), p.scan.input_capacity);
 }
 
 // The hash engine's counts over a scan's decided points, and the listing of
@@ -84,7 +84,7 @@ std::uint32_t tally_decimated_chunk(const DecidedChunk& d, std::uint32_t m, std:
 }  // namespace
 
 void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffers& b) {
-  const float r2 = p.max_range_sq();
+  const float r2 = p.scan.max_range_sq();
   const std::uint32_t stride = scope_stride(p, raw, n);
   std::uint32_t nonfinite = 0, out_of_range = 0, in_scope = 0, kept = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -101,12 +101,12 @@ void scope_limit(const Params& p, const float* raw, std::uint32_t n, StageBuffer
 void quadrant_scatter(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
   esoc_scatter s{};
-  const float scale = p.scale_f();
-  const esoc_i32 floor_fixed = p.floor_fixed();
+  const float scale = p.scan.scale_f();
+  const esoc_i32 floor_fixed = p.scan.floor_fixed();
   for (std::uint32_t i = 0; i < c[ESOC_C_KEPT]; ++i) {
     esoc_p3i v;
-    const int q = esoc_scatter_point(load(b.kept, i), scale, floor_fixed, p.quadrant_capacity, &s, &v);
-    if (q >= 0) store(b.quadrants, std::size_t{p.quadrant_capacity} * q + s.count[q] - 1, v);
+    const int q = esoc_scatter_point(load(b.kept, i), scale, floor_fixed, p.paper.quadrant_capacity, &s, &v);
+    if (q >= 0) store(b.quadrants, std::size_t{p.paper.quadrant_capacity} * q + s.count[q] - 1, v);
   }
   c[ESOC_C_FLOOR] = s.floor_cut;
   for (int q = 0; q < 4; ++q) {
@@ -117,14 +117,14 @@ void quadrant_scatter(const Params& p, StageBuffers& b) {
 
 void voxel_filter(const Params& p, int q, StageBuffers& b, std::uint64_t* inner_trips) {
   const std::uint32_t n = b.counters[ESOC_C_QUAD_COUNT + q];
-  const std::size_t in = std::size_t{p.quadrant_capacity} * q, out = std::size_t{p.voxel_capacity} * q;
-  const esoc_i32 radius = p.neighbour_fixed();
+  const std::size_t in = std::size_t{p.paper.quadrant_capacity} * q, out = std::size_t{p.paper.voxel_capacity} * q;
+  const esoc_i32 radius = p.paper.neighbour_fixed(p.scan);
   std::vector<bool> consumed(n, false);
   std::uint32_t emitted = 0, dropped = 0;
   std::uint64_t trips = 0;
   for (std::uint32_t a = 0; a < n; ++a) {
     if (consumed[a]) continue;
-    if (emitted == p.voxel_capacity) {
+    if (emitted == p.paper.voxel_capacity) {
       ++dropped;
       continue;
     }
@@ -152,14 +152,14 @@ void voxel_filter(const Params& p, int q, StageBuffers& b, std::uint64_t* inner_
 void map_init(const Params& p, StageBuffers& b) {
   Counters& c = b.counters;
   std::uint32_t size = 0, dropped = 0;
-  const float inv_scale = p.inv_scale();
+  const float inv_scale = p.scan.inv_scale();
   for (int q = 0; q < 4; ++q) {
     for (std::uint32_t v = 0; v < c[ESOC_C_VOXEL_COUNT + q]; ++v) {
-      if (size == p.map_capacity) {
+      if (size == p.scan.map_capacity) {
         ++dropped;
         continue;
       }
-      const esoc_p3i voxel = load(b.voxels, std::size_t{p.voxel_capacity} * q + v);
+      const esoc_p3i voxel = load(b.voxels, std::size_t{p.paper.voxel_capacity} * q + v);
       store(b.map, size++, esoc_to_metres(voxel, inv_scale));
     }
   }
@@ -181,18 +181,18 @@ void map_transform_rigid(const esoc_rigid& m, StageBuffers& b) {
 void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
   Counters& c = b.counters;
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0;
-  const float tolerance = p.match_tolerance(), inv_scale = p.inv_scale();
+  const float tolerance = p.paper.match_tolerance(), inv_scale = p.scan.inv_scale();
   std::uint64_t compared = 0;
   for (int q = 0; q < 4; ++q) {
     for (std::uint32_t v = 0; v < c[ESOC_C_VOXEL_COUNT + q]; ++v) {
-      const esoc_p3f m = esoc_to_metres(load(b.voxels, std::size_t{p.voxel_capacity} * q + v), inv_scale);
+      const esoc_p3f m = esoc_to_metres(load(b.voxels, std::size_t{p.paper.voxel_capacity} * q + v), inv_scale);
       std::uint32_t i = 0;
       while (i < size && !esoc_matches(load(b.map, i), m, tolerance)) ++i;
       compared += i < size ? i + 1 : size;
       if (i < size) {
         store(b.map, i, m);
         ++matched;
-      } else if (size < p.map_capacity) {
+      } else if (size < p.scan.map_capacity) {
         store(b.map, size++, m);
         ++appended;
       } else {
@@ -210,10 +210,10 @@ void map_update(const Params& p, StageBuffers& b, std::uint64_t* search_trips) {
 void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_rigid& pose, Counters& c,
                HashTables& t) {
   const std::uint32_t stride = scope_stride(p, raw, n);
-  const std::uint32_t mask = esoc_scan_mask(n, p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
+  const std::uint32_t mask = esoc_scan_mask(n, p.scan.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
   // The parameters in the per-point form, once per scan, not per chunk.
-  const float max_range_sq = p.max_range_sq(), scale = p.scale_f(), inv_leaf = p.hash_inv_leaf();
-  const esoc_i32 floor_fixed = p.floor_fixed();
+  const float max_range_sq = p.scan.max_range_sq(), scale = p.scan.scale_f(), inv_leaf = p.hash.inv_leaf();
+  const esoc_i32 floor_fixed = p.scan.floor_fixed();
   Tally tally;
   std::uint32_t phase = 0, voxels = 0;  // phase: in_scope % stride
   DecidedChunk d;
@@ -248,9 +248,9 @@ void hash_scan(const Params& p, const float* raw, std::uint32_t n, const esoc_ri
 void hash_merge(const Params& p, Counters& c, HashTables& t) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
   const std::uint32_t scan_mask =
-      esoc_scan_mask(c[ESOC_C_POINTS_IN], p.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
+      esoc_scan_mask(c[ESOC_C_POINTS_IN], p.scan.input_capacity, static_cast<std::uint32_t>(t.scan.size() - 1));
   const std::uint32_t voxels = c[ESOC_C_SCAN_VOXELS];
-  const float inv_scale = p.inv_scale();
+  const float inv_scale = p.scan.inv_scale();
   std::uint32_t size = c[ESOC_C_MAP_SIZE], matched = 0, appended = 0, dropped = 0, sparse = 0;
   t.appended.clear();
   for (std::uint32_t v = 0; v < voxels; ++v) {
@@ -265,12 +265,12 @@ void hash_merge(const Params& p, Counters& c, HashTables& t) {
       ++matched;
       continue;
     }
-    if (s.count < p.hash_min_points &&
-        esoc_dense_neighbour(t.scan.data(), t.sums.data(), key, scan_mask, t.scan_number, p.hash_min_points)) {
+    if (s.count < p.hash.min_points &&
+        esoc_dense_neighbour(t.scan.data(), t.sums.data(), key, scan_mask, t.scan_number, p.hash.min_points)) {
       sparse += s.count;
       continue;
     }
-    if (size == p.map_capacity) {
+    if (size == p.scan.map_capacity) {
       ++dropped;
       continue;
     }
@@ -306,7 +306,7 @@ void hash_refit(const Counters& c, HashTables& t) {
 RegistrationSystem registration_system(const Params& p, const std::vector<float>& xyz, const esoc_rigid& pose,
                                        const HashTables& t, float max_dist_sq, float kernel_sq) {
   const std::uint32_t mask = static_cast<std::uint32_t>(t.map.size() - 1);
-  const float inv_leaf = p.hash_inv_leaf();
+  const float inv_leaf = p.hash.inv_leaf();
   RegistrationSystem sum{}, row{};
   for (std::size_t i = 0; i < xyz.size() / 3; ++i) {
     esoc_reg_row({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, pose, t.map.data(), mask, inv_leaf, max_dist_sq,

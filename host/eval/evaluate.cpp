@@ -17,7 +17,7 @@ Evaluation evaluate(const std::vector<float>& map, ScanSource& scans, const std:
 
   std::vector<Eigen::Vector3d> mapped;
   for (const std::size_t i : mapped_scans) mapped.push_back(truth.at(i).translation());
-  const std::vector<float> observed = within_range(reference, mapped, params.max_range_m);
+  const std::vector<float> observed = within_range(reference, mapped, params.scan.max_range_m);
 
   SurfaceDistance surface;
   std::shared_ptr<Nearest> near_reference;

@@ -7,15 +7,15 @@
 namespace esoc::eval {
 
 void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
-  const double r2 = params.max_range_m * params.max_range_m;
+  const double r2 = params.scan.max_range_m * params.scan.max_range_m;
   Scan scan;
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
-    correct_elevation(scan.xyz, params.elevation_correction_deg);
+    correct_elevation(scan.xyz, params.scan.elevation_correction_deg);
     const std::vector<float>& xyz = scan.xyz;
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
-      if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.floor_z_m) continue;
+      if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.scan.floor_z_m) continue;
       for (const Placement& to : into) {
         const Eigen::Vector3d w = to.poses.at(i) * p;
         to.grid.add(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
@@ -25,7 +25,7 @@ void accumulate(ScanSource& scans, const Params& params, const std::vector<Place
 }
 
 std::vector<std::size_t> mapped_scans(const std::vector<Pose3>& odometry, const Params& params) {
-  Gate gate(params);
+  Gate gate(params.gate);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < odometry.size(); ++i) {
     const Outcome o = gate.decide(planar(odometry[i]));

@@ -88,7 +88,7 @@ Json params(const Params& p) {
 
 }  // namespace
 
-ReportWriter::ReportWriter(std::ostream& out, const RunInfo& info) : out_(out), registration_(info.params.registration != Registration::Off) {
+ReportWriter::ReportWriter(std::ostream& out, const RunInfo& info) : out_(out), registration_(info.params.registration.mode != Registration::Off) {
   out_ << "{\n  \"input\": " << Json(info.input).dump() << ",\n  \"backend\": " << Json(info.backend).dump()
        << ",\n  \"device\": " << Json(info.device).dump() << ",\n  \"frame\": " << Json(info.frame).dump()
        << ",\n  \"params\": " << params(info.params).dump() << ",\n  \"scans\": [";

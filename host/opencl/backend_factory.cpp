@@ -41,7 +41,7 @@ std::unique_ptr<MapEngine> make_engine(const std::string& backend, const Params&
 }
 
 Pipeline make_pipeline(const std::string& backend, const Params& params, const OpenClOptions& options) {
-  if (params.engine == Engine::Paper || params.registration == Registration::Off)
+  if (params.engine == Engine::Paper || params.registration.mode == Registration::Off)
     return Pipeline(params, make_engine(backend, params, options));
   auto engine = std::make_unique<HashEngine>(make_hash_backend(backend, params, options));
   auto registrar = std::make_unique<Registrar>(params, *engine, hash_backend_maker(backend, options));

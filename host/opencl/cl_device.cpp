@@ -19,9 +19,9 @@ std::string build_options(const Params& p, bool onchip, bool cpu) {
   return std::string(onchip ? "-DESOC_ONCHIP=1 " : "") +
          (cpu ? "-DESOC_POINTS_PER_ITEM=" + std::to_string(kCpuPointsPerItem) + "u " : std::string()) +
          "-cl-std=CL1.2 -DESOC_INPUT_CAP=" +
-         std::to_string(p.input_capacity) + "u -DESOC_QUAD_CAP=" + std::to_string(p.quadrant_capacity) +
-         "u -DESOC_VOXEL_CAP=" + std::to_string(p.voxel_capacity) + "u -DESOC_MAP_CAP=" +
-         std::to_string(p.map_capacity) + "u";
+         std::to_string(p.scan.input_capacity) + "u -DESOC_QUAD_CAP=" + std::to_string(p.paper.quadrant_capacity) +
+         "u -DESOC_VOXEL_CAP=" + std::to_string(p.paper.voxel_capacity) + "u -DESOC_MAP_CAP=" +
+         std::to_string(p.scan.map_capacity) + "u";
 }
 
 cl::Program load_binary(const cl::Context& context, const cl::Device& device, const std::string& path) {
@@ -79,10 +79,10 @@ cl::Program OpenClDevice::program(const char* source, const Params& params, bool
     const char *define, *flag;
     cl_uint wanted;
     bool paper_only;
-  } expected[4] = {{"ESOC_INPUT_CAP", "--input-capacity", params.input_capacity, false},
-                   {"ESOC_QUAD_CAP", "--quadrant-capacity", params.quadrant_capacity, true},
-                   {"ESOC_VOXEL_CAP", "--voxel-capacity", params.voxel_capacity, true},
-                   {"ESOC_MAP_CAP", "--map-capacity", params.map_capacity, false}};
+  } expected[4] = {{"ESOC_INPUT_CAP", "--input-capacity", params.scan.input_capacity, false},
+                   {"ESOC_QUAD_CAP", "--quadrant-capacity", params.paper.quadrant_capacity, true},
+                   {"ESOC_VOXEL_CAP", "--voxel-capacity", params.paper.voxel_capacity, true},
+                   {"ESOC_MAP_CAP", "--map-capacity", params.scan.map_capacity, false}};
   for (int k = 0; k < 4; ++k)
     if ((paper_capacities || !expected[k].paper_only) && caps[k] != expected[k].wanted)
       throw std::runtime_error(program_source_ + " was built with " + expected[k].define + "=" +

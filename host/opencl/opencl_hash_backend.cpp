@@ -30,14 +30,14 @@ OpenClHashBackend::~OpenClHashBackend() {
 }
 
 void OpenClHashBackend::allocate() {
-  raw_ = device_.buffer(sizeof(float) * 3 * params_.raw_capacity, true);
-  points_ = device_.buffer(sizeof(esoc_hash_point) * params_.raw_capacity);
+  raw_ = device_.buffer(sizeof(float) * 3 * params_.scan.raw_capacity, true);
+  points_ = device_.buffer(sizeof(esoc_hash_point) * params_.scan.raw_capacity);
   scan_table_ = device_.buffer(sizeof(esoc_scan_slot) * params_.hash_scan_slots());
-  voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.input_capacity);
-  appended_ = device_.buffer(sizeof(cl_uint) * params_.input_capacity);
-  refits_ = device_.buffer(sizeof(cl_uint) * params_.map_capacity);  // a scan lists a map voxel at most once
-  registration_points_ = device_.buffer(sizeof(float) * 3 * params_.registration_points, true);
-  rows_ = device_.buffer(sizeof(cl_long) * ESOC_REG_TERMS * params_.registration_points);
+  voxel_sums_ = device_.buffer(sizeof(esoc_voxel_sum) * params_.scan.input_capacity);
+  appended_ = device_.buffer(sizeof(cl_uint) * params_.scan.input_capacity);
+  refits_ = device_.buffer(sizeof(cl_uint) * params_.scan.map_capacity);  // a scan lists a map voxel at most once
+  registration_points_ = device_.buffer(sizeof(float) * 3 * params_.registration.points, true);
+  rows_ = device_.buffer(sizeof(cl_long) * ESOC_REG_TERMS * params_.registration.points);
   system_ = device_.buffer(sizeof(RegistrationSystem), true);
   counters_ = device_.counters();
   // The empty map, made on the host: its records are not a power of two in
@@ -101,10 +101,10 @@ void OpenClHashBackend::grow_map(std::uint32_t slots) {
 void OpenClHashBackend::make_kernels() {
   points_kernel_ = device_.kernel(program_, "hash_points");
   points_kernel_.setArg(0, raw_);
-  points_kernel_.setArg(2, params_.max_range_sq());
-  points_kernel_.setArg(6, params_.scale_f());
-  points_kernel_.setArg(7, static_cast<cl_int>(params_.floor_fixed()));
-  points_kernel_.setArg(8, params_.hash_inv_leaf());
+  points_kernel_.setArg(2, params_.scan.max_range_sq());
+  points_kernel_.setArg(6, params_.scan.scale_f());
+  points_kernel_.setArg(7, static_cast<cl_int>(params_.scan.floor_fixed()));
+  points_kernel_.setArg(8, params_.hash.inv_leaf());
   points_kernel_.setArg(9, points_);
   const auto scan_mask = static_cast<cl_uint>(params_.hash_scan_slots() - 1);
   scan_kernel_ = device_.kernel(program_, "hash_scan");
@@ -117,9 +117,9 @@ void OpenClHashBackend::make_kernels() {
   merge_kernel_.setArg(0, scan_table_);
   merge_kernel_.setArg(1, voxel_sums_);
   merge_kernel_.setArg(2, scan_mask);
-  merge_kernel_.setArg(4, params_.inv_scale());
-  merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash_min_points));
-  merge_kernel_.setArg(7, static_cast<cl_uint>(params_.map_capacity));
+  merge_kernel_.setArg(4, params_.scan.inv_scale());
+  merge_kernel_.setArg(5, static_cast<cl_uint>(params_.hash.min_points));
+  merge_kernel_.setArg(7, static_cast<cl_uint>(params_.scan.map_capacity));
   merge_kernel_.setArg(9, appended_);
   merge_kernel_.setArg(10, refits_);
   merge_kernel_.setArg(11, counters_);
@@ -128,7 +128,7 @@ void OpenClHashBackend::make_kernels() {
   refit_kernel_.setArg(3, counters_);
   rows_kernel_ = device_.kernel(program_, "register_rows");
   rows_kernel_.setArg(0, registration_points_);
-  rows_kernel_.setArg(7, params_.hash_inv_leaf());
+  rows_kernel_.setArg(7, params_.hash.inv_leaf());
   rows_kernel_.setArg(10, rows_);
   sum_kernel_ = device_.kernel(program_, "register_sum");
   sum_kernel_.setArg(0, rows_);
@@ -144,7 +144,7 @@ void OpenClHashBackend::warm_up() {
   // One after the other: PoCL 3.1 asserts in its kernel cache
   // (pocl_release_dlhandle_cache) when one kernel runs concurrently in two
   // launch geometries on an out-of-order queue.
-  for (const std::size_t global : ndrange_sizes(params_.raw_capacity))
+  for (const std::size_t global : ndrange_sizes(params_.scan.raw_capacity))
     done_ = decide_points(global, cl_runtime::present({&done_}));
   hash_scan(nullptr, 0, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   hash_merge();
@@ -152,7 +152,7 @@ void OpenClHashBackend::warm_up() {
   set_rigid_args(rows_kernel_, 2, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
   rows_kernel_.setArg(8, 0.0f);
   rows_kernel_.setArg(9, 1.0f);
-  for (const std::size_t global : ndrange_sizes(params_.registration_points))
+  for (const std::size_t global : ndrange_sizes(params_.registration.points))
     done_ = device_.ndrange(rows_kernel_, Stage::Register, global, kLocalSize, cl_runtime::present({&done_}));
   sum_kernel_.setArg(1, cl_uint{0});
   done_ = device_.task(sum_kernel_, Stage::Register, cl_runtime::present({&done_}));
@@ -175,7 +175,7 @@ void OpenClHashBackend::hash_scan(const float* xyz, std::uint32_t n, const esoc_
     // Data-parallel: a work-item per point or run (the padding ones return at once).
     points_kernel_.setArg(1, static_cast<cl_uint>(n));
     set_rigid_args(points_kernel_, 3, m);
-    decided = decide_points(ndrange_size(n, params_.raw_capacity), cl_runtime::present({&written, &done_}));
+    decided = decide_points(ndrange_size(n, params_.scan.raw_capacity), cl_runtime::present({&written, &done_}));
   }
   scan_kernel_.setArg(1, static_cast<cl_uint>(n));
   done_ = device_.task(scan_kernel_, Stage::HashScan, cl_runtime::present({&decided, &written, &done_}));
@@ -206,7 +206,7 @@ void OpenClHashBackend::hash_merge() {
 
 void OpenClHashBackend::set_registration_points(const std::vector<float>& xyz) {
   registration_n_ = static_cast<std::uint32_t>(xyz.size() / 3);
-  if (registration_n_ > params_.registration_points)
+  if (registration_n_ > params_.registration.points)
     throw std::logic_error("more registration points than --registration-points");
   if (registration_n_ == 0) return;
   staged_points_ = xyz;  // the write may still read them after this returns
@@ -226,7 +226,7 @@ RegistrationSystem OpenClHashBackend::registration_system(const esoc_rigid& pose
       set_rigid_args(rows_kernel_, 2, pose);
       rows_kernel_.setArg(8, max_dist_sq);
       rows_kernel_.setArg(9, kernel_sq);
-      rows = device_.ndrange(rows_kernel_, Stage::Register, ndrange_size(registration_n_, params_.registration_points),
+      rows = device_.ndrange(rows_kernel_, Stage::Register, ndrange_size(registration_n_, params_.registration.points),
                              kLocalSize, cl_runtime::present({&done_}));
     }
     sum_kernel_.setArg(1, static_cast<cl_uint>(registration_n_));

@@ -34,30 +34,30 @@ void OpenClPaperBackend::allocate() {
   // The buffers the host touches (scan in, map and counters out) are
   // host-visible in zero-copy mode; the stage-to-stage ones stay on the device.
   const auto f = sizeof(float), i = sizeof(cl_int);
-  raw_ = device_.buffer(f * 3 * params_.raw_capacity, true);
-  kept_ = device_.buffer(f * 3 * params_.input_capacity);
-  quadrants_ = device_.buffer(i * 12 * params_.quadrant_capacity);
-  voxels_ = device_.buffer(i * 12 * params_.voxel_capacity);
-  map_ = device_.buffer(f * 3 * params_.map_capacity, true);
+  raw_ = device_.buffer(f * 3 * params_.scan.raw_capacity, true);
+  kept_ = device_.buffer(f * 3 * params_.scan.input_capacity);
+  quadrants_ = device_.buffer(i * 12 * params_.paper.quadrant_capacity);
+  voxels_ = device_.buffer(i * 12 * params_.paper.voxel_capacity);
+  map_ = device_.buffer(f * 3 * params_.scan.map_capacity, true);
   counters_ = device_.counters();
 }
 
 void OpenClPaperBackend::set_fixed_args() {
   scope_.setArg(0, raw_);
-  scope_.setArg(2, params_.max_range_sq());
+  scope_.setArg(2, params_.scan.max_range_sq());
   scope_.setArg(3, kept_);
   scope_.setArg(4, counters_);
   scatter_.setArg(0, kept_);
-  scatter_.setArg(1, params_.scale_f());
-  scatter_.setArg(2, static_cast<cl_int>(params_.floor_fixed()));
+  scatter_.setArg(1, params_.scan.scale_f());
+  scatter_.setArg(2, static_cast<cl_int>(params_.scan.floor_fixed()));
   scatter_.setArg(3, quadrants_);
   scatter_.setArg(4, counters_);
   voxel_.setArg(0, quadrants_);
-  voxel_.setArg(2, static_cast<cl_int>(params_.neighbour_fixed()));
+  voxel_.setArg(2, static_cast<cl_int>(params_.paper.neighbour_fixed(params_.scan)));
   voxel_.setArg(3, voxels_);
   voxel_.setArg(4, counters_);
   init_.setArg(0, voxels_);
-  init_.setArg(1, params_.inv_scale());
+  init_.setArg(1, params_.scan.inv_scale());
   init_.setArg(2, map_);
   init_.setArg(3, counters_);
   transform_.setArg(0, map_);
@@ -65,8 +65,8 @@ void OpenClPaperBackend::set_fixed_args() {
   rigid_.setArg(0, map_);
   rigid_.setArg(4, counters_);
   update_.setArg(0, voxels_);
-  update_.setArg(1, params_.inv_scale());
-  update_.setArg(2, params_.match_tolerance());
+  update_.setArg(1, params_.scan.inv_scale());
+  update_.setArg(2, params_.paper.match_tolerance());
   update_.setArg(3, map_);
   update_.setArg(4, counters_);
 }

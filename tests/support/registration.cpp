@@ -15,8 +15,8 @@ namespace esoc::test {
 
 Params reg_params(Registration mode) {
   Params p = resolve_params({{"engine", "hash"}, {"range", "5"}});
-  p.map_capacity = 1 << 16;
-  p.registration = mode;
+  p.scan.map_capacity = 1 << 16;
+  p.registration.mode = mode;
   return p;
 }
 

@@ -72,11 +72,11 @@ template <class T>
   const Counters& c = a.counters;
   if (auto r = same_prefix("kept points", a.kept, b.kept, 0, 3 * std::size_t{c[ESOC_C_KEPT]}); !r) return r;
   for (int q = 0; q < 4; ++q) {
-    if (auto r = same_prefix("quadrant points", a.quadrants, b.quadrants, 3 * std::size_t{p.quadrant_capacity} * q,
+    if (auto r = same_prefix("quadrant points", a.quadrants, b.quadrants, 3 * std::size_t{p.paper.quadrant_capacity} * q,
                              3 * std::size_t{c[ESOC_C_QUAD_COUNT + q]});
         !r)
       return r << " (quadrant " << q + 1 << ")";
-    if (auto r = same_prefix("voxels", a.voxels, b.voxels, 3 * std::size_t{p.voxel_capacity} * q,
+    if (auto r = same_prefix("voxels", a.voxels, b.voxels, 3 * std::size_t{p.paper.voxel_capacity} * q,
                              3 * std::size_t{c[ESOC_C_VOXEL_COUNT + q]});
         !r)
       return r << " (quadrant " << q + 1 << ")";
@@ -118,11 +118,11 @@ std::string test_data(const std::string& relative) {
 
 Params small_capacities() {
   Params p;
-  p.input_capacity = 1000;
-  p.quadrant_capacity = 100;
-  p.voxel_capacity = 20;
-  p.map_capacity = 300;
-  p.raw_capacity = 20000;
+  p.scan.input_capacity = 1000;
+  p.paper.quadrant_capacity = 100;
+  p.paper.voxel_capacity = 20;
+  p.scan.map_capacity = 300;
+  p.scan.raw_capacity = 20000;
   return p;
 }
 

@@ -40,8 +40,8 @@ int run_budget(cli::Args& args) {
   if (p.engine == Engine::Hash) {
     std::printf("the hash engine's program: its tables in DDR, no on-chip memory beyond registers\n");
   } else {
-    std::printf("on-chip memories of the FPGA variant (capacities %u/%u/%u/%u):\n", p.input_capacity,
-                p.quadrant_capacity, p.voxel_capacity, p.map_capacity);
+    std::printf("on-chip memories of the FPGA variant (capacities %u/%u/%u/%u):\n", p.scan.input_capacity,
+                p.paper.quadrant_capacity, p.paper.voxel_capacity, p.scan.map_capacity);
     for (const auto& m : b.memories)
       std::printf("  %-40s %6ld x %3ld bit x%d  %9ld bits  %4ld M10K\n", m.name.c_str(), m.depth, m.width, m.copies,
                   m.bits(), m.blocks());
@@ -93,7 +93,7 @@ int paper_cycles(const app::Input& seq, const std::string& input, const Params& 
   }
   std::printf("estimated FPGA latency per scan, %s (range %.1f m, %d voxel pipeline%s; II %d, DDR fill %ld, "
               "on-chip fill %ld cycles)\n",
-              input.c_str(), p.max_range_m, a.voxel_units, a.voxel_units > 1 ? "s" : "", a.ii, a.ddr_fill,
+              input.c_str(), p.scan.max_range_m, a.voxel_units, a.voxel_units > 1 ? "s" : "", a.ii, a.ddr_fill,
               a.onchip_fill);
   print_cycles(cycles);
   std::printf("paper: 31 ms per scan at 50 MHz (about 32 fps). Device time only: host work, kernel launches and "
@@ -115,7 +115,7 @@ int hash_cycles(const app::Input& seq, const std::string& input, const Params& p
     w.counters = r.counters;
     w.map_before = map_before;
     w.map_slots = p.hash_map_slots();
-    w.scan_slots = esoc_scan_mask(r.counters[ESOC_C_POINTS_IN], p.input_capacity, p.hash_scan_slots() - 1) + 1;
+    w.scan_slots = esoc_scan_mask(r.counters[ESOC_C_POINTS_IN], p.scan.input_capacity, p.hash_scan_slots() - 1) + 1;
     w.iterations = r.registration.iterations;
     w.registration_points = r.registration.points;
     const HashStageCycles s = hash_scan_cycles(w, a);
@@ -128,7 +128,7 @@ int hash_cycles(const app::Input& seq, const std::string& input, const Params& p
   }
   std::printf("estimated FPGA latency per scan, hash engine, %s (range %.1f m, registration %s; random DDR read "
               "%ld cycles, one per %.0f cycles, %.0f bytes per cycle streamed)\n",
-              input.c_str(), p.max_range_m, find_param("registration")->get(p).c_str(), a.random_latency, a.random_interval,
+              input.c_str(), p.scan.max_range_m, find_param("registration")->get(p).c_str(), a.random_latency, a.random_interval,
               a.stream_bytes_per_cycle);
   print_cycles(cycles);
   if (sums.total > 0)
@@ -150,7 +150,7 @@ int run_cycles(cli::Args& args) {
   args.finish();
   if (input.empty()) throw cli::UsageError("--input or --bag is required");
   if (a.voxel_units < 1 || a.voxel_units > 4) throw cli::UsageError("--voxel-units: expected 1 to 4");
-  const app::Input seq(in, p.registration != Registration::Off);
+  const app::Input seq(in, p.registration.mode != Registration::Off);
   return p.engine == Engine::Hash ? hash_cycles(seq, input, p) : paper_cycles(seq, input, p, a);
 }
 }  // namespace

@@ -63,11 +63,11 @@ Budget budget(const Params& p, const DesignOptions& o) {
   // two M10K copies for a dual-read memory.
   for (int u = 0; u < o.voxel_units; ++u) {
     const std::string unit = o.voxel_units > 1 ? " " + std::to_string(u + 1) : "";
-    b.memories.push_back({"voxel_filter points (mem_quadrant)" + unit, long(p.quadrant_capacity), point, 2});
-    b.memories.push_back({"voxel_filter consumed flags" + unit, long(p.quadrant_capacity), 8, 2});
+    b.memories.push_back({"voxel_filter points (mem_quadrant)" + unit, long(p.paper.quadrant_capacity), point, 2});
+    b.memories.push_back({"voxel_filter consumed flags" + unit, long(p.paper.quadrant_capacity), 8, 2});
   }
   // The map update searches and writes the map copy: one read, one write port.
-  b.memories.push_back({"map_update map (map_memory)", long(p.map_capacity), point, 1});
+  b.memories.push_back({"map_update map (map_memory)", long(p.scan.map_capacity), point, 1});
   b.dsp_uses = {
       {"scope_limit: x*x, y*y, z*z, in both passes", 2 * 3},
       {"quadrant_scatter: v * scale", 3},

@@ -57,7 +57,7 @@ double support(HashBackend& map, const Pose3& pose, double reach_m) {
   return weight_of(s);
 }
 
-RegistrationResult align_to_map(const Params& params, HashBackend& map, const Pose3& start, PriorSource source,
+RegistrationResult align_to_map(const RegistrationParams& params, HashBackend& map, const Pose3& start, PriorSource source,
                                 const RegistrationPoints& points, double max_distance_m) {
   RegistrationResult res;
   res.ran = true;
@@ -66,8 +66,8 @@ RegistrationResult align_to_map(const Params& params, HashBackend& map, const Po
   const double tau = max_distance_m, widest = tau / 3.0, lever_arm_m = points.lever_arm_m;
   // With no motion known, x, y and yaw have no prior to keep: only what
   // the geometry does not see at all is held.
-  const double planar_bound = source == PriorSource::Odometry ? params.registration_degeneracy
-                              : source == PriorSource::Motion ? params.registration_degeneracy_no_odometry
+  const double planar_bound = source == PriorSource::Odometry ? params.degeneracy
+                              : source == PriorSource::Motion ? params.degeneracy_no_odometry
                                                               : kUnseen;
   res.max_distance_m = tau;
   const auto max_dist_sq = static_cast<float>(tau * tau);
@@ -83,7 +83,7 @@ RegistrationResult align_to_map(const Params& params, HashBackend& map, const Po
                      params.odometry_tilt_error_deg > 0;
   OutOfPlanePrior out_of_plane;  // the tilt error as the displacement it makes at the lever arm
   out_of_plane.error_m = lever_arm_m * params.odometry_tilt_error_deg * M_PI / 180.0;
-  for (std::uint32_t it = 0; it < params.registration_iterations; ++it) {
+  for (std::uint32_t it = 0; it < params.iterations; ++it) {
     if (weigh) out_of_plane.offset = step_between(start, pose);
     const RegistrationSystem s =
         map.registration_system(rigid_of(pose), max_dist_sq, static_cast<float>(kernel * kernel));
@@ -95,8 +95,8 @@ RegistrationResult align_to_map(const Params& params, HashBackend& map, const Po
       res.fallback = "few correspondences";
       break;
     }
-    const RegistrationStep step = solve_step(s, params.registration, lever_arm_m, planar_bound,
-                                             params.registration_degeneracy, weigh ? &out_of_plane : nullptr);
+    const RegistrationStep step = solve_step(s, params.mode, lever_arm_m, planar_bound,
+                                             params.degeneracy, weigh ? &out_of_plane : nullptr);
     res.held = step.held;
     res.weighed = step.weighed;
     if (step.degenerate) {

@@ -15,7 +15,7 @@
 namespace esoc {
 
 // `max_distance_m`: how far apart correspondences may be (SearchDistance).
-RegistrationResult align_to_map(const Params& params, HashBackend& map, const Pose3& start, PriorSource source,
+RegistrationResult align_to_map(const RegistrationParams& params, HashBackend& map, const Pose3& start, PriorSource source,
                                 const RegistrationPoints& points, double max_distance_m);
 
 // The robust weights of the points last given to the backend summed at

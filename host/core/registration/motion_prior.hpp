@@ -42,7 +42,8 @@ struct Prior {
 
 class MotionPrior {
  public:
-  MotionPrior(double jump_m, OdometryDrift drift) : jump_m_(jump_m), drift_(drift) {}
+  explicit MotionPrior(const RegistrationParams& params)
+      : jump_m_(params.odometry_jump_m), drift_(params.odometry_drift) {}
   Prior predict(const std::optional<Pose3>& odometry) const;
   // The pose the scan was registered at, its odometry if any, and whether
   // the gate triggered on it.

@@ -1,6 +1,6 @@
 // The points registration aligns (docs/registration.md, step 2): the scan's
 // points in scope and above the floor, every k-th so that at most
-// params.registration_points remain, and their lever arm.
+// params.registration.points remain, and their lever arm.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,7 @@ struct RegistrationPoints {
   double lever_arm_m = 0;
 };
 
-RegistrationPoints choose_registration_points(const Params& params, const std::vector<float>& xyz);
+// `most`: RegistrationParams::points.
+RegistrationPoints choose_registration_points(const ScanParams& scan, std::uint32_t most, const std::vector<float>& xyz);
 
 }  // namespace esoc

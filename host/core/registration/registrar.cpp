@@ -8,7 +8,7 @@
 namespace esoc {
 
 Registrar::Registrar(const Params& params, HashEngine& map, HashBackendMaker make_level)
-    : params_(params), map_(map), make_level_(std::move(make_level)), distance_(params) {}
+    : params_(params), map_(map), make_level_(std::move(make_level)), distance_(params.registration, params.hash) {}
 
 RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const Prior& prior) {
   RegistrationResult r;
@@ -21,11 +21,11 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
     return r;
   }
   HashBackend& backend = map_.backend();
-  const RegistrationPoints points = choose_registration_points(params_, xyz);
+  const RegistrationPoints points = choose_registration_points(params_.scan, params_.registration.points, xyz);
   const bool unknown = prior.source == PriorSource::None;
   const Pose3 start = unknown ? coarse_start(params_, backend, make_level_, prior.pose, points) : prior.pose;
   backend.set_registration_points(points.xyz);
-  r = align_to_map(params_, backend, start, prior.source, points, r.max_distance_m);
+  r = align_to_map(params_.registration, backend, start, prior.source, points, r.max_distance_m);
   if (!r.fallback && !unknown) distance_.learn(PoseChange{r.correction_m, r.correction_deg}.displacement(points.lever_arm_m));
   if (unknown && !r.fallback) r = other_starts(params_, backend, r, prior.pose, points);
   r.odometry_jump = prior.odometry_jump;

@@ -7,8 +7,8 @@ namespace esoc {
 
 // Not below the flag, nor below a voxel side, the planes' scale
 // (docs/registration.md, step 3, has the street that needs it).
-SearchDistance::SearchDistance(const Params& params)
-    : least_(std::max(params.registration_distance_m, params.hash_leaf_m)), most_(2.0 * params.hash_leaf_m) {}
+SearchDistance::SearchDistance(const RegistrationParams& registration, const HashParams& hash)
+    : least_(std::max(registration.distance_m, hash.leaf_m)), most_(2.0 * hash.leaf_m) {}
 
 double SearchDistance::for_prior(PriorSource source) const {
   if (source == PriorSource::None) return most_;  // a car may have moved a metre

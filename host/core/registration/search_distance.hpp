@@ -12,7 +12,7 @@ namespace esoc {
 
 class SearchDistance {
  public:
-  explicit SearchDistance(const Params& params);
+  SearchDistance(const RegistrationParams& registration, const HashParams& hash);
   // The distance for a prior of `source`: three standard deviations of the
   // motion errors learned so far (KISS-ICP's rule) within the bounds.
   double for_prior(PriorSource source) const;

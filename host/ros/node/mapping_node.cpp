@@ -95,7 +95,7 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
     if (!value.empty()) settings.push_back({f.name, value});
   }
   o.params = resolve_params(settings);
-  if (o.odom_topic.empty() && o.params.registration == Registration::Off)
+  if (o.odom_topic.empty() && o.params.registration.mode == Registration::Off)
     throw std::invalid_argument("~odom_topic is empty: without registration the scans need odometry");
   if (!o.imu_topic.empty() && o.odom_topic.empty())
     throw std::invalid_argument("~imu_topic gives the odometry's heading: it needs ~odom_topic");
@@ -291,7 +291,7 @@ void MappingNode::map_one(PendingScan& scan) {
   totals_.add(r);
   if (r.registration.odometry_jump) {
     ROS_WARN("esoc_lam: %s: the odometry stepped more than %.2f m since the last scan; predicted without it",
-             scan.name.c_str(), options_.params.odometry_jump_m);
+             scan.name.c_str(), options_.params.registration.odometry_jump_m);
   }
   if (pipeline_.started()) publish_pose(r.pose, stamp);  // registered, or the odometry's
   const bool integrated = r.outcome == Outcome::Init || r.outcome == Outcome::Integrated;
