@@ -19,6 +19,7 @@ add_library(esoc_core STATIC
   core/reference_backend.cpp
   core/reference_classify.cpp
   core/reference_stages.cpp
+  core/sensor_crop.cpp
   core/registration/aligner.cpp
   core/registration/gauss_newton.cpp
   core/registration/motion_prior.cpp

@@ -38,7 +38,8 @@ foreach(name
     live_pairing_test
     latency_histogram_test
     output_set_test
-    elevation_test)
+    elevation_test
+    sensor_crop_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

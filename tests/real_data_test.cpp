@@ -1,5 +1,6 @@
 // Real recordings from tests/data: every scan parses and both backends
 // agree on it; the BALM sequence maps to the end with equal maps.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -149,8 +150,9 @@ TEST_P(Balm, MapsToTheEndWithEqualMapsAndConsistentTotals) {
     out_of_range += r.counters[ESOC_C_OUT_OF_RANGE];
   }
   EXPECT_EQ(s.points_in, points);
-  EXPECT_EQ(s.drops[1].first, "out_of_range");
-  EXPECT_EQ(s.drops[1].second, out_of_range);
+  const auto named = std::find_if(s.drops.begin(), s.drops.end(), [](const auto& d) { return d.first == "out_of_range"; });
+  ASSERT_NE(named, s.drops.end());
+  EXPECT_EQ(named->second, out_of_range);
 }
 
 INSTANTIATE_TEST_SUITE_P(Ranges, Balm, ::testing::Values(2.0, 5.0));

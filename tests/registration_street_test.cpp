@@ -2,9 +2,12 @@
 // at speed, beside a convoy, through an elevation error.
 #include <cstdio>
 
+#include "core/param_table.hpp"
+#include "eval/quality.hpp"
 #include "eval/trajectory_error.hpp"
 #include "sim/lidar.hpp"
 #include "sim/street.hpp"
+#include "sim/world.hpp"
 #include "support/registration.hpp"
 #include "support/support.hpp"
 
@@ -105,6 +108,55 @@ TEST(Registration, AStreetSeenWithAnElevationErrorMapsOnceCorrected) {
   EXPECT_GT(bent.ate_first_m, 0.1);
   EXPECT_LT(fixed.ate_first_m, 0.03);
   EXPECT_LT(fixed.ate_aligned_m, 0.02);
+}
+
+// A car whose own roof and bonnet are in its scans (a fifth of the points,
+// 0.4-2.5 m from the sensor, moving with it), from its scans alone: the
+// body's voxels trail along the drive in the map. Its box (--self-box)
+// or a blind zone past it (--min-range) drops them, counted, and the map
+// lies on the street; the same poses on both backends.
+TEST(Registration, ACarsOwnBodyIsDroppedAndLeavesNoTrailInTheMap) {
+  const std::vector<Pose3> drive = sim::drive_down_street();
+  const std::vector<Pose3> truth(drive.begin(), drive.begin() + 30);
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.body = sim::car_body();
+  const std::vector<std::vector<float>> scans = street_scans(sensor, truth.size(), false);
+  const sim::World street = sim::street(1);
+  const eval::SurfaceDistance surface = [&](const Eigen::Vector3d& q) { return sim::surface_distance(street, q); };
+  struct Run {
+    double error = 0;
+    std::vector<Pose3> poses;
+    std::uint64_t boxed = 0;
+  };
+  auto run = [&](const char* backend, const std::vector<ParamSetting>& extra) {
+    std::vector<ParamSetting> settings = {{"engine", "hash"}, {"range", "30"}, {"floor", "-100"}};
+    settings.insert(settings.end(), extra.begin(), extra.end());
+    Pipeline pipeline = pipeline_on(backend, resolve_params(settings));
+    Run out;
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const ScanRecord r = pipeline.process(i, scans[i], std::nullopt);
+      out.poses.push_back(r.pose);
+      out.boxed += r.counters[ESOC_C_SELF_BOX] + r.counters[ESOC_C_BLIND_ZONE];
+    }
+    const std::vector<float> m = transform_points(pipeline.map(Frame::World), truth.front());
+    out.error = eval::assess(m, surface, m, {}).error_share;
+    return out;
+  };
+  const Run body = run("reference", {});
+  const Run boxed = run("reference", {{"self-box", "-1.3,-0.9,-2,2.4,0.9,-0.3"}});
+  const Run blind = run("reference", {{"min-range", "2.6"}});
+  const Run boxed_cl = run("opencl", {{"self-box", "-1.3,-0.9,-2,2.4,0.9,-0.3"}});
+  std::printf("the car's body: %.2f %% of the map off the street; dropped by its box %.2f %%, by a 2.6 m blind zone "
+              "%.2f %%\n", 100 * body.error, 100 * boxed.error, 100 * blind.error);
+  EXPECT_GT(body.error, 0.03);
+  EXPECT_LT(boxed.error, 0.01);
+  EXPECT_LT(blind.error, 0.01);
+  EXPECT_GT(boxed.boxed, 20000u * scans.size() / 2);  // the body's returns, every scan's
+  for (const Run* r : {&boxed, &blind}) {
+    const eval::TrajectoryError t = eval::trajectory_error(r->poses, truth);
+    EXPECT_LT(t.ate_aligned_m, 0.02);
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(boxed.poses[i], boxed_cl.poses[i])) << i;
 }
 
 }  // namespace

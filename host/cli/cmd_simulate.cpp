@@ -28,7 +28,7 @@ constexpr const char* kMarker = ".esoc-lam-simulated";
 }  // namespace
 
 int run_simulate(const std::vector<std::string>& tokens) {
-  Args args(tokens, {"realistic", "traffic"});
+  Args args(tokens, {"realistic", "traffic", "body"});
   const fs::path out = args.required("out");
   const std::uint64_t seed = args.count("seed", 1);
   // --realistic: the RS-16 datasheet's +-2 cm range accuracy (as one sigma)
@@ -40,9 +40,12 @@ int run_simulate(const std::vector<std::string>& tokens) {
   const bool street = scene == "street";
   const bool traffic = args.enabled("traffic");
   if (traffic && !street) throw UsageError("--traffic: only for --scene street");
+  const bool body = args.enabled("body");
+  if (body && !street) throw UsageError("--body: only for --scene street");
   sim::Lidar sensor = street ? sim::sixty_four_beams() : sim::Lidar{};
   sensor.range_noise_m = args.number("range-noise", realistic ? 0.02 : 0.0);
   sensor.elevation_error_deg = args.number("elevation-error", 0.0);
+  if (body) sensor.body = sim::car_body();
   sim::OdometryErrors odo;
   odo.wheel_scale = args.number("wheel-scale", realistic ? 0.02 : 0.0);
   odo.gyro_scale = args.number("gyro-scale", realistic ? 0.01 : 0.0);
@@ -98,10 +101,10 @@ int run_simulate(const std::vector<std::string>& tokens) {
   }
   std::printf(
       "simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
-      "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg%s)\n",
+      "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg%s%s)\n",
       poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
       static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale, odo.gyro_walk,
-      drive.mount_pitch_deg, sensor.elevation_error_deg, traffic ? ", traffic" : "");
+      drive.mount_pitch_deg, sensor.elevation_error_deg, traffic ? ", traffic" : "", body ? ", the car's body" : "");
   return 0;
 }
 

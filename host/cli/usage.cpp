@@ -60,6 +60,8 @@ esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--real
   --gyro-walk RAD_PER_S_SQRT_S [0]
   --traffic              street: a car 8 m ahead and one 10 m behind at the
                          drive's speed, six oncoming at 10 m/s (not in world.txt)
+  --body                 street: the car's roof and bonnet in the scans, 0.4-2.5 m
+                         from the sensor (map's --min-range or --self-box drops them)
   --elevation-error DEG [0]  the beams fire this far above the elevations the
                          sensor reports (KITTI's HDL-64E: about 0.2; see map's
                          --elevation-correction)

@@ -68,6 +68,33 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("elevation-correction", Scan, "DEG", scan.elevation_correction_deg,
                   "raise every point's elevation by this: the LiDAR's beams fire that far above what it "
                   "reports (KITTI's HDL-64E: 0.205)"),
+      ESOC_NUMBER("min-range", Scan, "M", scan.min_range_m,
+                  "blind zone: drop points closer than this (3D range) before anything else"),
+      {"self-box", ParamGroup::Scan, "X0,Y0,Z0,X1,Y1,Z1",
+       "drop points inside this LiDAR-frame box (the platform's own body, metres), or none", false,
+       [](const Params& p) {
+         if (!p.scan.has_self_box) return std::string("none");
+         std::string out;
+         for (const double v : p.scan.self_box) out += (out.empty() ? "" : ",") + exact_text(v);
+         return out;
+       },
+       [](Params& p, const std::string& t) {
+         if (t == "none") {
+           p.scan.has_self_box = false;
+           return;
+         }
+         std::vector<std::string> parts;
+         std::size_t at = 0;
+         for (std::size_t end; (end = t.find(',', at)) != std::string::npos; at = end + 1)
+           parts.push_back(t.substr(at, end - at));
+         parts.push_back(t.substr(at));
+         if (parts.size() != 6)
+           throw std::invalid_argument("expected six numbers x0,y0,z0,x1,y1,z1 or none, found '" + t + "'");
+         std::array<double, 6> box{};
+         for (std::size_t k = 0; k < 6; ++k) box[k] = to_number(parts[k]);
+         p.scan.self_box = box;
+         p.scan.has_self_box = true;
+       }},
       ESOC_COUNT("raw-capacity", Scan, "N", scan.raw_capacity, "points of one raw scan (a larger scan is an error)"),
       ESOC_COUNT("input-capacity", Scan, "N", scan.input_capacity, "points after the scope limiter (every k-th beyond)"),
       ESOC_COUNT("map-capacity", Scan, "N", scan.map_capacity, "map points (voxels of the hash engine)"),

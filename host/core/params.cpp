@@ -28,6 +28,12 @@ void Params::validate() const {
   // More than this is not a calibration error but a wrong sensor model.
   require(std::isfinite(s.elevation_correction_deg) && std::fabs(s.elevation_correction_deg) <= 10,
           "elevation-correction", "an angle from -10 to 10 degrees");
+  require(std::isfinite(s.min_range_m) && s.min_range_m >= 0 && s.min_range_m < s.max_range_m, "min-range",
+          "a distance of 0 or more, below --range");
+  bool box_ok = true;
+  for (int a = 0; a < 3; ++a)
+    box_ok = box_ok && std::isfinite(s.self_box[a]) && std::isfinite(s.self_box[a + 3]) && s.self_box[a] < s.self_box[a + 3];
+  require(!s.has_self_box || box_ok, "self-box", "x0,y0,z0,x1,y1,z1 with each minimum below its maximum (m)");
   require(std::isfinite(q.neighbour_m) && q.neighbour_m >= 0, "neighbour", "a non-negative number of metres");
   require(q.neighbour_m * s.scale <= 1073741823.0, "neighbour", "a radius within the fixed-point range");
   require(std::isfinite(q.match_m) && q.match_m >= 0, "match", "a non-negative number of metres");

@@ -1,6 +1,7 @@
 // Every constant of the paper's pipeline, with its default (docs/semantics.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -56,6 +57,12 @@ struct ScanParams {
   // LiDAR's beams fire that far above the elevations it reports (an
   // intrinsic calibration error; docs/registration.md).
   double elevation_correction_deg = 0.0;
+  // The sensor's blind zone and the platform's own body, dropped before the
+  // scope limiter (counted): points closer than this (3D range), and points
+  // inside this box of the LiDAR frame (min x, y, z then max x, y, z).
+  double min_range_m = 0.0;
+  bool has_self_box = false;
+  std::array<double, 6> self_box{};
   std::uint32_t raw_capacity = ESOC_DEFAULT_RAW_CAP;      // points of one raw scan (device buffer)
   std::uint32_t input_capacity = ESOC_DEFAULT_INPUT_CAP;  // after the scope limiter (4.3)
   std::uint32_t map_capacity = ESOC_DEFAULT_MAP_CAP;      // map points (voxels of the hash engine)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/elevation.hpp"
+#include "core/sensor_crop.hpp"
 
 namespace esoc {
 
@@ -30,7 +31,8 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   r.device_ms.fill(-1.0);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
-  const std::vector<float>& xyz = corrected(raw);
+  CropCounts crop;
+  const std::vector<float>& xyz = prepared(raw, &crop);
   // The gate decides on the registered pose (every scan is registered).
   if (registrar_) {
     r.registration = registrar_->register_scan(xyz, prior_.predict(odometry));
@@ -52,8 +54,13 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   engine_->run(r.outcome, xyz, at);
   const Counters c = engine_->finish(&r.device_ms);
   // On a revisit only the map moved; the scan stages' slots are last scan's.
-  if (r.outcome == Outcome::Revisit) r.counters[ESOC_C_MAP_SIZE] = c[ESOC_C_MAP_SIZE];
-  else r.counters = c;
+  if (r.outcome == Outcome::Revisit) {
+    r.counters[ESOC_C_MAP_SIZE] = c[ESOC_C_MAP_SIZE];
+  } else {
+    r.counters = c;
+    r.counters[ESOC_C_BLIND_ZONE] = crop.blind_zone;
+    r.counters[ESOC_C_SELF_BOX] = crop.self_box;
+  }
   r.latency_ms = elapsed_ms();
   map_size_ = r.map_size = r.counters[ESOC_C_MAP_SIZE];
   map_pose_ = r.pose;
@@ -61,11 +68,13 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   return r;
 }
 
-const std::vector<float>& Pipeline::corrected(const std::vector<float>& raw) {
-  if (params_.scan.elevation_correction_deg == 0) return raw;
-  corrected_.assign(raw.begin(), raw.end());
-  correct_elevation(corrected_, params_.scan.elevation_correction_deg);
-  return corrected_;
+const std::vector<float>& Pipeline::prepared(const std::vector<float>& raw, CropCounts* crop) {
+  if (params_.scan.elevation_correction_deg == 0 && !crops(params_.scan)) return raw;
+  prepared_.assign(raw.begin(), raw.end());
+  // Corrected first: the body and the blind zone are where the points truly are.
+  if (params_.scan.elevation_correction_deg != 0) correct_elevation(prepared_, params_.scan.elevation_correction_deg);
+  if (crops(params_.scan)) *crop = crop_sensor_returns(prepared_, params_.scan);
+  return prepared_;
 }
 
 std::vector<float> Pipeline::map(Frame frame) {

@@ -11,6 +11,7 @@
 #include "core/pose.hpp"
 #include "core/registration/motion_prior.hpp"
 #include "core/registration/registrar.hpp"
+#include "core/sensor_crop.hpp"
 
 namespace esoc {
 
@@ -46,9 +47,10 @@ class Pipeline {
   bool started() const { return started_; }
 
  private:
-  // The scan with the elevation correction applied (a copy in corrected_),
-  // or `raw` itself when there is none.
-  const std::vector<float>& corrected(const std::vector<float>& raw);
+  // The scan with the elevation correction applied and the blind zone and
+  // the platform's body dropped (a copy in prepared_, the drops in `crop`),
+  // or `raw` itself when there is neither.
+  const std::vector<float>& prepared(const std::vector<float>& raw, CropCounts* crop);
 
   Params params_;
   std::unique_ptr<MapEngine> engine_;
@@ -58,7 +60,7 @@ class Pipeline {
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;
-  std::vector<float> corrected_;
+  std::vector<float> prepared_;
 };
 
 }  // namespace esoc

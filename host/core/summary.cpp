@@ -8,7 +8,8 @@ std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c
     quadrant += c[ESOC_C_QUAD_DROP + q];
     voxel += c[ESOC_C_VOXEL_DROP + q];
   }
-  return {{"nonfinite", c[ESOC_C_NONFINITE]},     {"out_of_range", c[ESOC_C_OUT_OF_RANGE]},
+  return {{"blind_zone", c[ESOC_C_BLIND_ZONE]},   {"self_box", c[ESOC_C_SELF_BOX]},
+          {"nonfinite", c[ESOC_C_NONFINITE]},     {"out_of_range", c[ESOC_C_OUT_OF_RANGE]},
           {"input_capacity", c[ESOC_C_INPUT_CAP]}, {"floor", c[ESOC_C_FLOOR]},
           {"quadrant_capacity", quadrant},         {"voxel_capacity", voxel},
           {"map_capacity", c[ESOC_C_MAP_DROP]},    {"key_range", c[ESOC_C_KEY_RANGE]},

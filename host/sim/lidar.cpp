@@ -15,6 +15,11 @@ Lidar sixty_four_beams() {
   return l;
 }
 
+std::vector<Box> car_body() {
+  return {{Eigen::Vector3d(-1.2, -0.8, -1.73), Eigen::Vector3d(0.8, 0.8, -0.35)},
+          {Eigen::Vector3d(0.8, -0.8, -1.73), Eigen::Vector3d(2.3, 0.8, -0.85)}};
+}
+
 std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0.0, sensor.range_noise_m);
   std::vector<float> xyz;
@@ -37,6 +42,7 @@ std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sens
     for (int b = 0; b < sensor.beams; ++b) {
       const Eigen::Vector3d beam(cos_fired[b] * cos_az, cos_fired[b] * sin_az, sin_fired[b]);
       double range = cast_ray(world, origin, pose.linear() * beam);
+      if (!sensor.body.empty()) range = std::min(range, cast_ray_at_boxes(sensor.body, Eigen::Vector3d::Zero(), beam));
       if (sensor.range_noise_m > 0) range += noise(rng);
       if (!(range > 0 && range <= sensor.max_range_m)) continue;
       const Eigen::Vector3d p = Eigen::Vector3d(cos_el[b] * cos_az, cos_el[b] * sin_az, sin_el[b]) * range;

@@ -21,12 +21,21 @@ struct Lidar {
   // The beams fire this far above the elevations the sensor reports its
   // points at (an intrinsic calibration error, as KITTI's HDL-64E has).
   double elevation_error_deg = 0.0;
+  // The platform's own body, in the LiDAR frame: beams that meet it return
+  // there, moving with the sensor (a car's roof and bonnet).
+  std::vector<Box> body;
 };
 
 // A car's 64-beam LiDAR (the street recordings' kind, a Velodyne HDL-64E's
 // field): 64 beams from -24.8 to +2 degrees, 2000 azimuth steps (0.18
 // degrees, its step at 10 Hz), 120 m range.
 Lidar sixty_four_beams();
+
+// The body of a car under a roof LiDAR 1.73 m above the road: the roof
+// 0.35 m below the sensor from 1.2 m behind it to 0.8 m ahead, the bonnet
+// 0.85 m below it to 2.3 m ahead, 1.6 m wide. Its returns lie 0.4-2.5 m
+// from the sensor.
+std::vector<Box> car_body();
 
 // One scan from `pose` (world_T_lidar), packed xyz in the LiDAR frame; rays
 // with no return within range are omitted.

@@ -79,6 +79,12 @@ double cast_ray(const World& world, const Eigen::Vector3d& o, const Eigen::Vecto
   return t;
 }
 
+double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  double t = std::numeric_limits<double>::infinity();
+  for (const auto& b : boxes) t = std::min(t, hit_box(b, o, d, t));
+  return t;
+}
+
 double surface_distance(const World& world, const Eigen::Vector3d& p) {
   double d = box_surface_distance(Eigen::Vector3d::Zero(), world.room, p);
   for (const auto& b : world.boxes) d = std::min(d, box_surface_distance(b.min, b.max, p));

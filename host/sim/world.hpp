@@ -27,6 +27,10 @@ World furnished_room(std::uint64_t seed);
 // the first surface: a box, a wall, the floor or the ceiling.
 double cast_ray(const World& world, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
 
+// Distance along `dir` from `origin` (outside them) to the nearest of
+// `boxes`, or infinity.
+double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
+
 // Distance from `p` to the nearest surface of the world (a face of a box or
 // of the room): the ground truth of a map point's error.
 double surface_distance(const World& world, const Eigen::Vector3d& p);

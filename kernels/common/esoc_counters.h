@@ -22,7 +22,9 @@
 #define ESOC_C_SCAN_VOXELS 27  /* hash engine: voxels of this scan */
 #define ESOC_C_SPARSE 28       /* hash engine, dropped: points of new voxels below the minimum next to a denser one */
 #define ESOC_C_REFITS 29       /* hash engine: map planes fitted again after the merge */
-#define ESOC_C_COUNT 30
+#define ESOC_C_BLIND_ZONE 30   /* host, dropped before the scope limiter: closer than the minimum range */
+#define ESOC_C_SELF_BOX 31     /* host, dropped before the scope limiter: inside the platform's box */
+#define ESOC_C_COUNT 32
 
 /* The scope limiter's slots, as both engines' first stage writes them, into
  * any indexable block (a __global pointer, a host array, an HLS Avalon

@@ -1,0 +1,27 @@
+// The sensor's blind zone and the platform's own body (--min-range,
+// --self-box): returns a LiDAR reports that are not the world, dropped on
+// the host before the scope limiter so that every backend gets the same
+// points, and counted.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/params.hpp"
+
+namespace esoc {
+
+struct CropCounts {
+  std::uint32_t blind_zone = 0, self_box = 0;
+};
+
+// Whether the scan parameters drop any return here.
+bool crops(const ScanParams& scan);
+
+// Removes from `xyz` (packed, LiDAR frame) the finite points closer than
+// scan.min_range_m and those inside scan.self_box, keeping the others in
+// order. A point in both counts for the blind zone. Non-finite points stay
+// for the scope limiter to count.
+CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan);
+
+}  // namespace esoc
