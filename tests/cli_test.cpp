@@ -170,6 +170,28 @@ TEST(Cli, MissingInputFailsNamingIt) {
 TEST(Cli, EmptyMapIsAnErrorNotASilentOutput) {
   const std::string seq = simulated("sim", 3);
   expect_clean_failure(seq, "the map is empty: every point was dropped", "--range 0.05");
+  expect_clean_failure(seq, "--range 0.05 dropped", "--range 0.05");  // and says which flag did it
+}
+
+// A car's scans with the paper's defaults (a TurtleBot's 2 m scope and a
+// floor cut 0.38 m below the sensor) map into a few hundred points; with a
+// 30 m range the floor cut takes the road. Each run says which flag dropped
+// most of its points, on stderr, and still exits 0; with the road kept
+// nothing is said.
+TEST(Cli, ARunWhoseRangeOrFloorDropsNearlyEveryPointSaysSoNamingTheFlag) {
+  const std::string dir = temp_dir("starving");
+  ASSERT_EQ(run("simulate --out " + dir + "/seq --scene street --scans 3").exit_code, 0);
+  const std::string map = "map --input " + dir + "/seq --out " + dir + "/map.pcd ";
+  const Result paper = run(map);
+  EXPECT_EQ(paper.exit_code, 0) << paper.output;
+  EXPECT_NE(paper.output.find("warning: --range 2 dropped"), std::string::npos) << paper.output;
+  const Result road = run(map + "--engine hash --range 30");
+  EXPECT_EQ(road.exit_code, 0) << road.output;
+  EXPECT_EQ(road.output.find("warning: --range"), std::string::npos) << road.output;
+  EXPECT_NE(road.output.find("warning: --floor -0.38 cut"), std::string::npos) << road.output;
+  const Result kept = run(map + "--engine hash --range 30 --floor -100");
+  EXPECT_EQ(kept.exit_code, 0) << kept.output;
+  EXPECT_EQ(kept.output.find("warning"), std::string::npos) << kept.output;
 }
 
 TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {

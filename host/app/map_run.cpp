@@ -101,6 +101,7 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   if (map.empty()) {
     std::string why;
     for (const auto& [name, count] : result.summary.drops) why += " " + name + " " + std::to_string(count);
+    for (const std::string& note : starving_notes(result.summary, params)) why += "; " + note;
     throw std::runtime_error("the map is empty: every point was dropped (" +
                              std::to_string(result.summary.points_in) + " points in; drops:" + why +
                              "); nothing written");

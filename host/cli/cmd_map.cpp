@@ -104,6 +104,9 @@ int run_map(const std::vector<std::string>& tokens) {
   const app::MapRunResult r = app::run_mapping(o);
   std::printf("input: %s (%s)\nbackend: %s\n", o.input.input.c_str(), r.source.c_str(), r.device.c_str());
   print_summary(r.summary, o.out, r.wall_s, r.has_poses);
+  const std::vector<std::string> notes = starving_notes(r.summary, o.params);
+  if (!notes.empty()) std::fflush(stdout);  // the warnings after the summary they explain
+  for (const std::string& note : notes) std::fprintf(stderr, "esoc-lam map: warning: %s\n", note.c_str());
   return 0;
 }
 

@@ -1,5 +1,9 @@
 #include "core/summary.hpp"
 
+#include <cstdio>
+
+#include "core/param_table.hpp"
+
 namespace esoc {
 
 std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c) {
@@ -29,6 +33,7 @@ void SummaryBuilder::add(const ScanRecord& r) {
   ++totals_.outcomes[o];
   totals_.points_in += r.points_in;
   if (r.outcome != Outcome::Skipped) latency_[o].add(r.latency_ms);
+  if (r.outcome == Outcome::Init || r.outcome == Outcome::Integrated) totals_.points_scoped += r.counters[ESOC_C_POINTS_IN];
   const auto d = drop_counts(r.counters);
   for (std::size_t i = 0; i < d.size(); ++i) totals_.drops[i].second += d[i].second;
   totals_.map_size = r.map_size;
@@ -44,6 +49,38 @@ void SummaryBuilder::add(const ScanRecord& r) {
   if (g.fallback) ++t.fallbacks[g.fallback];
   t.odometry_jumps += g.odometry_jump;
   t.other_starts += g.other_start;
+}
+
+std::vector<StarvingParam> starving_params(const Summary& s) {
+  auto dropped = [&](const char* name) {
+    for (const auto& [n, count] : s.drops)
+      if (n == name) return count;
+    return std::uint64_t{0};
+  };
+  std::vector<StarvingParam> out;
+  const std::uint64_t finite = s.points_scoped - dropped("nonfinite"), far = dropped("out_of_range");
+  if (finite > 0 && far * 10 > finite * 9) out.push_back({"range", far, finite});
+  const std::uint64_t in_scope = finite - far, floor = dropped("floor");
+  if (in_scope > 0 && floor * 2 > in_scope) out.push_back({"floor", floor, in_scope});
+  return out;
+}
+
+std::vector<std::string> starving_notes(const Summary& summary, const Params& params) {
+  std::vector<std::string> out;
+  for (const StarvingParam& w : starving_params(summary)) {
+    char share[32];
+    std::snprintf(share, sizeof(share), "%.1f %%", 100.0 * static_cast<double>(w.dropped) / static_cast<double>(w.of));
+    const std::string value = find_param(w.param)->get(params);
+    if (w.param == "range")
+      out.push_back("--range " + value + " dropped " + std::to_string(w.dropped) + " of the " + std::to_string(w.of) +
+                    " finite points (" + share + "): the map holds only what lies within " + value +
+                    " m of the sensor; a larger --range keeps more");
+    else
+      out.push_back("--floor " + value + " cut " + std::to_string(w.dropped) + " of the " + std::to_string(w.of) +
+                    " points in scope (" + share + "): the ground, or more, lies below it in the LiDAR frame; a "
+                    "lower --floor keeps it (-100: no cut)");
+  }
+  return out;
 }
 
 Summary SummaryBuilder::summary() const {

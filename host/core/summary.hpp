@@ -27,10 +27,24 @@ struct Summary {
   std::map<std::string, LatencyStats> latency;             // per outcome that ran stages
   std::vector<std::pair<std::string, std::uint64_t>> drops;  // summed over the run
   std::uint64_t points_in = 0;
+  std::uint64_t points_scoped = 0;  // points the scope limiter took, over the scans it ran on
   std::uint32_t map_size = 0;
   RegistrationTotals registration;
   std::size_t scans() const;
 };
+
+// A parameter that dropped most of a run's points: the scope limiter's range
+// when it left under a tenth of the finite points it was given, the floor
+// cut when it took more than half of the points in scope. `param` is the
+// table's name ("range", "floor").
+struct StarvingParam {
+  std::string param;
+  std::uint64_t dropped = 0, of = 0;
+};
+std::vector<StarvingParam> starving_params(const Summary& s);
+// What each of those did, one sentence each, naming its flag and what to
+// change.
+std::vector<std::string> starving_notes(const Summary& s, const Params& params);
 
 class SummaryBuilder {
  public:

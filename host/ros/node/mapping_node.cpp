@@ -343,8 +343,11 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
   }
   const std::size_t lost =
       c.dropped_queue + c.unbracketed + c.out_of_order + c.dropped_reset + malformed + no_mount_ + failed_;
-  s.level = lost ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)" : "mapping";
+  const std::vector<std::string> starving = starving_notes(totals_.counts(), options_.params);
+  s.level = lost || !starving.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)"
+              : !starving.empty() ? starving.front()
+                                  : "mapping";
   const LatencyStats l = latency_stats(recent_latency_ms_), p = latency_stats(recent_pipeline_ms_);
   auto n = [](std::size_t v) { return std::to_string(v); };
   auto ms = [](double v) {
@@ -386,6 +389,7 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     s.values.push_back(kv("odometry_jumps", n(totals.registration.odometry_jumps)));
   }
   for (const auto& [name, count] : totals.drops) s.values.push_back(kv("drops_" + name, n(count)));
+  for (const std::string& note : starving) s.values.push_back(kv("warning", note));
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
   a.status.push_back(s);
