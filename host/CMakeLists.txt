@@ -14,6 +14,7 @@ add_library(esoc_core STATIC
   core/param_table.cpp
   core/params.cpp
   core/pipeline.cpp
+  core/platform.cpp
   core/pose.cpp
   core/pose_track.cpp
   core/reference_backend.cpp

@@ -17,9 +17,11 @@ $lam simulate --out "$work/tilted" --seed 1 --tilt 8 > /dev/null
 
 echo "| sequence | map error | map coverage | map points | baseline error | baseline coverage | baseline points |"
 echo "|---|---|---|---|---|---|---|"
+# The paper's floor cut for every row (the hash engine's own default follows
+# the platform it finds: none on BALM's hand-held walk, docs/cli.md).
 row() {  # label input range [map flags]: evaluate takes the map's settings from the map
   local map="$work/$(echo "$1" | tr ' ,()' '____').pcd"
-  $lam map --input "$2" --range "$3" --out "$map" "${@:4}" > /dev/null
+  $lam map --input "$2" --range "$3" --floor -0.38 --out "$map" "${@:4}" > /dev/null
   $lam evaluate "$map" --input "$2" --row "$1" --out "${map%.pcd}.json" | tail -n 1
 }
 for r in 2 5; do

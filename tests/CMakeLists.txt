@@ -20,6 +20,7 @@ foreach(name
     cli_test
     cli_kill_test
     cli_registration_test
+    cli_defaults_test
     param_table_test
     run_record_test
     render_test
@@ -39,7 +40,8 @@ foreach(name
     latency_histogram_test
     output_set_test
     elevation_test
-    sensor_crop_test)
+    sensor_crop_test
+    platform_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -51,7 +53,7 @@ target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main
 gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
 # The command-line tests run the built binary.
-foreach(name cli_test cli_kill_test cli_registration_test)
+foreach(name cli_test cli_kill_test cli_registration_test cli_defaults_test)
   add_dependencies(${name} esoc-lam)
 endforeach()
 

@@ -175,9 +175,9 @@ TEST(Cli, EmptyMapIsAnErrorNotASilentOutput) {
 
 // A car's scans with the paper's defaults (a TurtleBot's 2 m scope and a
 // floor cut 0.38 m below the sensor) map into a few hundred points; with a
-// 30 m range the floor cut takes the road. Each run says which flag dropped
-// most of its points, on stderr, and still exits 0; with the road kept
-// nothing is said.
+// 30 m range that floor cut takes the road. Each run says which flag
+// dropped most of its points, on stderr, and still exits 0; with the road
+// kept, or the hash engine's defaults for the car it finds, nothing is said.
 TEST(Cli, ARunWhoseRangeOrFloorDropsNearlyEveryPointSaysSoNamingTheFlag) {
   const std::string dir = temp_dir("starving");
   ASSERT_EQ(run("simulate --out " + dir + "/seq --scene street --scans 3").exit_code, 0);
@@ -185,13 +185,15 @@ TEST(Cli, ARunWhoseRangeOrFloorDropsNearlyEveryPointSaysSoNamingTheFlag) {
   const Result paper = run(map);
   EXPECT_EQ(paper.exit_code, 0) << paper.output;
   EXPECT_NE(paper.output.find("warning: --range 2 dropped"), std::string::npos) << paper.output;
-  const Result road = run(map + "--engine hash --range 30");
+  const Result road = run(map + "--engine hash --range 30 --floor -0.38");
   EXPECT_EQ(road.exit_code, 0) << road.output;
   EXPECT_EQ(road.output.find("warning: --range"), std::string::npos) << road.output;
   EXPECT_NE(road.output.find("warning: --floor -0.38 cut"), std::string::npos) << road.output;
-  const Result kept = run(map + "--engine hash --range 30 --floor -100");
-  EXPECT_EQ(kept.exit_code, 0) << kept.output;
-  EXPECT_EQ(kept.output.find("warning"), std::string::npos) << kept.output;
+  for (const char* keeps : {"--engine hash --range 30 --floor -100", "--engine hash"}) {
+    const Result kept = run(map + keeps);
+    EXPECT_EQ(kept.exit_code, 0) << kept.output;
+    EXPECT_EQ(kept.output.find("warning"), std::string::npos) << keeps << "\n" << kept.output;
+  }
 }
 
 TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/param_table.hpp"
+#include "io/sequence.hpp"
 #include "support/support.hpp"
 #include "io/text.hpp"
 
@@ -153,11 +154,10 @@ TEST(ParamTable, TheReportHoldsEveryParameter) {
                       "/m.pcd --report " + dir + "/r.json"),
             0);
   const std::string report = read_file(dir + "/r.json");
-  const Params p = [] {
-    Params q = engine_defaults(Engine::Hash);
-    q.hash.min_points = 2;
-    return q;
-  }();
+  // As the run resolved them: the hash engine's with its first scan.
+  const std::vector<float> first = Sequence::open(dir + "/seq").load(0);
+  const Params p = resolve_params({{"engine", "hash"}, {"min-points", "2"}}, &first);
+  EXPECT_EQ(p.hash.platform, Platform::Ground);
   const auto params = nlohmann::json::parse(report).at("params");
   for (const ParamField& f : param_fields()) {
     const nlohmann::json value = f.numeric ? nlohmann::json::parse(f.get(p)) : nlohmann::json(f.get(p));

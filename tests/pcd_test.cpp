@@ -87,6 +87,25 @@ TEST(Pcd, ReadsBinaryWithMixedFieldsAndWidthZero) {
   EXPECT_EQ(read_pcd(path), (std::vector<float>{1, 2, 3, -4, 5.5f, -6}));
 }
 
+// PCL writes binary files through mmap, padded with zeros to a whole page
+// (MulRan's scans as SC-A-LOAM ships them end in 3,908 such bytes): the
+// zeros are read past; any other byte after the records is refused.
+TEST(Pcd, ZerosPaddingBinaryDataToAPageAreNoDataOtherBytesAreRefused) {
+  const std::string path = temp_dir("pcd") + "/padded.pcd";
+  const std::string header = std::string("# .PCD v0.7\nVERSION 0.7\n") + kMixedFields +
+                             "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA binary\n";
+  const std::string records = mixed_record(1, 2, 3) + mixed_record(-4, 5.5f, -6);
+  write_bytes(path, header + records + std::string(4096 - (header.size() + records.size()) % 4096, '\0'));
+  EXPECT_EQ(read_pcd(path), (std::vector<float>{1, 2, 3, -4, 5.5f, -6}));
+  write_bytes(path, header + records + std::string(100, '\0') + "x");
+  try {
+    read_pcd(path);
+    ADD_FAILURE() << "trailing data accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("binary data: POINTS 2"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Pcd, ReadsAsciiWithCountsAndNan) {
   const std::string path = temp_dir("pcd") + "/ascii.pcd";
   write_bytes(path,

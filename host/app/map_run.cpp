@@ -44,7 +44,9 @@ std::string snapshot_name(const std::string& dir, std::size_t index) {
 
 MapRunResult run_mapping(const MapRunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Params& params = o.params;
+  MapRunResult result;
+  result.params = resolve_params(o.settings);
+  Params& params = result.params;
   const Input opened(o.input, params.registration.mode != Registration::Off);  // registration alone maps without poses
   // Before any work: a run killed after its commit point is finished, every
   // output can be written, and none is an input.
@@ -53,8 +55,16 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   check_outputs({{"out", o.out}, {"report", o.report}, {"trajectory", o.trajectory}}, inputs);
   sweep_stale_temporaries(journal_path(o.out));
   if (!o.snapshot_dir.empty()) check_snapshot_dir(o.snapshot_dir, inputs);
+  const std::unique_ptr<ScanSource> scans = opened.scans(o.max_scans);
+  ScanSource& source = *scans;
+  Scan scan;  // its memory reused from scan to scan
+  bool more = source.next(scan);
+  if (more && params.engine == Engine::Hash) {
+    PlatformGuess guess;
+    params = resolve_params(o.settings, &scan.xyz, &guess);
+    result.guess = guess;
+  }
   Pipeline pipeline = make_pipeline(o.backend, params, o.opencl);
-  MapRunResult result;
   result.device = pipeline.engine().describe();
   const Frame frame = o.frame == "world" ? Frame::World : Frame::Lidar;
 
@@ -69,14 +79,11 @@ MapRunResult run_mapping(const MapRunOptions& o) {
     trajectory_out.emplace(outputs.open(o.trajectory), o.trajectory_format == "tum" ? PoseFormat::Tum : PoseFormat::Kitti);
   std::set<std::string> snapshots;
 
-  const std::unique_ptr<ScanSource> scans = opened.scans(o.max_scans);
-  ScanSource& source = *scans;
   SummaryBuilder totals;
   RunRecord record;
   Progress progress("map", source.size().value_or(0));
-  Scan scan;  // its memory reused from scan to scan
   std::size_t mapped = 0;
-  while (source.next(scan)) {
+  for (; more; more = source.next(scan)) {
     ScanRecord r;
     try {
       r = pipeline.process(scan.index, scan.xyz, scan.pose);

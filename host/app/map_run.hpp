@@ -4,9 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/input.hpp"
+#include "core/param_table.hpp"
 #include "core/params.hpp"
 #include "core/summary.hpp"
 #include "opencl/cl_device.hpp"
@@ -23,10 +26,14 @@ struct MapRunOptions {
   std::uint64_t max_scans = 0;  // 0: all
   std::uint64_t snapshot_every = 0;
   std::string snapshot_dir;  // with snapshot_every: the map every N mapped scans there
-  Params params;
+  // The parameters as given; the hash engine's are resolved again with the
+  // first scan (resolve_params), which its platform defaults follow.
+  std::vector<ParamSetting> settings;
 };
 
 struct MapRunResult {
+  Params params;                       // as the run used them
+  std::optional<PlatformGuess> guess;  // the hash engine's, from the first scan
   Summary summary;
   std::string device, source;  // the backend's device and the input as read
   bool has_poses = false;

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "app/map_run.hpp"
@@ -45,6 +46,20 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
                "constant-velocity guess: their poses were not measured, and the map may be wrong around them "
                "(the report's registration.fallback says which)\n",
                guessed, t.scans);
+}
+
+// What the hash engine's defaults followed: the platform, given or guessed
+// from the first scan, and the range and floor cut the run took.
+void print_platform(const Params& p, const std::optional<PlatformGuess>& guess, bool given) {
+  std::printf("platform: %s", platform_name(p.hash.platform));
+  if (given) std::printf(" (given)");
+  else if (guess && guess->ground_found)
+    std::printf(" (from the first scan: ground %.2f m below the sensor, tilted %.1f degrees)", guess->ground_height_m,
+                guess->tilt_deg);
+  else if (guess) std::printf(" (from the first scan: no ground found)");
+  std::printf("; range %s m, leaf %s m, ", find_param("range")->get(p).c_str(), find_param("leaf")->get(p).c_str());
+  if (p.scan.floor_z_m <= -p.scan.max_range_m) std::printf("no floor cut\n");
+  else std::printf("floor cut at %s m\n", find_param("floor")->get(p).c_str());
 }
 
 void print_summary(const Summary& s, const std::string& out, double wall_s, bool has_poses) {
@@ -96,15 +111,16 @@ int run_map(const std::vector<std::string>& tokens) {
   o.snapshot_dir = args.text("snapshot-dir", "");
   if ((o.snapshot_every > 0) != !o.snapshot_dir.empty())
     throw UsageError("--snapshot-every and --snapshot-dir go together");
-  o.params = read_params(args);
+  const Params params = read_params(args, &o.settings);
   args.finish();
   if (o.input.input.empty()) throw UsageError("--input or --bag is required");
-  if (o.opencl.onchip && o.params.engine == Engine::Hash)
+  if (o.opencl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
   const app::MapRunResult r = app::run_mapping(o);
   std::printf("input: %s (%s)\nbackend: %s\n", o.input.input.c_str(), r.source.c_str(), r.device.c_str());
   print_summary(r.summary, o.out, r.wall_s, r.has_poses);
-  const std::vector<std::string> notes = starving_notes(r.summary, o.params);
+  if (r.params.engine == Engine::Hash) print_platform(r.params, r.guess, params.hash.platform != Platform::Auto);
+  const std::vector<std::string> notes = starving_notes(r.summary, r.params);
   if (!notes.empty()) std::fflush(stdout);  // the warnings after the summary they explain
   for (const std::string& note : notes) std::fprintf(stderr, "esoc-lam map: warning: %s\n", note.c_str());
   return 0;

@@ -7,10 +7,11 @@
 
 namespace esoc::cli {
 
-Params read_params(Args& args) {
+Params read_params(Args& args, std::vector<ParamSetting>* given) {
   std::vector<ParamSetting> settings;
   for (const ParamField& f : param_fields())
     if (args.has(f.name)) settings.push_back({f.name, args.text(f.name, "")});
+  if (given) *given = settings;
   try {
     return resolve_params(settings);
   } catch (const ParamError& e) {

@@ -1,10 +1,14 @@
 #include "core/param_table.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+
+#include "core/elevation.hpp"
+#include "core/sensor_crop.hpp"
 
 namespace esoc {
 
@@ -43,6 +47,40 @@ std::uint32_t to_count(const std::string& text) {
   ParamField{flag, ParamGroup::group, metavar, help, true,                                 \
              [](const Params& p) { return std::to_string(p.member); },                     \
              [](Params& p, const std::string& t) { p.member = to_count(t); }}
+
+// The ground robot's floor cut: 2 cm above the ground under the sensor, to
+// the centimetre (the paper's TurtleBot, 0.40 m up: -0.38).
+constexpr double kFloorAboveGround = 0.02;
+// The blind zone of a sensor on a car or in a hand: its own roof and
+// bonnet return within about 2.5 m of a roof LiDAR, a walker's body within
+// one, and they move with it. A tenth of the range, at most this.
+constexpr double kMaxMinRange = 3.0;
+
+// The hash engine's defaults that follow the platform (resolve_params).
+template <typename Given>
+void follow_platform(Params& p, const Given& given, const std::vector<float>* first_scan, PlatformGuess* guess) {
+  std::optional<PlatformGuess> seen;
+  if (first_scan) {
+    // As the pipeline will see it: corrected, without the body.
+    std::vector<float> xyz = *first_scan;
+    if (p.scan.elevation_correction_deg != 0) correct_elevation(xyz, p.scan.elevation_correction_deg);
+    if (crops(p.scan)) crop_sensor_returns(xyz, p.scan);
+    seen = guess_platform(xyz);
+    if (guess) *guess = *seen;
+    if (p.hash.platform == Platform::Auto) p.hash.platform = seen->platform;
+    if (!given("range")) p.scan.max_range_m = seen->range_m;
+  }
+  if (p.hash.platform == Platform::Auto) return;  // nothing known: the table's defaults
+  if (!given("floor")) {
+    if (p.hash.platform != Platform::Ground) p.scan.floor_z_m = -p.scan.max_range_m;  // no cut within scope
+    else if (seen && seen->ground_found)
+      p.scan.floor_z_m = -std::round((seen->ground_height_m - kFloorAboveGround) * 100) / 100;
+  }
+  if (!given("odometry-drift"))
+    p.registration.odometry_drift = p.hash.platform == Platform::Handheld ? OdometryDrift::SixDof : OdometryDrift::Planar;
+  if (!given("min-range") && p.hash.platform != Platform::Ground && !p.scan.has_self_box)
+    p.scan.min_range_m = std::min(kMaxMinRange, p.scan.max_range_m / 10);
+}
 
 }  // namespace
 
@@ -108,6 +146,17 @@ const std::vector<ParamField>& param_fields() {
        [](Params& p, const std::string& t) {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
          p.paper.map_transform_6dof = t == "6dof";
+       }},
+      {"platform", ParamGroup::Hash, "auto|ground|car|handheld",
+       "what carries the LiDAR (auto: guessed from the first scan); the range, floor cut and odometry drift not "
+       "given follow it", false, [](const Params& p) { return std::string(platform_name(p.hash.platform)); },
+       [](Params& p, const std::string& t) {
+         for (const Platform k : {Platform::Auto, Platform::Ground, Platform::Car, Platform::Handheld})
+           if (t == platform_name(k)) {
+             p.hash.platform = k;
+             return;
+           }
+         throw std::invalid_argument("expected auto, ground, car or handheld, found '" + t + "'");
        }},
       ESOC_NUMBER("leaf", Hash, "M", hash.leaf_m, "voxel side; beyond 10 m of range, range / 100 unless given"),
       ESOC_COUNT("min-points", Hash, "N", hash.min_points,
@@ -178,7 +227,8 @@ bool engine_uses(Engine engine, ParamGroup group) {
 
 Params engine_defaults(Engine engine) { return engine == Engine::Hash ? hash_engine_defaults(Params{}) : Params{}; }
 
-Params resolve_params(const std::vector<ParamSetting>& settings) {
+Params resolve_params(const std::vector<ParamSetting>& settings, const std::vector<float>* first_scan,
+                      PlatformGuess* guess) {
   const auto& fields = param_fields();
   auto set = [](Params& p, const ParamField& f, const std::string& text) {
     try {
@@ -204,6 +254,7 @@ Params resolve_params(const std::vector<ParamSetting>& settings) {
                        fields.front().get(p) + " does not use it");
     set(p, f, s.text);
   }
+  if (p.engine == Engine::Hash) follow_platform(p, given, first_scan, guess);
   if (p.engine == Engine::Hash && !given("leaf")) p.hash.leaf_m = default_hash_leaf_m(p.scan.max_range_m);
   if (p.engine == Engine::Hash && !given("registration-degeneracy"))
     p.registration.degeneracy = default_registration_degeneracy(p.registration.odometry_drift);

@@ -61,7 +61,15 @@ struct ParamSetting {
 struct ParamError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
-Params resolve_params(const std::vector<ParamSetting>& settings);
+//
+// With the hash engine and a first scan (packed xyz, LiDAR frame, as the
+// sensor reports it), the platform is guessed from it unless given
+// (`guess`, when asked, says what was seen), and what is not given follows
+// the platform: the range the scan's returns span; a floor cut 2 cm above
+// the ground for a ground robot, none otherwise; the odometry drift of a
+// hand-held sensor in all six directions, planar otherwise.
+Params resolve_params(const std::vector<ParamSetting>& settings, const std::vector<float>* first_scan = nullptr,
+                      PlatformGuess* guess = nullptr);
 
 // A double as the shortest text that reads back to the same value.
 std::string exact_text(double v);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/platform.hpp"
 #include "generated/esoc_capacities.h"
 
 namespace esoc {
@@ -95,6 +96,10 @@ struct PaperParams {
 
 // The hash engine only (docs/hash-engine.md).
 struct HashParams {
+  // What carries the LiDAR: auto is guessed from the first scan by
+  // resolve_params, and the range, floor cut and odometry drift not given
+  // follow it (param_table.hpp).
+  Platform platform = Platform::Auto;
   double leaf_m = 0.10;  // voxel side (the paper's 100 mm neighbourhood)
   // A new voxel of fewer points, next to a voxel of the scan with at least
   // this many, is taken for range outliers of that surface and stays out of

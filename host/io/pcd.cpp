@@ -167,6 +167,12 @@ void read_binary(const PcdHeader& h, const std::uint8_t* data, std::size_t avail
                  std::vector<float>* xyz) {
   std::size_t record = 0;
   const auto offsets = field_offsets(h, &record, path);
+  // PCL writes binary files through mmap and pads them with zeros to a
+  // whole page: zeros past the records are no data (other bytes are).
+  std::size_t needed = 0;
+  if (checked_mul(record, h.points, &needed) && available > needed &&
+      std::all_of(data + needed, data + available, [](std::uint8_t b) { return b == 0; }))
+    available = needed;
   expect_bytes(h, record, available, "binary data", path);
   const auto ix = axis_fields(h);
   xyz->resize(3 * h.points);  // 12 bytes per record of 12 or more: bounded by the file's size

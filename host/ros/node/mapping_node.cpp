@@ -49,6 +49,19 @@ diagnostic_msgs::KeyValue kv(const std::string& key, const std::string& value) {
   return k;
 }
 
+OpenClOptions opencl_options(const NodeOptions& o) {
+  OpenClOptions cl;
+  cl.device = o.device;
+  return cl;
+}
+
+// Whether two parameter sets are the same, as the table writes them.
+bool same_params(const Params& a, const Params& b) {
+  for (const ParamField& f : param_fields())
+    if (f.get(a) != f.get(b)) return false;
+  return true;
+}
+
 }  // namespace
 
 NodeOptions read_node_options(const ros::NodeHandle& nh) {
@@ -95,6 +108,7 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
     if (!value.empty()) settings.push_back({f.name, value});
   }
   o.params = resolve_params(settings);
+  o.settings = settings;
   if (o.odom_topic.empty() && o.params.registration.mode == Registration::Off)
     throw std::invalid_argument("~odom_topic is empty: without registration the scans need odometry");
   if (!o.imu_topic.empty() && o.odom_topic.empty())
@@ -105,11 +119,7 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
 MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options)
     : private_nh_(private_nh),
       options_(options),
-      pipeline_(make_pipeline(options.backend, options.params, [&] {
-                  OpenClOptions cl;
-                  cl.device = options.device;
-                  return cl;
-                }())),
+      pipeline_(make_pipeline(options.backend, options.params, opencl_options(options))),
       tf_listener_(tf_buffer_),
       pairing_(options.queue_size, options.odom_wait_s, !options.odom_topic.empty(), !options.imu_topic.empty()) {
   map_pub_ = private_nh.advertise<sensor_msgs::PointCloud2>("map", 1, true);
@@ -124,7 +134,7 @@ MappingNode::MappingNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const
     publish_service_ = private_nh_.advertiseService("publish_map", &MappingNode::on_publish_map, this);
   });
   worker_ = std::thread(&MappingNode::work, this);
-  ROS_INFO("esoc_lam: %s; clouds %s, odometry %s%s%s; map on %s every %zu integrated scans", pipeline_.engine().describe().c_str(),
+  ROS_INFO("esoc_lam: %s; clouds %s, odometry %s%s%s; map on %s every %zu integrated scans", pipeline_->engine().describe().c_str(),
            options.cloud_topic.c_str(), options.odom_topic.empty() ? "none (registration alone)" : options.odom_topic.c_str(),
            options.imu_topic.empty() ? "" : ", IMU ", options.imu_topic.c_str(), map_pub_.getTopic().c_str(),
            options.publish_every);
@@ -280,7 +290,8 @@ void MappingNode::map_one(PendingScan& scan) {
   stamp.fromSec(scan.stamp);
   ScanRecord r;
   try {
-    r = pipeline_.process(processed_, scan.xyz, lidar);
+    if (!resolved_) resolve_with(scan.xyz);
+    r = pipeline_->process(processed_, scan.xyz, lidar);
   } catch (const std::exception& e) {  // e.g. more points than the input capacity
     ++failed_;
     ROS_ERROR("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
@@ -293,7 +304,7 @@ void MappingNode::map_one(PendingScan& scan) {
     ROS_WARN("esoc_lam: %s: the odometry stepped more than %.2f m since the last scan; predicted without it",
              scan.name.c_str(), options_.params.registration.odometry_jump_m);
   }
-  if (pipeline_.started()) publish_pose(r.pose, stamp);  // registered, or the odometry's
+  if (pipeline_->started()) publish_pose(r.pose, stamp);  // registered, or the odometry's
   const bool integrated = r.outcome == Outcome::Init || r.outcome == Outcome::Integrated;
   if (integrated && ++integrated_ % options_.publish_every == 0) publish_map(stamp);
   const double latency_ms = (steady_now() - scan.arrived) * 1e3;  // subscription to publication
@@ -307,12 +318,26 @@ void MappingNode::map_one(PendingScan& scan) {
   publish_diagnostics(&r, latency_ms);
 }
 
+void MappingNode::resolve_with(const std::vector<float>& first_scan) {
+  resolved_ = true;
+  if (options_.params.engine != Engine::Hash) return;
+  PlatformGuess guess;
+  const Params params = resolve_params(options_.settings, &first_scan, &guess);
+  ROS_INFO("esoc_lam: platform %s (ground %s %.2f m below the sensor, tilted %.1f degrees); range %s m, floor %s m",
+           platform_name(params.hash.platform), guess.ground_found ? "found" : "not found", guess.ground_height_m,
+           guess.tilt_deg, find_param("range")->get(params).c_str(), find_param("floor")->get(params).c_str());
+  if (same_params(params, options_.params)) return;
+  pipeline_.reset();  // its device memory before the new one's
+  pipeline_.emplace(make_pipeline(options_.backend, params, opencl_options(options_)));
+  options_.params = params;
+}
+
 void MappingNode::publish_map(const ros::Time& stamp) {
-  if (!pipeline_.started()) return;
+  if (!pipeline_->started()) return;
   std_msgs::Header h;
   h.stamp = stamp;
   h.frame_id = options_.odom_frame;
-  map_pub_.publish(cloud_message(pipeline_.map(Frame::World), h));
+  map_pub_.publish(cloud_message(pipeline_->map(Frame::World), h));
 }
 
 void MappingNode::publish_pose(const Pose3& lidar, const ros::Time& stamp) {
@@ -332,7 +357,7 @@ void MappingNode::publish_pose(const Pose3& lidar, const ros::Time& stamp) {
 void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
   diagnostic_msgs::DiagnosticStatus s;
   s.name = "esoc_lam: mapping";
-  s.hardware_id = pipeline_.engine().describe();
+  s.hardware_id = pipeline_->engine().describe();
   PairingCounts c;
   std::size_t malformed = 0, queued = 0;
   {

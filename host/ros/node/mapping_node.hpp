@@ -27,6 +27,7 @@
 
 #include "core/live_pairing.hpp"
 #include "ros/node/master_watch.hpp"
+#include "core/param_table.hpp"
 #include "core/pipeline.hpp"
 #include "core/summary.hpp"
 #include "ros/serialized_message.hpp"
@@ -40,7 +41,8 @@ struct NodeOptions {
   std::optional<Pose3> mount;  // base_T_lidar; nothing: from TF
   std::size_t publish_every = 10, queue_size = 4;
   double odom_wait_s = 0.5;
-  Params params;
+  Params params;  // resolved without a scan; the hash engine's again at the first one
+  std::vector<ParamSetting> settings;  // as given, by the table's names
 };
 
 // The node's options from its private parameters (~backend, ~cloud_topic,
@@ -61,6 +63,8 @@ class MappingNode {
   bool on_publish_map(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void work();
   void map_one(PendingScan& scan);
+  // The pipeline for the parameters resolved with the first scan.
+  void resolve_with(const std::vector<float>& first_scan);
   bool mount_for(const std::string& frame, const std::string& name);
   void publish_map(const ros::Time& stamp);
   void publish_pose(const Pose3& lidar, const ros::Time& stamp);
@@ -71,7 +75,11 @@ class MappingNode {
 
   ros::NodeHandle private_nh_;
   NodeOptions options_;
-  Pipeline pipeline_;
+  // Built at start-up (a device that fails, fails then) and, with the hash
+  // engine, built again at the first scan when the defaults that follow the
+  // platform differ from the start-up ones (resolve_params).
+  std::optional<Pipeline> pipeline_;
+  bool resolved_ = false;
   ros::Subscriber clouds_, odometry_, imu_;
   ros::Publisher map_pub_, pose_pub_, diagnostics_pub_;
   ros::ServiceServer publish_service_;
