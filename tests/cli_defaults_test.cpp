@@ -90,8 +90,9 @@ TEST(CliDefaults, ACarsScansMapWithoutTuningFlags) {
 }
 
 // MulRan's OS1-64 keyframes from its scans alone, scored against
-// SC-A-LOAM's optimized poses; KISS-ICP with its defaults got 0.029 m ATE
-// on the same 21 scans.
+// SC-A-LOAM's optimized poses: within the 0.029 m ATE the issue that asked
+// for these defaults measured for KISS-ICP (bench/PEERS.md runs KISS-ICP
+// itself: 0.012 m here).
 TEST(CliDefaults, ARealCarsKeyframesMapFromTheirScansAlone) {
   const std::string data = test_data("mulran_seosan01");
   const Scored s = map_and_score("mulran", data, "--engine hash", data + "/gt_poses.txt");

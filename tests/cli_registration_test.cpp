@@ -228,5 +228,25 @@ TEST(CliRegistration, ThePaperEngineHasNoRegistration) {
       << r.output;
 }
 
+// A trajectory alone, a peer's for instance, scored against the truth with
+// the map's own trajectory scores: itself scores 0; a truth shorter than it
+// is refused naming both files; a truth longer is cut to it.
+TEST(CliRegistration, ATrajectoryAloneIsScoredAgainstTheTruth) {
+  const std::string seq = simulated("trajectory_alone", 60);
+  const std::string out = fs::path(seq).parent_path().string(), gt = seq + "/gt_poses.txt";
+  const Result self = run("evaluate --trajectory " + gt + " --gt-poses " + gt + " --out " + out + "/q.json");
+  ASSERT_EQ(self.exit_code, 0) << self.output;
+  const auto q = nlohmann::json::parse(read_file(out + "/q.json"));
+  EXPECT_LT(q.at("trajectory").at("ate_aligned_m").get<double>(), 1e-9) << self.output;
+  const std::string text = read_file(gt);
+  std::ofstream(out + "/short.txt") << text.substr(0, text.find('\n', text.size() / 2) + 1);
+  const Result shorter = run("evaluate --trajectory " + gt + " --gt-poses " + out + "/short.txt");
+  EXPECT_EQ(shorter.exit_code, 1) << shorter.output;
+  EXPECT_NE(shorter.output.find("short.txt"), std::string::npos) << shorter.output;
+  EXPECT_NE(shorter.output.find("gt_poses.txt"), std::string::npos) << shorter.output;
+  const Result longer = run("evaluate --trajectory " + out + "/short.txt --gt-poses " + gt);
+  EXPECT_EQ(longer.exit_code, 0) << longer.output;
+}
+
 }  // namespace
 }  // namespace esoc::test

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -98,7 +99,37 @@ std::vector<Pose3> truth_poses(const Input& opened, const InputSpec& in, const s
 
 }  // namespace
 
+// A trajectory alone against the truth, pose by pose (a peer's, or a run's
+// without its map): --trajectory FILE --gt-poses FILE.
+int evaluate_trajectory(const std::vector<std::string>& tokens) {
+  Args args(tokens, {});
+  const std::string path = args.required("trajectory"), gt_path = args.required("gt-poses");
+  const std::string calib_path = args.text("gt-calib", ""), out = args.text("out", "");
+  args.finish();
+  app::check_outputs({{"out", out}}, app::input_files({path, gt_path, calib_path}));
+  auto poses_of = [](const std::string& file) {
+    std::vector<Pose3> out;
+    for (const PoseEntry& e : read_poses(file, PoseFormat::Auto).poses) out.push_back(e.pose);
+    return out;
+  };
+  const std::vector<Pose3> estimate = poses_of(path);
+  std::vector<Pose3> truth = poses_of(gt_path);
+  if (!calib_path.empty()) truth = eval::lidar_truth(truth, read_kitti_calibration(calib_path));
+  if (truth.size() < estimate.size())
+    throw std::runtime_error(gt_path + ": " + std::to_string(truth.size()) + " poses for the " +
+                             std::to_string(estimate.size()) + " of " + path);
+  truth.resize(estimate.size());  // a truth may go on past the scans run
+  const eval::TrajectoryError t = eval::trajectory_error(estimate, truth);
+  print(t, path);
+  if (!out.empty()) {
+    const nlohmann::ordered_json doc = {{"trajectory", json(t)}};
+    write_atomically(out, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
+  }
+  return 0;
+}
+
 int run_evaluate(const std::vector<std::string>& given) {
+  if (std::find(given.begin(), given.end(), "--trajectory") != given.end()) return evaluate_trajectory(given);
   const RecordedMap recorded = read_map_argument(given, "esoc-lam evaluate MAP.pcd [--input SEQ]");
   const std::string& map_path = recorded.path;
   const RunRecord* record = recorded.run();

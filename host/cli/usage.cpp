@@ -80,6 +80,10 @@ esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FIL
   FILE: the truth is a camera's, FILE a KITTI calib.txt whose Tr: line maps
   the LiDAR into it. --row LABEL prints a table row.
 
+esoc-lam evaluate --trajectory FILE --gt-poses FILE [--gt-calib FILE] [--out Q.json]
+  a trajectory alone (a peer's, or a run's without its map) against the truth,
+  pose by pose (KITTI or TUM layout, found from the file): the same ATE and RPE.
+
 esoc-lam render MAP.pcd --out map.png [--input SEQ | --bag FILE] [--circles N] [--pixels N]
   a top-down picture: map points coloured by height (blue low, yellow high,
   with a legend), a scale bar, the trajectory (red) and the scope circle at N

@@ -2,6 +2,7 @@
 
 #include "core/elevation.hpp"
 #include "core/gate.hpp"
+#include "core/sensor_crop.hpp"
 #include "eval/nearest.hpp"
 
 namespace esoc::eval {
@@ -12,6 +13,7 @@ void accumulate(ScanSource& scans, const Params& params, const std::vector<Place
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
     correct_elevation(scan.xyz, params.scan.elevation_correction_deg);
+    if (crops(params.scan)) crop_sensor_returns(scan.xyz, params.scan);  // what the run saw of the world
     const std::vector<float>& xyz = scan.xyz;
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
