@@ -1,6 +1,8 @@
 // A car's 64-beam scans alone on the simulated street (docs/registration.md):
 // at speed, beside a convoy, through an elevation error.
+#include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "core/param_table.hpp"
 #include "eval/quality.hpp"
@@ -157,6 +159,48 @@ TEST(Registration, ACarsOwnBodyIsDroppedAndLeavesNoTrailInTheMap) {
     EXPECT_LT(t.ate_aligned_m, 0.02);
   }
   for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(boxed.poses[i], boxed_cl.poses[i])) << i;
+}
+
+// A car's scans at 2 Hz from its scans alone: every fifth of the drive's
+// 10 Hz scans, 2.25 to 5 m apart as the car speeds up from 4.5 to 10 m/s,
+// mapped with the defaults its first scan gives. With no motion known the
+// coarse levels find the second scan's step, and with the scans' times the
+// constant-velocity guess is known to be off by what the car's acceleration
+// makes of half a second, beyond the search's reach: the coarse levels look
+// first at every scan. Without the times the guess is taken as good and the
+// car is lost. Every seed; both backends the same poses.
+TEST(Registration, ACarAtTwoHertzIsFollowedFromItsSecondScan) {
+  const std::vector<Pose3> drive = sim::drive_down_street();
+  sim::Lidar sensor = sim::sixty_four_beams();
+  sensor.range_noise_m = 0.02;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(testing::Message() << "street " << seed);
+    const sim::World street = sim::street(seed);
+    std::mt19937_64 rng(seed);
+    std::vector<Pose3> truth;
+    std::vector<std::vector<float>> scans;
+    for (std::size_t i = 0; i < drive.size(); i += 5) {
+      truth.push_back(drive[i]);
+      scans.push_back(sim::scan(street, drive[i], sensor, rng));
+    }
+    const Params p = resolve_params({{"engine", "hash"}}, &scans.front());
+    auto run = [&](const char* backend, bool times) {
+      Pipeline pipeline = pipeline_on(backend, p);
+      std::vector<Pose3> used;
+      for (std::size_t i = 0; i < scans.size(); ++i)
+        used.push_back(
+            pipeline.process(i, scans[i], std::nullopt, times ? 0.5 * static_cast<double>(i) : std::nan("")).pose);
+      return used;
+    };
+    const std::vector<Pose3> ref = run("reference", true), cl = run("opencl", true);
+    for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_TRUE(same_pose_bits(ref[i], cl[i])) << i;
+    const eval::TrajectoryError t = eval::trajectory_error(ref, truth);
+    std::printf("street %d at 2 Hz: ATE %.3f m aligned, %.2f %% per 10 m\n", static_cast<int>(seed), t.ate_aligned_m,
+                t.relative[1].translation_pct);
+    EXPECT_LT(t.ate_aligned_m, 0.02);
+    EXPECT_LT(t.relative[1].translation_pct, 0.3);
+    if (seed == 1) EXPECT_GT(eval::trajectory_error(run("reference", false), truth).ate_aligned_m, 1.0);
+  }
 }
 
 }  // namespace

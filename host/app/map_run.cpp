@@ -86,7 +86,7 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   for (; more; more = source.next(scan)) {
     ScanRecord r;
     try {
-      r = pipeline.process(scan.index, scan.xyz, scan.pose);
+      r = pipeline.process(scan.index, scan.xyz, scan.pose, scan.time);
     } catch (const std::length_error& e) {
       throw std::runtime_error(scan.name + ": " + e.what());
     }

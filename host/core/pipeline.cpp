@@ -19,7 +19,8 @@ Pipeline::Pipeline(const Params& params, std::unique_ptr<MapEngine> engine, std:
     throw std::logic_error("a pipeline registers exactly when its parameters say so");
 }
 
-ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry) {
+ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry,
+                             double time_s) {
   // Checked before the gate: a scan too large for the device is an error
   // wherever it is in the sequence, not only where the gate maps it.
   require_raw_fits(params_, raw.size() / 3);
@@ -35,14 +36,14 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   const std::vector<float>& xyz = prepared(raw, &crop);
   // The gate decides on the registered pose (every scan is registered).
   if (registrar_) {
-    r.registration = registrar_->register_scan(xyz, prior_.predict(odometry));
+    r.registration = registrar_->register_scan(xyz, prior_.predict(odometry, time_s));
     r.pose = r.registration.pose;
   } else {
     r.pose = *odometry;
   }
   const ScanPose at{r.pose, map_pose_, planar(r.pose), gate_.map_frame()};
   r.outcome = gate_.decide(at.planar);
-  if (registrar_) prior_.update(r.pose, odometry, r.outcome != Outcome::Skipped);
+  if (registrar_) prior_.update(r.pose, odometry, r.outcome != Outcome::Skipped, time_s);
   if (r.outcome == Outcome::Skipped) {
     if (r.registration.ran) {
       engine_->finish(&r.device_ms);  // registration's times

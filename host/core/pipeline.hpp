@@ -2,6 +2,7 @@
 // the gate, the engine.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -37,7 +38,9 @@ class Pipeline {
   // with its odometry pose: registered to the map from the motion prior
   // with registration (then the odometry may be missing), taken as it is
   // otherwise.
-  ScanRecord process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry);
+  // `time_s`: the scan's time (NaN: unknown), for the prior's error model.
+  ScanRecord process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry,
+                     double time_s = std::numeric_limits<double>::quiet_NaN());
 
   // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
   // the world frame through that scan's full pose (semantics step 8).

@@ -28,7 +28,13 @@ Pose3 planar_part(const Pose3& motion) {
 
 }  // namespace
 
-Prior MotionPrior::predict(const std::optional<Pose3>& odometry) const {
+Prior MotionPrior::predict(const std::optional<Pose3>& odometry, double time_s) const {
+  Prior p = predict_pose(odometry);
+  p.dt_s = time_s - last_time_s_;  // NaN unless both are known
+  return p;
+}
+
+Prior MotionPrior::predict_pose(const std::optional<Pose3>& odometry) const {
   if (!last_) {
     if (odometry) return {*odometry, PriorSource::Odometry, false};
     return {Pose3::Identity(), PriorSource::None, false};
@@ -50,7 +56,8 @@ bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry) const {
   return odometry && last_odometry_ && (last_odometry_->inverse() * *odometry).translation().norm() <= jump_m_;
 }
 
-void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe) {
+void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe, double time_s) {
+  last_time_s_ = time_s;
   // Where the odometry's chain from the anchor breaks (no odometry, or a
   // jump) it starts again at this scan.
   if (odometry && (keyframe || !steps_from_last(odometry))) {

@@ -17,6 +17,7 @@
 // is accurate.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "core/params.hpp"
@@ -38,23 +39,28 @@ struct Prior {
   Pose3 pose = Pose3::Identity();
   PriorSource source = PriorSource::None;
   bool odometry_jump = false;
+  double dt_s = std::numeric_limits<double>::quiet_NaN();  // since the last scan; NaN when a time is unknown
 };
 
 class MotionPrior {
  public:
   explicit MotionPrior(const RegistrationParams& params)
       : jump_m_(params.odometry_jump_m), drift_(params.odometry_drift) {}
-  Prior predict(const std::optional<Pose3>& odometry) const;
+  // `time_s`: the scan's time (NaN: unknown), for Prior::dt_s.
+  Prior predict(const std::optional<Pose3>& odometry, double time_s = std::numeric_limits<double>::quiet_NaN()) const;
   // The pose the scan was registered at, its odometry if any, and whether
   // the gate triggered on it.
-  void update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe);
+  void update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe,
+              double time_s = std::numeric_limits<double>::quiet_NaN());
 
  private:
   bool steps_from_last(const std::optional<Pose3>& odometry) const;  // an odometry step, not a jump
+  Prior predict_pose(const std::optional<Pose3>& odometry) const;
 
   double jump_m_;
   OdometryDrift drift_;
   std::optional<Pose3> last_, before_last_, last_odometry_;
+  double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
   // What the odometry's motion is counted from: set whenever last_odometry_ is.
   Pose3 anchor_ = Pose3::Identity(), anchor_odometry_ = Pose3::Identity();
 };

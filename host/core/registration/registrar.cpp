@@ -11,10 +11,15 @@ Registrar::Registrar(const Params& params, HashEngine& map, HashBackendMaker mak
     : params_(params), map_(map), make_level_(std::move(make_level)), distance_(params.registration, params.hash) {}
 
 RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const Prior& prior) {
+  // A constant-velocity guess whose error may be past the search's reach is
+  // aligned as one with no motion known: the whole reach, and nothing the
+  // geometry sees held at the guess.
+  const bool beyond = distance_.may_exceed_reach(prior);
+  const PriorSource aligned_as = beyond && prior.source == PriorSource::Motion ? PriorSource::None : prior.source;
   RegistrationResult r;
   r.ran = true;
   r.pose = prior.pose;
-  r.max_distance_m = distance_.for_prior(prior.source);
+  r.max_distance_m = distance_.for_prior(aligned_as);
   if (map_.empty()) {
     r.fallback = kEmptyMapFallback;
     r.odometry_jump = prior.odometry_jump;
@@ -23,11 +28,14 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
   HashBackend& backend = map_.backend();
   const RegistrationPoints points = choose_registration_points(params_.scan, params_.registration.points, xyz);
   const bool unknown = prior.source == PriorSource::None;
-  const Pose3 start = unknown ? coarse_start(params_, backend, make_level_, prior.pose, points) : prior.pose;
+  const Pose3 start = beyond ? coarse_start(params_, backend, make_level_, prior.pose, points) : prior.pose;
   backend.set_registration_points(points.xyz);
-  r = align_to_map(params_.registration, backend, start, prior.source, points, r.max_distance_m);
-  if (!r.fallback && !unknown) distance_.learn(PoseChange{r.correction_m, r.correction_deg}.displacement(points.lever_arm_m));
-  if (unknown && !r.fallback) r = other_starts(params_, backend, r, prior.pose, points);
+  r = align_to_map(params_.registration, backend, start, aligned_as, points, r.max_distance_m);
+  // About the coarse start: once the coarse levels have found the motion
+  // beyond the search's reach, the starts about the prior would find "no
+  // motion" again, which a spinning LiDAR's rings on the road support best
+  // (each lands on the map's rings only there; docs/registration.md).
+  if (unknown && !r.fallback) r = other_starts(params_, backend, r, start, points);
   r.odometry_jump = prior.odometry_jump;
   if (r.fallback) {
     r.pose = prior.pose;
@@ -35,6 +43,8 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
     const PoseChange correction = pose_change(prior.pose, r.pose);  // against the prior, not the coarse start
     r.correction_m = correction.m;
     r.correction_deg = correction.deg;
+    // The motion error this scan's prior had (none to learn with no motion known).
+    if (!unknown) distance_.learn(correction.displacement(points.lever_arm_m));
   }
   return r;
 }

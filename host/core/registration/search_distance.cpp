@@ -17,6 +17,15 @@ double SearchDistance::for_prior(PriorSource source) const {
   return std::clamp(3.0 * sigma, least_, most_);
 }
 
+bool SearchDistance::may_exceed_reach(const Prior& prior) const {
+  // A car's brisk acceleration or braking, m/s^2.
+  constexpr double kAcceleration = 3.0;
+  if (prior.source == PriorSource::None) return true;
+  if (deviations_ > 0) return 3.0 * std::sqrt(deviation_sq_sum_ / deviations_) > most_;
+  return prior.source == PriorSource::Motion && std::isfinite(prior.dt_s) &&
+         kAcceleration * prior.dt_s * prior.dt_s > most_;
+}
+
 void SearchDistance::learn(double deviation_m) {
   deviation_sq_sum_ += deviation_m * deviation_m;
   ++deviations_;

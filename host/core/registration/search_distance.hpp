@@ -18,6 +18,13 @@ class SearchDistance {
   double for_prior(PriorSource source) const;
   // The most the search reaches: two voxel sides.
   double reach() const { return most_; }
+  // Whether `prior` may be off by more than the search reaches: then the
+  // coarse levels look first. With no motion known it may. A prior's error
+  // is three standard deviations of the errors learned; before any, a
+  // constant-velocity guess's is what a vehicle's acceleration makes of it
+  // over the time since the last scan (a car speeding up between scans half
+  // a second apart: 0.75 m; a tenth of a second: 3 cm).
+  bool may_exceed_reach(const Prior& prior) const;
   // The displacement (at the lever arm) registration corrected a prior by.
   void learn(double deviation_m);
 

@@ -15,7 +15,10 @@ Pose3 coarse_start(const Params& params, HashBackend& map, const HashBackendMake
   const std::vector<float> local = transform_points(map.read_map(), prior.inverse());
   const auto map_points = static_cast<std::uint32_t>(local.size() / 3);
   Pose3 pose = prior;
-  for (const double factor : {4.0, 2.0}) {
+  for (const double factor : {8.0, 4.0, 2.0}) {
+    // A voxel wider than a tenth of the scope holds no structure to align
+    // to (a room's walls, 6 m apart, in 0.8 m voxels).
+    if (factor * params.hash.leaf_m > params.scan.max_range_m / 10) continue;
     Params p = params;
     p.hash.leaf_m = factor * params.hash.leaf_m;
     p.scan.floor_z_m = -p.scan.max_range_m;  // the map is above each scan's floor cut already

@@ -10,8 +10,9 @@
 namespace esoc {
 
 // A car may have moved further than the search reaches, two voxel sides:
-// the alignment runs first on the map in voxels four, then two times as
-// large, each level's pose the next one's prior, on backends `make_level`
+// the alignment runs first on the map in voxels eight, four, then two times
+// as large (those within a tenth of the scope), each level's pose the next
+// one's prior, on backends `make_level`
 // builds from the map's points (the run's own kind, so every backend starts
 // from the same pose). The coarse pose is taken only when it is beyond the
 // search's reach of the prior; within it the larger voxels are the worse

@@ -291,7 +291,7 @@ void MappingNode::map_one(PendingScan& scan) {
   ScanRecord r;
   try {
     if (!resolved_) resolve_with(scan.xyz);
-    r = pipeline_->process(processed_, scan.xyz, lidar);
+    r = pipeline_->process(processed_, scan.xyz, lidar, scan.stamp);
   } catch (const std::exception& e) {  // e.g. more points than the input capacity
     ++failed_;
     ROS_ERROR("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
