@@ -100,9 +100,9 @@ const std::vector<ParamField>& param_fields() {
       ESOC_NUMBER("gate-translation", Gate, "M", gate.translation_m, "a scan runs once it moved this far on x or y"),
       ESOC_NUMBER("gate-rotation", Gate, "DEG", gate.rotation_deg, "... or turned this far"),
       ESOC_NUMBER("revisit", Gate, "M", gate.revisit_m, "within this of an integrated position per axis: a revisit"),
-      ESOC_NUMBER("range", Scan, "M", scan.max_range_m, "scope limiter: keep points within this 3D range"),
+      ESOC_NUMBER("range", Scan, "M", scan.max_range_m, "scope limiter: keep points within this 3D range (hash engine: from the first scan, --platform)"),
       ESOC_NUMBER("scale", Scan, "UNITS_PER_M", scan.scale, "fixed-point units per metre"),
-      ESOC_NUMBER("floor", Scan, "Z_M", scan.floor_z_m, "drop points below this height in the LiDAR frame"),
+      ESOC_NUMBER("floor", Scan, "Z_M", scan.floor_z_m, "drop points below this height in the LiDAR frame (hash engine: per --platform)"),
       ESOC_NUMBER("elevation-correction", Scan, "DEG", scan.elevation_correction_deg,
                   "raise every point's elevation by this: the LiDAR's beams fire that far above what it "
                   "reports (KITTI's HDL-64E: 0.205)"),
