@@ -199,7 +199,9 @@ TEST(Registration, ACarAtTwoHertzIsFollowedFromItsSecondScan) {
                 t.relative[1].translation_pct);
     EXPECT_LT(t.ate_aligned_m, 0.02);
     EXPECT_LT(t.relative[1].translation_pct, 0.3);
-    if (seed == 1) EXPECT_GT(eval::trajectory_error(run("reference", false), truth).ate_aligned_m, 1.0);
+    if (seed == 1) {  // without the times, lost
+      EXPECT_GT(eval::trajectory_error(run("reference", false), truth).ate_aligned_m, 1.0);
+    }
   }
 }
 
