@@ -72,9 +72,7 @@ std::optional<eval::TrajectoryError> score_trajectory(const RunRecord* record, c
   if (file.poses.size() != truth.size())
     throw std::runtime_error(record->trajectory + ": " + std::to_string(file.poses.size()) + " poses for the " +
                              std::to_string(truth.size()) + " scans of the run record");
-  std::vector<Pose3> estimate;
-  for (const PoseEntry& e : file.poses) estimate.push_back(e.pose);
-  return eval::trajectory_error(estimate, truth);
+  return eval::trajectory_error(poses_of(file), truth);
 }
 
 // The ground truth of every scan: a folder pairs the file like its poses; a
@@ -107,13 +105,8 @@ int evaluate_trajectory(const std::vector<std::string>& tokens) {
   const std::string calib_path = args.text("gt-calib", ""), out = args.text("out", "");
   args.finish();
   app::check_outputs({{"out", out}}, app::input_files({path, gt_path, calib_path}));
-  auto poses_of = [](const std::string& file) {
-    std::vector<Pose3> out;
-    for (const PoseEntry& e : read_poses(file, PoseFormat::Auto).poses) out.push_back(e.pose);
-    return out;
-  };
-  const std::vector<Pose3> estimate = poses_of(path);
-  std::vector<Pose3> truth = poses_of(gt_path);
+  const std::vector<Pose3> estimate = poses_of(read_poses(path));
+  std::vector<Pose3> truth = poses_of(read_poses(gt_path));
   if (!calib_path.empty()) truth = eval::lidar_truth(truth, read_kitti_calibration(calib_path));
   if (truth.size() < estimate.size())
     throw std::runtime_error(gt_path + ": " + std::to_string(truth.size()) + " poses for the " +

@@ -36,8 +36,7 @@ int run_render(const std::vector<std::string>& given) {
     // The run's own poses (registered, when it registered) if it wrote them.
     std::vector<Pose3> poses;
     if (record && !record->trajectory.empty() && !gives_gate_flag(given)) {
-      for (const PoseEntry& e : read_poses(record->trajectory, parse_pose_format(record->trajectory_format)).poses)
-        poses.push_back(e.pose);
+      poses = poses_of(read_poses(record->trajectory, parse_pose_format(record->trajectory_format)));
     } else {
       poses = Input(in, false).poses();
     }

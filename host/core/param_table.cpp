@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "core/elevation.hpp"
 #include "core/sensor_crop.hpp"
 
 namespace esoc {
@@ -61,10 +60,8 @@ template <typename Given>
 void follow_platform(Params& p, const Given& given, const std::vector<float>* first_scan, PlatformGuess* guess) {
   std::optional<PlatformGuess> seen;
   if (first_scan) {
-    // As the pipeline will see it: corrected, without the body.
     std::vector<float> xyz = *first_scan;
-    if (p.scan.elevation_correction_deg != 0) correct_elevation(xyz, p.scan.elevation_correction_deg);
-    if (crops(p.scan)) crop_sensor_returns(xyz, p.scan);
+    prepare_scan(xyz, p.scan);  // as the pipeline will see it
     seen = guess_platform(xyz);
     if (guess) *guess = *seen;
     if (p.hash.platform == Platform::Auto) p.hash.platform = seen->platform;

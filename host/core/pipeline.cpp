@@ -3,7 +3,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "core/elevation.hpp"
 #include "core/sensor_crop.hpp"
 
 namespace esoc {
@@ -70,11 +69,9 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
 }
 
 const std::vector<float>& Pipeline::prepared(const std::vector<float>& raw, CropCounts* crop) {
-  if (params_.scan.elevation_correction_deg == 0 && !crops(params_.scan)) return raw;
+  if (!prepares(params_.scan)) return raw;
   prepared_.assign(raw.begin(), raw.end());
-  // Corrected first: the body and the blind zone are where the points truly are.
-  if (params_.scan.elevation_correction_deg != 0) correct_elevation(prepared_, params_.scan.elevation_correction_deg);
-  if (crops(params_.scan)) *crop = crop_sensor_returns(prepared_, params_.scan);
+  *crop = prepare_scan(prepared_, params_.scan);
   return prepared_;
 }
 

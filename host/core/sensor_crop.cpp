@@ -2,9 +2,18 @@
 
 #include <cmath>
 
+#include "core/elevation.hpp"
+
 namespace esoc {
 
 bool crops(const ScanParams& scan) { return scan.min_range_m > 0 || scan.has_self_box; }
+
+bool prepares(const ScanParams& scan) { return scan.elevation_correction_deg != 0 || crops(scan); }
+
+CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan) {
+  if (scan.elevation_correction_deg != 0) correct_elevation(xyz, scan.elevation_correction_deg);
+  return crops(scan) ? crop_sensor_returns(xyz, scan) : CropCounts{};
+}
 
 CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan) {
   CropCounts counts;

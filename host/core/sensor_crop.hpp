@@ -1,7 +1,8 @@
 // The sensor's blind zone and the platform's own body (--min-range,
 // --self-box): returns a LiDAR reports that are not the world, dropped on
 // the host before the scope limiter so that every backend gets the same
-// points, and counted.
+// points, and counted. And the scan as every backend gets it: corrected
+// (--elevation-correction), then cropped.
 #pragma once
 
 #include <cstdint>
@@ -23,5 +24,13 @@ bool crops(const ScanParams& scan);
 // order. A point in both counts for the blind zone. Non-finite points stay
 // for the scope limiter to count.
 CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan);
+
+// Whether prepare_scan changes a scan: a correction or a crop to apply.
+bool prepares(const ScanParams& scan);
+// The elevation correction (core/elevation), then the crops above: the
+// points the pipeline, the platform guess and the evaluator all see, the
+// correction first because the body and the blind zone are where the
+// points truly are.
+CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan);
 
 }  // namespace esoc

@@ -1,6 +1,5 @@
 #include "eval/reference.hpp"
 
-#include "core/elevation.hpp"
 #include "core/gate.hpp"
 #include "core/sensor_crop.hpp"
 #include "eval/nearest.hpp"
@@ -12,8 +11,7 @@ void accumulate(ScanSource& scans, const Params& params, const std::vector<Place
   Scan scan;
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
-    correct_elevation(scan.xyz, params.scan.elevation_correction_deg);
-    if (crops(params.scan)) crop_sensor_returns(scan.xyz, params.scan);  // what the run saw of the world
+    prepare_scan(scan.xyz, params.scan);  // what the run saw of the world
     const std::vector<float>& xyz = scan.xyz;
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);

@@ -267,6 +267,13 @@ void write_tum_poses(const std::string& path, const std::vector<double>& times, 
   });
 }
 
+std::vector<Pose3> poses_of(const PoseFile& file) {
+  std::vector<Pose3> out;
+  out.reserve(file.poses.size());
+  for (const PoseEntry& e : file.poses) out.push_back(e.pose);
+  return out;
+}
+
 Pose3 parse_mount(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);

@@ -64,6 +64,8 @@ class PoseIndex {
 // Auto detects from the first data line: commas mean CSV, 12 numbers KITTI,
 // 8 numbers TUM. Errors name the file, the line and the field.
 PoseFile read_poses(const std::string& path, PoseFormat format = PoseFormat::Auto);
+// Its poses alone, in order.
+std::vector<Pose3> poses_of(const PoseFile& file);
 
 // The LiDAR's mounting in a KITTI odometry sequence's calib.txt: its `Tr:`
 // line, 12 numbers, a 3x4 row-major transform taking the LiDAR's points into

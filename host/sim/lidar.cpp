@@ -42,7 +42,7 @@ std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sens
     for (int b = 0; b < sensor.beams; ++b) {
       const Eigen::Vector3d beam(cos_fired[b] * cos_az, cos_fired[b] * sin_az, sin_fired[b]);
       double range = cast_ray(world, origin, pose.linear() * beam);
-      if (!sensor.body.empty()) range = std::min(range, cast_ray_at_boxes(sensor.body, Eigen::Vector3d::Zero(), beam));
+      range = cast_ray_at_boxes(sensor.body, Eigen::Vector3d::Zero(), beam, range);  // the body, in its own frame
       if (sensor.range_noise_m > 0) range += noise(rng);
       if (!(range > 0 && range <= sensor.max_range_m)) continue;
       const Eigen::Vector3d p = Eigen::Vector3d(cos_el[b] * cos_az, cos_el[b] * sin_az, sin_el[b]) * range;

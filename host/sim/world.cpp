@@ -75,14 +75,13 @@ double cast_ray(const World& world, const Eigen::Vector3d& o, const Eigen::Vecto
     if (d[a] > 1e-12) t = std::min(t, (world.room[a] - o[a]) / d[a]);
     if (d[a] < -1e-12) t = std::min(t, -o[a] / d[a]);
   }
-  for (const auto& b : world.boxes) t = std::min(t, hit_box(b, o, d, t));
-  return t;
+  return cast_ray_at_boxes(world.boxes, o, d, t);
 }
 
-double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  double t = std::numeric_limits<double>::infinity();
-  for (const auto& b : boxes) t = std::min(t, hit_box(b, o, d, t));
-  return t;
+double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                         double nearest) {
+  for (const auto& b : boxes) nearest = std::min(nearest, hit_box(b, o, d, nearest));
+  return nearest;
 }
 
 double surface_distance(const World& world, const Eigen::Vector3d& p) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,8 +29,9 @@ World furnished_room(std::uint64_t seed);
 double cast_ray(const World& world, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
 
 // Distance along `dir` from `origin` (outside them) to the nearest of
-// `boxes`, or infinity.
-double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
+// `boxes`, or `nearest` when none is nearer.
+double cast_ray_at_boxes(const std::vector<Box>& boxes, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                         double nearest = std::numeric_limits<double>::infinity());
 
 // Distance from `p` to the nearest surface of the world (a face of a box or
 // of the room): the ground truth of a map point's error.

@@ -13,18 +13,19 @@ SearchDistance::SearchDistance(const RegistrationParams& registration, const Has
 double SearchDistance::for_prior(PriorSource source) const {
   if (source == PriorSource::None) return most_;  // a car may have moved a metre
   if (deviations_ == 0) return least_;
-  const double sigma = std::sqrt(deviation_sq_sum_ / deviations_);
-  return std::clamp(3.0 * sigma, least_, most_);
+  return std::clamp(3.0 * sigma(), least_, most_);
 }
 
 bool SearchDistance::may_exceed_reach(const Prior& prior) const {
   // A car's brisk acceleration or braking, m/s^2.
   constexpr double kAcceleration = 3.0;
   if (prior.source == PriorSource::None) return true;
-  if (deviations_ > 0) return 3.0 * std::sqrt(deviation_sq_sum_ / deviations_) > most_;
+  if (deviations_ > 0) return 3.0 * sigma() > most_;
   return prior.source == PriorSource::Motion && std::isfinite(prior.dt_s) &&
          kAcceleration * prior.dt_s * prior.dt_s > most_;
 }
+
+double SearchDistance::sigma() const { return deviations_ > 0 ? std::sqrt(deviation_sq_sum_ / deviations_) : 0.0; }
 
 void SearchDistance::learn(double deviation_m) {
   deviation_sq_sum_ += deviation_m * deviation_m;

@@ -29,6 +29,7 @@ class SearchDistance {
   void learn(double deviation_m);
 
  private:
+  double sigma() const;  // of the errors learned; 0 before any
   double least_, most_;
   double deviation_sq_sum_ = 0;  // squared motion errors seen (the prior against the result)
   std::uint32_t deviations_ = 0;
