@@ -1,6 +1,7 @@
 # The algorithm (no I/O, no OpenCL): gate, motion, reference stages, pipeline.
 add_library(esoc_core STATIC
   core/backend.cpp
+  core/deskew.cpp
   core/elevation.cpp
   core/frame_tree.cpp
   core/gate.cpp

@@ -20,6 +20,7 @@ foreach(name
     cli_test
     cli_kill_test
     cli_registration_test
+    cli_sweeps_test
     cli_defaults_test
     param_table_test
     run_record_test
@@ -33,6 +34,7 @@ foreach(name
     registration_loop_test
     registration_street_test
     registration_balm_test
+    registration_convergence_test
     cloud_layout_test
     pose_track_test
     motion_prior_test
@@ -41,6 +43,7 @@ foreach(name
     output_set_test
     elevation_test
     sensor_crop_test
+    deskew_test
     platform_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE esoc_test_support GTest::gtest_main)
@@ -53,7 +56,8 @@ target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main
 gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
 # The command-line tests run the built binary.
-foreach(name cli_test cli_kill_test cli_registration_test cli_defaults_test)
+foreach(name cli_test cli_kill_test cli_registration_test cli_defaults_test cli_sweeps_test
+             registration_convergence_test)
   add_dependencies(${name} esoc-lam)
 endforeach()
 

@@ -74,12 +74,14 @@ TEST(Cli, SimulateIsDeterministicForASeed) {
   EXPECT_EQ(fs::file_size(a + "/velodyne/000000.bin") % 16, 0u);
 }
 
-// The convoy's lead car is 8 m ahead in every scan's LiDAR frame; the world
-// file, what a map is scored against, is the street that stands still.
+// The convoy's lead car is 8 m ahead in every scan's LiDAR frame (in an
+// instantaneous sweep: traffic stands still within one); the world file,
+// what a map is scored against, is the street that stands still.
 TEST(Cli, SimulatedTrafficIsInTheScansButNotInTheWorldFile) {
   const std::string dir = temp_dir("traffic");
-  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --out " + dir + "/still").exit_code, 0);
-  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --traffic --out " + dir + "/moving").exit_code, 0);
+  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --sweep-time 0 --out " + dir + "/still").exit_code, 0);
+  ASSERT_EQ(run("simulate --scene street --scans 5 --seed 1 --sweep-time 0 --traffic --out " + dir + "/moving").exit_code,
+            0);
   EXPECT_EQ(read_file(dir + "/still/world.txt"), read_file(dir + "/moving/world.txt"));
   for (int i = 0; i < 5; ++i) {
     char name[32];
@@ -97,7 +99,7 @@ TEST(Cli, SimulatedTrafficIsInTheScansButNotInTheWorldFile) {
   // From the scans alone the second scan's pose is the other start's, not
   // the convoy's "no motion", and the report and summary say so.
   fs::remove(dir + "/moving/poses.txt");
-  const Result m = run("map --engine hash --backend reference --range 30 --floor -100 --input " + dir +
+  const Result m = run("map --engine hash --backend reference --range 30 --floor -100 --deskew off --input " + dir +
                        "/moving --out " + dir + "/m.pcd --report " + dir + "/r.json");
   ASSERT_EQ(m.exit_code, 0) << m.output;
   EXPECT_NE(m.output.find("from another start 1"), std::string::npos) << m.output;

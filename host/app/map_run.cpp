@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -86,7 +87,9 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   for (; more; more = source.next(scan)) {
     ScanRecord r;
     try {
-      r = pipeline.process(scan.index, scan.xyz, scan.pose, scan.time);
+      r = pipeline.process(scan.index, scan.xyz, scan.pose,
+                           scan.has_time ? scan.time : std::numeric_limits<double>::quiet_NaN(),
+                           scan.point_times.empty() ? nullptr : &scan.point_times);
     } catch (const std::length_error& e) {
       throw std::runtime_error(scan.name + ": " + e.what());
     }
@@ -94,7 +97,7 @@ MapRunResult run_mapping(const MapRunOptions& o) {
     record.outcomes.add(r.outcome);
     if (report_out) report_out->add(r);
     if (trajectory_out) trajectory_out->add(scan.time, r.pose);  // the pose the pipeline ran the scan on
-    if (r.outcome != Outcome::Skipped && o.snapshot_every && ++mapped % o.snapshot_every == 0) {
+    if (maps(r.outcome) && o.snapshot_every && ++mapped % o.snapshot_every == 0) {
       const std::string name = snapshot_name(o.snapshot_dir, scan.index);
       outputs.write(name, [&](std::ostream& out) { write_pcd(out, pipeline.map(frame)); });
       snapshots.insert(name);

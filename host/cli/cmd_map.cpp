@@ -36,6 +36,13 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
               t.residual_sum_m / static_cast<double>(t.scans));
   if (t.odometry_jumps > 0) std::printf(", odometry jumps %zu", t.odometry_jumps);
   if (t.other_starts > 0) std::printf(", from another start %zu", t.other_starts);
+  std::size_t unconverged = 0;
+  std::string why;
+  for (const auto& [reason, n] : t.unconverged) {
+    unconverged += n;
+    why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+  }
+  if (unconverged > 0) std::printf("; %zu not mapped, unconverged (%s)", unconverged, why.c_str());
   std::printf("\n");
   const auto first = t.fallbacks.find(kEmptyMapFallback);
   const std::size_t guessed = kept - (first == t.fallbacks.end() ? 0 : first->second);
@@ -76,6 +83,11 @@ void print_summary(const Summary& s, const std::string& out, double wall_s, bool
   std::printf("drops:");
   for (const auto& [name, n] : s.drops) std::printf(" %s %llu", name.c_str(), static_cast<unsigned long long>(n));
   std::printf("\n");
+  if (!s.deskewed.empty()) {
+    std::printf("deskewed:");
+    for (const auto& [from, n] : s.deskewed) std::printf(" %zu scans from %s", n, from == "times" ? "point times" : "azimuth order");
+    std::printf("\n");
+  }
   print_registration(s.registration, has_poses);
   std::printf("map: %u points -> %s\n", s.map_size, out.c_str());
 }

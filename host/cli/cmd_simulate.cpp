@@ -52,11 +52,20 @@ int run_simulate(const std::vector<std::string>& tokens) {
   odo.gyro_walk = args.number("gyro-walk", realistic ? 0.002 : 0.0);
   sim::Drive drive;
   drive.mount_pitch_deg = args.number("tilt", 0.0);
+  drive.turn_rate_radps = args.number("turn-rate", drive.turn_rate_radps);
+  drive.spin_deg = args.number("spin", 0.0);
+  const double sweep_s = args.number("sweep-time", 1.0 / drive.scan_rate_hz);
   if (sensor.range_noise_m < 0) throw UsageError("--range-noise: expected a non-negative standard deviation");
   if (odo.gyro_walk < 0) throw UsageError("--gyro-walk: expected a non-negative density");
   if (std::fabs(drive.mount_pitch_deg) > 60) throw UsageError("--tilt: expected at most 60 degrees");
   if (std::fabs(sensor.elevation_error_deg) > 10) throw UsageError("--elevation-error: expected at most 10 degrees");
   if (street && drive.mount_pitch_deg != 0) throw UsageError("--tilt: only for --scene room");
+  if (!(drive.turn_rate_radps > 0 && drive.turn_rate_radps <= 10))
+    throw UsageError("--turn-rate: expected a rate in (0, 10] rad/s");
+  if (!(sweep_s >= 0 && sweep_s <= 1.0 / drive.scan_rate_hz))
+    throw UsageError("--sweep-time: expected 0 to the scan period (0.1 s)");
+  if (!(drive.spin_deg >= 0 && drive.spin_deg <= 3600)) throw UsageError("--spin: expected 0 to 3600 degrees");
+  if (street && (args.has("turn-rate") || drive.spin_deg != 0)) throw UsageError("--turn-rate, --spin: only for --scene room");
   std::vector<Pose3> poses = street ? sim::drive_down_street() : sim::loop_around_table(drive);
   const std::uint64_t scans = args.count("scans", poses.size());
   if (scans == 0) throw UsageError("--scans: expected at least 1");
@@ -80,7 +89,11 @@ int run_simulate(const std::vector<std::string>& tokens) {
       char name[32];
       std::snprintf(name, sizeof(name), "%06zu.bin", i);
       const sim::World now = traffic ? sim::with_traffic(world, poses, i) : world;
-      write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(now, poses[i], sensor, rng), 0.0f);
+      // The sweep is centred on the scan's pose and time.
+      const double half = 0.5 * sweep_s * drive.scan_rate_hz, at = static_cast<double>(i);
+      const sim::Sweep sweep = sweep_s > 0 ? sim::Sweep{sim::pose_between(poses, at - half), sim::pose_between(poses, at + half)}
+                                           : sim::Sweep{poses[i], poses[i]};
+      write_kitti_bin((tmp / "velodyne" / name).string(), sim::scan(now, sweep, sensor, rng), 0.0f);
       char t[32];
       std::snprintf(t, sizeof(t), "%.6f\n", static_cast<double>(i) / drive.scan_rate_hz);
       times += t;
@@ -101,10 +114,10 @@ int run_simulate(const std::vector<std::string>& tokens) {
   }
   std::printf(
       "simulated %zu %s scans into %s (seed %llu, range noise %.3f m, wheel scale %.3f, gyro scale %.3f, "
-      "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg%s%s)\n",
+      "gyro walk %.4f rad/s/sqrt(s), tilt %.1f deg, elevation error %.3f deg, sweep %.3f s%s%s)\n",
       poses.size(), street ? "64-beam street" : "RS-16 room", out.string().c_str(),
       static_cast<unsigned long long>(seed), sensor.range_noise_m, odo.wheel_scale, odo.gyro_scale, odo.gyro_walk,
-      drive.mount_pitch_deg, sensor.elevation_error_deg, traffic ? ", traffic" : "", body ? ", the car's body" : "");
+      drive.mount_pitch_deg, sensor.elevation_error_deg, sweep_s, traffic ? ", traffic" : "", body ? ", the car's body" : "");
   return 0;
 }
 

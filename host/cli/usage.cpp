@@ -65,6 +65,11 @@ esoc-lam simulate --out DIR [--scene room|street] [--seed N] [--scans N] [--real
   --elevation-error DEG [0]  the beams fire this far above the elevations the
                          sensor reports (KITTI's HDL-64E: about 0.2; see map's
                          --elevation-correction)
+  --sweep-time S [0.1]   each scan is swept over S seconds centred on its time,
+                         from the x axis counter-clockwise, the sensor moving
+                         meanwhile (0: instantaneous; map's --deskew)
+  --turn-rate RAD_PER_S [0.6]  --spin DEG [0]  room: the turns in place, and how
+                         far past 90 degrees each corner's turn goes
 
 esoc-lam evaluate MAP.pcd [--input SEQ | --bag FILE] [--out Q.json] [--world FILE] [--gt-poses FILE [--gt-calib FILE]]
   the map's error (share of points farther than --error-threshold [0.05] m from

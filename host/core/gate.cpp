@@ -10,9 +10,12 @@ const char* outcome_name(Outcome o) {
     case Outcome::Integrated: return "integrated";
     case Outcome::Revisit: return "revisit";
     case Outcome::Skipped: return "skipped";
+    case Outcome::Unconverged: return "unconverged";
   }
   return "unknown";
 }
+
+bool maps(Outcome o) { return o == Outcome::Init || o == Outcome::Integrated || o == Outcome::Revisit; }
 
 Gate::Gate(const GateParams& params)
     : translation_(params.translation_m),

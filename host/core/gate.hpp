@@ -8,9 +8,13 @@
 
 namespace esoc {
 
-enum class Outcome { Init, Integrated, Revisit, Skipped };
+// Unconverged: registration's pose for the scan is not one to map at
+// (core/registration/result.hpp); the gate did not see the scan.
+enum class Outcome { Init, Integrated, Revisit, Skipped, Unconverged };
 
 const char* outcome_name(Outcome o);
+// Whether a scan of this outcome ran the map's stages: init, integrated, revisit.
+bool maps(Outcome o);
 
 class Gate {
  public:

@@ -2,7 +2,15 @@
 
 namespace esoc {
 
-HashEngine::HashEngine(std::unique_ptr<HashBackend> backend) : backend_(std::move(backend)) {}
+HashEngine::HashEngine(std::unique_ptr<HashBackend> backend, HashBackendMaker remake, Params params)
+    : backend_(std::move(backend)), remake_(std::move(remake)), params_(std::move(params)) {}
+
+bool HashEngine::restart() {
+  if (!remake_) return false;
+  backend_ = remake_(params_);
+  empty_ = true;
+  return true;
+}
 
 void HashEngine::run(Outcome o, const std::vector<float>& xyz, const ScanPose& at) {
   if (o == Outcome::Revisit) return;  // the map is in the world frame: nothing moves

@@ -9,7 +9,8 @@ namespace esoc {
 
 class HashEngine final : public MapEngine {
  public:
-  explicit HashEngine(std::unique_ptr<HashBackend> backend);
+  // `remake`: builds a backend like `backend` for restart (none: it cannot).
+  explicit HashEngine(std::unique_ptr<HashBackend> backend, HashBackendMaker remake = {}, Params params = {});
 
   std::string describe() const override { return backend_->describe(); }
   void run(Outcome outcome, const std::vector<float>& xyz, const ScanPose& at) override;
@@ -18,10 +19,14 @@ class HashEngine final : public MapEngine {
 
   // Whether no scan has been merged yet.
   bool empty() const { return empty_; }
+  // An empty map on a new backend of the same kind.
+  bool restart() override;
   HashBackend& backend() { return *backend_; }
 
  private:
   std::unique_ptr<HashBackend> backend_;
+  HashBackendMaker remake_;
+  Params params_;
   bool empty_ = true;
 };
 

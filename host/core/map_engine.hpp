@@ -33,6 +33,8 @@ class MapEngine {
   virtual Counters finish(StageTimes* times) = 0;
   // The map (packed xyz) in `frame`; `map_pose` is the last triggered scan's.
   virtual std::vector<float> map(Frame frame, const Pose3& map_pose) = 0;
+  // Empties the map, when the engine can: false when it cannot.
+  virtual bool restart() { return false; }
 };
 
 // Points of a map (packed xyz) under a rigid transform, in double.

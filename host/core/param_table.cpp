@@ -130,6 +130,14 @@ const std::vector<ParamField>& param_fields() {
          p.scan.self_box = box;
          p.scan.has_self_box = true;
        }},
+      {"deskew", ParamGroup::Scan, "auto|off",
+       "take out the motion within each sweep: from the cloud's per-point times, else from the azimuth order "
+       "(hash engine: auto)",
+       false, [](const Params& p) { return std::string(p.scan.deskew == Deskew::Auto ? "auto" : "off"); },
+       [](Params& p, const std::string& t) {
+         if (t != "auto" && t != "off") throw std::invalid_argument("expected auto or off, found '" + t + "'");
+         p.scan.deskew = t == "auto" ? Deskew::Auto : Deskew::Off;
+       }},
       ESOC_COUNT("raw-capacity", Scan, "N", scan.raw_capacity, "points of one raw scan (a larger scan is an error)"),
       ESOC_COUNT("input-capacity", Scan, "N", scan.input_capacity, "points after the scope limiter (every k-th beyond)"),
       ESOC_COUNT("map-capacity", Scan, "N", scan.map_capacity, "map points (voxels of the hash engine)"),

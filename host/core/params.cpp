@@ -116,6 +116,7 @@ Params hash_engine_defaults(Params p) {
   p.scan.input_capacity = p.scan.raw_capacity;
   p.scan.map_capacity = ESOC_DEFAULT_HASH_MAP_CAP;
   p.registration.mode = Registration::SixDof;
+  p.scan.deskew = Deskew::Auto;
   return p;
 }
 

@@ -42,6 +42,12 @@ constexpr double default_registration_degeneracy(OdometryDrift drift) {
 }
 
 // Scan-to-map registration (hash engine; docs/registration.md).
+// Motion within a sweep (core/deskew).
+enum class Deskew {
+  Off,   // the points as the sensor reports them
+  Auto,  // from the cloud's per-point times, else from the azimuth order
+};
+
 enum class Registration {
   Off,     // the odometry poses as they are
   Planar,  // x, y and yaw aligned; z, roll and pitch as the prior's
@@ -64,6 +70,9 @@ struct ScanParams {
   double min_range_m = 0.0;
   bool has_self_box = false;
   std::array<double, 6> self_box{};
+  // Motion within a sweep taken out (core/deskew): off for the paper's
+  // engine, as the paper has it; the hash engine's default is auto.
+  Deskew deskew = Deskew::Off;
   std::uint32_t raw_capacity = ESOC_DEFAULT_RAW_CAP;      // points of one raw scan (device buffer)
   std::uint32_t input_capacity = ESOC_DEFAULT_INPUT_CAP;  // after the scope limiter (4.3)
   std::uint32_t map_capacity = ESOC_DEFAULT_MAP_CAP;      // map points (voxels of the hash engine)

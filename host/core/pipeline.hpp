@@ -16,6 +16,10 @@
 
 namespace esoc {
 
+// Where a scan's motion within its sweep was taken out from (core/deskew).
+enum class Deskewed { No, Times, Azimuth };
+const char* deskewed_name(Deskewed d);
+
 struct ScanRecord {
   std::size_t index = 0;
   Outcome outcome = Outcome::Skipped;
@@ -26,6 +30,7 @@ struct ScanRecord {
   std::uint32_t map_size = 0;
   Pose3 pose = Pose3::Identity();  // the pose the scan was mapped at (registered, or the odometry's)
   RegistrationResult registration;  // ran: false without registration
+  Deskewed deskewed = Deskewed::No;
 };
 
 class Pipeline {
@@ -38,9 +43,12 @@ class Pipeline {
   // with its odometry pose: registered to the map from the motion prior
   // with registration (then the odometry may be missing), taken as it is
   // otherwise.
-  // `time_s`: the scan's time (NaN: unknown), for the prior's error model.
+  // `time_s`: the scan's time (NaN: unknown), for the prior's error model
+  // and the deskew. `point_times`: each point's time from `time_s`
+  // (seconds), when the cloud carries them.
   ScanRecord process(std::size_t index, const std::vector<float>& raw, const std::optional<Pose3>& odometry,
-                     double time_s = std::numeric_limits<double>::quiet_NaN());
+                     double time_s = std::numeric_limits<double>::quiet_NaN(),
+                     const std::vector<float>* point_times = nullptr);
 
   // The map (packed xyz) in the LiDAR frame of the last triggered scan, or in
   // the world frame through that scan's full pose (semantics step 8).
@@ -50,10 +58,36 @@ class Pipeline {
   bool started() const { return started_; }
 
  private:
-  // The scan with the elevation correction applied and the blind zone and
-  // the platform's body dropped (a copy in prepared_, the drops in `crop`),
-  // or `raw` itself when there is neither.
-  const std::vector<float>& prepared(const std::vector<float>& raw, CropCounts* crop);
+  // A scan mapped as it was taken, before any motion was known (the first):
+  // its points and their times, kept to map it again deskewed.
+  struct Seed {
+    std::vector<float> xyz, along;
+    Deskewed from = Deskewed::No;  // what `along` holds; No: it cannot be deskewed
+    ScanPose at;
+  };
+
+  // The sensor's motion from the last scan to this one, as the odometry
+  // (or, without it, the prior) has it; none when it is unknown.
+  std::optional<Pose3> step_to(const Prior& prior, const std::optional<Pose3>& odometry) const;
+  // The scan with the elevation correction applied, the blind zone and the
+  // platform's body dropped (the drops in `crop`), and deskewed under
+  // `step` over `step_s` seconds (how, in `deskewed`): a copy in prepared_,
+  // or `raw` itself when none of them applies. Each point's time or place
+  // in the sweep is left in along_ (what it holds in along_from_).
+  const std::vector<float>& prepared(const std::vector<float>& raw, const std::vector<float>* point_times,
+                                     const std::optional<Pose3>& step, double step_s, CropCounts* crop,
+                                     Deskewed* deskewed);
+  // How many steps of `step_s` one unit of `along` (of kind `from`) is.
+  double steps_per_unit(Deskewed from, double step_s) const;
+  // Whether a sweep of points at `along` moving by `step` smears them more
+  // than the noise does.
+  bool smeared(const std::vector<float>& along, Deskewed from, const Pose3& step, double step_s) const;
+  // Deskews `xyz` by `along` (of kind `from`) under `step` over `step_s`;
+  // false when it is not smeared and is left as it is.
+  bool deskew_under(std::vector<float>& xyz, std::vector<float> along, Deskewed from, const Pose3& step,
+                    double step_s) const;
+  // Maps the seeds again, deskewed under the first motion known.
+  void remap_seeds(const Pose3& step, double step_s);
 
   Params params_;
   std::unique_ptr<MapEngine> engine_;
@@ -63,7 +97,19 @@ class Pipeline {
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;
-  std::vector<float> prepared_;
+  std::vector<float> prepared_, along_;
+  Deskewed along_from_ = Deskewed::No;
+  // The scans mapped before any motion was known, until the first motion
+  // is: then the map is built again from them deskewed, where the engine
+  // can start again (the hash engine; a car's first sweep at 10 m/s is
+  // smeared by a metre, and the map would keep it).
+  bool seeding_;
+  std::vector<Seed> seeds_;
+  std::optional<Pose3> last_odometry_;  // the last scan's: its step to the next without registration
+  double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
+  // The shortest step between scans seen: the sweep time where it is below
+  // a 10 Hz sensor's.
+  double sweep_s_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace esoc

@@ -18,6 +18,7 @@ struct Scan {
   double time = 0;            // seconds
   bool has_time = false;      // false: the source has no times (time is the index)
   std::vector<float> xyz;     // packed, LiDAR frame
+  std::vector<float> point_times;  // each point's time from `time` (s), when the cloud has them; else empty
   std::optional<Pose3> pose;  // the odometry pose, when the source has one
   std::string name;           // for messages: a file, or a topic and message
 };

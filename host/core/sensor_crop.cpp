@@ -1,6 +1,7 @@
 #include "core/sensor_crop.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/elevation.hpp"
 
@@ -10,12 +11,13 @@ bool crops(const ScanParams& scan) { return scan.min_range_m > 0 || scan.has_sel
 
 bool prepares(const ScanParams& scan) { return scan.elevation_correction_deg != 0 || crops(scan); }
 
-CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan) {
+CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan, std::vector<float>* along) {
   if (scan.elevation_correction_deg != 0) correct_elevation(xyz, scan.elevation_correction_deg);
-  return crops(scan) ? crop_sensor_returns(xyz, scan) : CropCounts{};
+  return crops(scan) ? crop_sensor_returns(xyz, scan, along) : CropCounts{};
 }
 
-CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan) {
+CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan, std::vector<float>* along) {
+  if (along && along->size() != xyz.size() / 3) throw std::invalid_argument("crop_sensor_returns: a value per point is needed");
   CropCounts counts;
   const double min_sq = scan.min_range_m * scan.min_range_m;
   const std::array<double, 6>& b = scan.self_box;
@@ -32,9 +34,11 @@ CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan) 
       continue;
     }
     xyz[out] = xyz[i], xyz[out + 1] = xyz[i + 1], xyz[out + 2] = xyz[i + 2];
+    if (along) (*along)[out / 3] = (*along)[i / 3];
     out += 3;
   }
   xyz.resize(out);
+  if (along) along->resize(out / 3);
   return counts;
 }
 

@@ -22,8 +22,9 @@ bool crops(const ScanParams& scan);
 // Removes from `xyz` (packed, LiDAR frame) the finite points closer than
 // scan.min_range_m and those inside scan.self_box, keeping the others in
 // order. A point in both counts for the blind zone. Non-finite points stay
-// for the scope limiter to count.
-CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan);
+// for the scope limiter to count. `along`: a value per point (its time),
+// kept or dropped with it.
+CropCounts crop_sensor_returns(std::vector<float>& xyz, const ScanParams& scan, std::vector<float>* along = nullptr);
 
 // Whether prepare_scan changes a scan: a correction or a crop to apply.
 bool prepares(const ScanParams& scan);
@@ -31,6 +32,6 @@ bool prepares(const ScanParams& scan);
 // points the pipeline, the platform guess and the evaluator all see, the
 // correction first because the body and the blind zone are where the
 // points truly are.
-CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan);
+CropCounts prepare_scan(std::vector<float>& xyz, const ScanParams& scan, std::vector<float>* along = nullptr);
 
 }  // namespace esoc

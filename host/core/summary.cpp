@@ -32,11 +32,12 @@ void SummaryBuilder::add(const ScanRecord& r) {
   const std::string o = outcome_name(r.outcome);
   ++totals_.outcomes[o];
   totals_.points_in += r.points_in;
-  if (r.outcome != Outcome::Skipped) latency_[o].add(r.latency_ms);
+  if (maps(r.outcome)) latency_[o].add(r.latency_ms);
   if (r.outcome == Outcome::Init || r.outcome == Outcome::Integrated) totals_.points_scoped += r.counters[ESOC_C_POINTS_IN];
   const auto d = drop_counts(r.counters);
   for (std::size_t i = 0; i < d.size(); ++i) totals_.drops[i].second += d[i].second;
   totals_.map_size = r.map_size;
+  if (r.deskewed != Deskewed::No) ++totals_.deskewed[deskewed_name(r.deskewed)];
   const RegistrationResult& g = r.registration;
   if (!g.ran) return;
   RegistrationTotals& t = totals_.registration;
@@ -47,6 +48,7 @@ void SummaryBuilder::add(const ScanRecord& r) {
   t.correction_deg += g.correction_deg;
   t.residual_sum_m += g.residual_m;
   if (g.fallback) ++t.fallbacks[g.fallback];
+  if (const char* why = unconverged_name(g.convergence)) ++t.unconverged[why];
   t.odometry_jumps += g.odometry_jump;
   t.other_starts += g.other_start;
 }

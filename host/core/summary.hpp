@@ -20,6 +20,7 @@ struct RegistrationTotals {
   std::size_t scans = 0, iterations = 0, correspondences = 0, odometry_jumps = 0, other_starts = 0;
   double correction_m = 0, correction_deg = 0, residual_sum_m = 0;
   std::map<std::string, std::size_t> fallbacks;  // by reason
+  std::map<std::string, std::size_t> unconverged;  // aligned but not mapped, by reason
 };
 
 struct Summary {
@@ -29,6 +30,7 @@ struct Summary {
   std::uint64_t points_in = 0;
   std::uint64_t points_scoped = 0;  // points the scope limiter took, over the scans it ran on
   std::uint32_t map_size = 0;
+  std::map<std::string, std::size_t> deskewed;  // scans deskewed, by where their times came from
   RegistrationTotals registration;
   std::size_t scans() const;
 };

@@ -12,7 +12,7 @@ Evaluation evaluate(const std::vector<float>& map, ScanSource& scans, const std:
   // One pass over the scans: the reference cloud (truth poses, 2 cm) and the
   // naive baseline (odometry poses, 10 cm).
   VoxelAverage reference_grid(0.02), baseline_grid(0.10);
-  accumulate(scans, params, {{truth, reference_grid}, {odometry, baseline_grid}});
+  accumulate(scans, params, {{truth, reference_grid, true}, {odometry, baseline_grid, false}});
   const std::vector<float> reference = reference_grid.centroids(), baseline = baseline_grid.centroids();
 
   std::vector<Eigen::Vector3d> mapped;

@@ -1,5 +1,9 @@
 #include "eval/reference.hpp"
 
+#include <algorithm>
+#include <limits>
+
+#include "core/deskew.hpp"
 #include "core/gate.hpp"
 #include "core/sensor_crop.hpp"
 #include "eval/nearest.hpp"
@@ -9,14 +13,28 @@ namespace esoc::eval {
 void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
   const double r2 = params.scan.max_range_m * params.scan.max_range_m;
   Scan scan;
+  double last_time = std::numeric_limits<double>::quiet_NaN(), shortest = kSweepS;
+  std::vector<float> phases, moved;
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
-    prepare_scan(scan.xyz, params.scan);  // what the run saw of the world
-    const std::vector<float>& xyz = scan.xyz;
-    for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
-      const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
-      if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.scan.floor_z_m) continue;
-      for (const Placement& to : into) {
+    // As the pipeline deskews from the azimuth, with the poses' own steps.
+    const double step_s = scan.has_time ? scan.time - last_time : std::numeric_limits<double>::quiet_NaN();
+    if (step_s > 0) shortest = std::min(shortest, step_s);
+    last_time = scan.has_time ? scan.time : last_time;
+    const double unit = i > 0 && params.scan.deskew == Deskew::Auto ? azimuth_steps_per_sweep(step_s, shortest) : 0.0;
+    phases = unit > 0 ? phases_from_azimuth(scan.xyz) : std::vector<float>{};
+    for (float& f : phases) f = static_cast<float>(f * unit);
+    prepare_scan(scan.xyz, params.scan, phases.empty() ? nullptr : &phases);  // what the run saw of the world
+    for (const Placement& to : into) {
+      const std::vector<float>* xyz = &scan.xyz;
+      if (to.deskewed && !phases.empty()) {
+        moved = scan.xyz;
+        deskew(moved, phases, to.poses.at(i - 1).inverse() * to.poses.at(i));
+        xyz = &moved;
+      }
+      for (std::size_t k = 0; k + 2 < xyz->size(); k += 3) {
+        const Eigen::Vector3d p((*xyz)[k], (*xyz)[k + 1], (*xyz)[k + 2]);
+        if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.scan.floor_z_m) continue;
         const Eigen::Vector3d w = to.poses.at(i) * p;
         to.grid.add(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
       }

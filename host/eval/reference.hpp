@@ -11,10 +11,13 @@
 
 namespace esoc::eval {
 
-// Where accumulated points go: placed with `poses`, averaged in `grid`.
+// Where accumulated points go: placed with `poses`, averaged in `grid`;
+// `deskewed`: each scan first moved out of its sweep under the motion
+// between its pose and the last (the truth's: where the rays met the world).
 struct Placement {
   const std::vector<Pose3>& poses;
   VoxelAverage& grid;
+  bool deskewed = false;
 };
 
 // Every scan, its elevation corrected, scope-limited and floor-cut as the

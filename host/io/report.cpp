@@ -35,6 +35,7 @@ Json registration(const RegistrationResult& g) {
           {"correction_m", number(g.correction_m)},
           {"correction_deg", number(g.correction_deg)},
           {"fallback", g.fallback ? Json(g.fallback) : Json(nullptr)},
+          {"unconverged", unconverged_name(g.convergence) ? Json(unconverged_name(g.convergence)) : Json(nullptr)},
           {"odometry_jump", g.odometry_jump},
           {"other_start", g.other_start}};
 }
@@ -42,6 +43,8 @@ Json registration(const RegistrationResult& g) {
 Json registration_totals(const RegistrationTotals& t) {
   Json fallbacks = Json::object();
   for (const auto& [reason, n] : t.fallbacks) fallbacks[reason] = n;
+  Json unconverged = Json::object();
+  for (const auto& [reason, n] : t.unconverged) unconverged[reason] = n;
   const double n = t.scans > 0 ? static_cast<double>(t.scans) : 1.0;
   return {{"scans", t.scans},
           {"iterations", t.iterations},
@@ -51,7 +54,8 @@ Json registration_totals(const RegistrationTotals& t) {
           {"mean_residual_m", number(t.residual_sum_m / n)},
           {"odometry_jumps", t.odometry_jumps},
           {"other_starts", t.other_starts},
-          {"fallbacks", fallbacks}};
+          {"fallbacks", fallbacks},
+          {"unconverged", unconverged}};
 }
 
 Json record(const ScanRecord& r) {
@@ -73,6 +77,7 @@ Json record(const ScanRecord& r) {
           {"map_matched", c[ESOC_C_MAP_MATCHED]},
           {"map_appended", c[ESOC_C_MAP_APPENDED]},
           {"map_size", r.map_size},
+          {"deskew", deskewed_name(r.deskewed)},
           {"latency_ms", number(r.latency_ms)},
           {"device_ms", device}};
   if (r.registration.ran) out["registration"] = registration(r.registration);
@@ -105,6 +110,8 @@ void ReportWriter::finish(const Summary& s, const std::vector<std::pair<std::str
   for (const auto& [why, n] : skipped) totals["skipped_inputs"][why] = n;
   for (const auto& [o, n] : s.outcomes) totals["outcomes"][o] = n;
   for (const auto& [name, n] : s.drops) totals["drops"][name] = n;
+  totals["deskewed"] = Json::object();
+  for (const auto& [from, n] : s.deskewed) totals["deskewed"][from] = n;
   if (registration_) totals["registration"] = registration_totals(s.registration);
   Json latencies = Json::object();
   for (const auto& [o, l] : s.latency) latencies[o] = latency(l);

@@ -24,6 +24,7 @@ char outcome_letter(Outcome o) {
     case Outcome::Integrated: return 'm';
     case Outcome::Revisit: return 'r';
     case Outcome::Skipped: return 's';
+    case Outcome::Unconverged: return 'u';
   }
   return '?';
 }
@@ -31,12 +32,12 @@ char outcome_letter(Outcome o) {
 // Calls `each` with every run of a log's text ("ims3m"); throws
 // std::invalid_argument at a letter or count that is not one.
 void for_each_run(const std::string& text, const std::function<void(Outcome, std::size_t)>& each) {
-  const std::string letters = "imrs";
-  const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped};
+  const std::string letters = "imrsu";
+  const Outcome all[] = {Outcome::Init, Outcome::Integrated, Outcome::Revisit, Outcome::Skipped, Outcome::Unconverged};
   for (std::size_t i = 0; i < text.size();) {
     const char l = text[i];
     if (letters.find(l) == std::string::npos)
-      throw std::invalid_argument(std::string("expected the letters i, m, r and s, each with an optional count, found '") +
+      throw std::invalid_argument(std::string("expected the letters i, m, r, s and u, each with an optional count, found '") +
                                   l + "'");
     std::size_t j = i + 1;
     while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;

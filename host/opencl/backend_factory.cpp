@@ -36,14 +36,17 @@ HashBackendMaker hash_backend_maker(const std::string& name, const OpenClOptions
 
 std::unique_ptr<MapEngine> make_engine(const std::string& backend, const Params& params,
                                        const OpenClOptions& options) {
-  if (params.engine == Engine::Hash) return std::make_unique<HashEngine>(make_hash_backend(backend, params, options));
+  if (params.engine == Engine::Hash)
+    return std::make_unique<HashEngine>(make_hash_backend(backend, params, options), hash_backend_maker(backend, options),
+                                        params);
   return std::make_unique<PaperEngine>(params, make_paper_backend(backend, params, options));
 }
 
 Pipeline make_pipeline(const std::string& backend, const Params& params, const OpenClOptions& options) {
   if (params.engine == Engine::Paper || params.registration.mode == Registration::Off)
     return Pipeline(params, make_engine(backend, params, options));
-  auto engine = std::make_unique<HashEngine>(make_hash_backend(backend, params, options));
+  auto engine = std::make_unique<HashEngine>(make_hash_backend(backend, params, options),
+                                             hash_backend_maker(backend, options), params);
   auto registrar = std::make_unique<Registrar>(params, *engine, hash_backend_maker(backend, options));
   return Pipeline(params, std::move(engine), std::move(registrar));
 }

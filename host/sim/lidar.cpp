@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/pose_track.hpp"
+
 namespace esoc::sim {
 
 Lidar sixty_four_beams() {
@@ -20,11 +22,11 @@ std::vector<Box> car_body() {
           {Eigen::Vector3d(0.8, -0.8, -1.73), Eigen::Vector3d(2.3, 0.8, -0.85)}};
 }
 
-std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng) {
+std::vector<float> scan(const World& world, const Sweep& sweep, const Lidar& sensor, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0.0, sensor.range_noise_m);
   std::vector<float> xyz;
   xyz.reserve(std::size_t(3) * sensor.beams * sensor.azimuth_steps);
-  const Eigen::Vector3d origin = pose.translation();
+  const bool moves = sweep.first.matrix() != sweep.last.matrix();
   // The beams' elevations are the same at every azimuth: the reported ones,
   // and the ones they fire at.
   std::vector<double> cos_el(sensor.beams), sin_el(sensor.beams), cos_fired(sensor.beams), sin_fired(sensor.beams);
@@ -39,9 +41,11 @@ std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sens
   for (int a = 0; a < sensor.azimuth_steps; ++a) {
     const double az = 2.0 * M_PI * a / sensor.azimuth_steps;
     const double cos_az = std::cos(az), sin_az = std::sin(az);
+    const Pose3 pose =
+        moves ? interpolate(sweep.first, sweep.last, static_cast<double>(a) / (sensor.azimuth_steps - 1)) : sweep.first;
     for (int b = 0; b < sensor.beams; ++b) {
       const Eigen::Vector3d beam(cos_fired[b] * cos_az, cos_fired[b] * sin_az, sin_fired[b]);
-      double range = cast_ray(world, origin, pose.linear() * beam);
+      double range = cast_ray(world, pose.translation(), pose.linear() * beam);
       range = cast_ray_at_boxes(sensor.body, Eigen::Vector3d::Zero(), beam, range);  // the body, in its own frame
       if (sensor.range_noise_m > 0) range += noise(rng);
       if (!(range > 0 && range <= sensor.max_range_m)) continue;

@@ -37,8 +37,21 @@ Lidar sixty_four_beams();
 // from the sensor.
 std::vector<Box> car_body();
 
-// One scan from `pose` (world_T_lidar), packed xyz in the LiDAR frame; rays
-// with no return within range are omitted.
-std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng);
+// The sensor's pose (world_T_lidar) over one sweep: where it is as it fires
+// its first azimuth step and its last. A sensor that stands still, or one
+// whose sweep takes no time, has the two equal.
+struct Sweep {
+  Pose3 first = Pose3::Identity(), last = Pose3::Identity();
+};
+
+// One scan, packed xyz in the LiDAR frame of the pose the sensor has as it
+// fires each azimuth step (so a moving sensor's scan is smeared over its
+// sweep); rays with no return within range are omitted. The azimuth steps
+// run counter-clockwise from the x axis, and the points are in firing order.
+// Other things that move (with_traffic) stand still within a sweep.
+std::vector<float> scan(const World& world, const Sweep& sweep, const Lidar& sensor, std::mt19937_64& rng);
+inline std::vector<float> scan(const World& world, const Pose3& pose, const Lidar& sensor, std::mt19937_64& rng) {
+  return scan(world, Sweep{pose, pose}, sensor, rng);
+}
 
 }  // namespace esoc::sim

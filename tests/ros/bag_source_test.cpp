@@ -30,7 +30,10 @@ constexpr double kT0 = 1000;  // bag stamps: the folder's times after this
 const std::string& simulated() {
   static const std::string dir = [] {
     const std::string d = temp_dir("bag_sim") + "/seq";
-    const CliResult r = run_cli("simulate --out " + d + " --scans 200 --seed 3");
+    // Instantaneous sweeps: the bag is compared with the folder, and a smear
+    // would add to what the gate's other picks change (the paper's engine
+    // maps scans as they are taken).
+    const CliResult r = run_cli("simulate --out " + d + " --scans 200 --seed 3 --sweep-time 0");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();

@@ -75,6 +75,7 @@ RegistrationResult align_to_map(const RegistrationParams& params, HashBackend& m
   const auto needed = std::max(kMinCorrespondences,
                                static_cast<std::uint32_t>(std::ceil(kMinCorrespondenceShare * points.count)));
   Pose3 pose = start;
+  bool converged = false;
   // With planar drift the prior's height, roll and pitch are the odometry's
   // own, a measurement: weighed where the scan sees them weakly. Otherwise
   // they come from earlier registrations, whose errors in them would add
@@ -109,8 +110,10 @@ RegistrationResult align_to_map(const RegistrationParams& params, HashBackend& m
     if (source != PriorSource::None)
       kernel = std::clamp(kKernelPerResidual * res.residual_m, std::min(kMinKernel, widest), widest);
     if (step.delta.head<3>().norm() < kStepDisplacement &&
-        lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement)
+        lever_arm_m * step.delta.tail<3>().norm() < kStepDisplacement) {
+      converged = true;
       break;
+    }
   }
   const PoseChange correction = pose_change(start, pose);
   res.correction_m = correction.m;
@@ -122,6 +125,7 @@ RegistrationResult align_to_map(const RegistrationParams& params, HashBackend& m
     return res;
   }
   res.pose = pose;
+  if (!converged) res.convergence = Convergence::IterationBound;
   return res;
 }
 

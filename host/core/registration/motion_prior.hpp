@@ -52,6 +52,8 @@ class MotionPrior {
   // the gate triggered on it.
   void update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe,
               double time_s = std::numeric_limits<double>::quiet_NaN());
+  // The last scan's registered pose; none before the first.
+  const std::optional<Pose3>& last() const { return last_; }
 
  private:
   bool steps_from_last(const std::optional<Pose3>& odometry) const;  // an odometry step, not a jump

@@ -5,7 +5,21 @@
 #include "core/registration/point_choice.hpp"
 #include "core/registration/starts.hpp"
 
+#include <algorithm>
+
 namespace esoc {
+namespace {
+
+// A residual this many times the median of the last kRecentScans aligned
+// scans' is clearly worse: the turn-in-place failures end at 1.6-1.9 times
+// the usual (docs/registration.md). The median is over every aligned scan,
+// not only the mapped ones, so a lasting change (a room of more clutter)
+// is followed within a few scans instead of stopping the map.
+constexpr double kWorseRatio = 1.5;
+constexpr std::size_t kRecentScans = 10;
+constexpr std::size_t kLeastRecent = 5;  // no verdict before this many
+
+}  // namespace
 
 Registrar::Registrar(const Params& params, HashEngine& map, HashBackendMaker make_level)
     : params_(params), map_(map), make_level_(std::move(make_level)), distance_(params.registration, params.hash) {}
@@ -37,6 +51,7 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
   // (each lands on the map's rings only there; docs/registration.md).
   if (unknown && !r.fallback) r = other_starts(params_, backend, r, start, points);
   r.odometry_jump = prior.odometry_jump;
+  if (!r.fallback) compare_residual(r);
   if (r.fallback) {
     r.pose = prior.pose;
   } else {
@@ -47,6 +62,25 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
     if (!unknown) distance_.learn(correction.displacement(points.lever_arm_m));
   }
   return r;
+}
+
+void Registrar::compare_residual(RegistrationResult& r) {
+  if (recent_residuals_.size() >= kLeastRecent && r.convergence == Convergence::Converged) {
+    std::vector<double> sorted(recent_residuals_.begin(), recent_residuals_.end());
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    if (r.residual_m > kWorseRatio * sorted[sorted.size() / 2]) r.convergence = Convergence::WorseResidual;
+  }
+  recent_residuals_.push_back(r.residual_m);
+  if (recent_residuals_.size() > kRecentScans) recent_residuals_.pop_front();
+}
+
+const char* unconverged_name(Convergence c) {
+  switch (c) {
+    case Convergence::Converged: return nullptr;
+    case Convergence::IterationBound: return "iteration bound";
+    case Convergence::WorseResidual: return "residual";
+  }
+  return "unknown";
 }
 
 }  // namespace esoc

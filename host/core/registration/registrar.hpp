@@ -2,9 +2,12 @@
 // scan and the motion prior's prediction in, the pose registration stands
 // behind and its record out. It chooses the points, runs the coarse start
 // and the other starts when no motion is known, the Gauss-Newton loop, and
-// learns from each correction how far the next prior may be off.
+// learns from each correction how far the next prior may be off. It marks
+// an alignment that did not converge, or whose residual stands out from
+// the recent scans', as not one to map at.
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "core/hash_engine.hpp"
@@ -23,10 +26,15 @@ class Registrar {
   RegistrationResult register_scan(const std::vector<float>& xyz, const Prior& prior);
 
  private:
+  // Marks `r` unconverged when its residual is clearly above the recent
+  // aligned scans', and remembers it among them.
+  void compare_residual(RegistrationResult& r);
+
   Params params_;
   HashEngine& map_;
   HashBackendMaker make_level_;
   SearchDistance distance_;
+  std::deque<double> recent_residuals_;  // of the last aligned scans, mapped or not
 };
 
 }  // namespace esoc
