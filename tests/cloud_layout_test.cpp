@@ -129,5 +129,83 @@ TEST(CloudLayout, HugeDimensionsWithLittleDataAreRefusedBeforeAllocating) {
   EXPECT_NE(error_of(b).find("data is 48 bytes, expected row_step 4294967295 x height 4294967295"), std::string::npos);
 }
 
+// `xyz` as float32 with a time field `name` of `type` after z, holding
+// `times` (seconds; nanoseconds for integer types) in either byte order.
+Built with_times(const std::vector<float>& xyz, const std::string& name, std::uint8_t type,
+                 const std::vector<double>& times, bool big_endian) {
+  Built b = build(xyz, 4, 0, 8, 1, 0, big_endian);
+  b.layout.fields.push_back({name, 12, type, 1});
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    std::uint8_t* p = &b.data[i * b.layout.point_step + 12];
+    std::uint8_t bytes[8];
+    std::size_t n = 4;
+    if (type == 7) {
+      const float f = static_cast<float>(times[i]);
+      std::memcpy(bytes, &f, 4);
+    } else if (type == 8) {
+      std::memcpy(bytes, &times[i], 8);
+      n = 8;
+    } else {  // uint32 nanoseconds
+      const auto ns = static_cast<std::uint32_t>(std::llround(times[i] * 1e9));
+      std::memcpy(bytes, &ns, 4);
+    }
+    if (big_endian) std::reverse(bytes, bytes + n);
+    std::memcpy(p, bytes, n);
+  }
+  return b;
+}
+
+TEST(CloudLayout, PointTimesAreReadFromTheDriversFieldsAsSecondsFromTheStamp) {
+  const std::vector<float> xyz = random_cloud(12, 8, 10);
+  const std::vector<double> rel = {0, 0.0125, 0.025, 0.0375, 0.05, 0.0625, 0.075, 0.0999};
+  const double stamp = 1700000000.25;
+  std::vector<double> absolute;
+  for (const double t : rel) absolute.push_back(stamp + t);
+  struct Case {
+    const char* name;
+    std::uint8_t type;
+    const std::vector<double>& values;
+    double tolerance;
+  };
+  for (const bool big : {false, true})
+    for (const Case& c : {Case{"time", 7, rel, 1e-7}, Case{"t", 6, rel, 1e-8}, Case{"offset_time", 6, rel, 1e-8},
+                          Case{"timestamp", 8, absolute, 1e-6}, Case{"time_offset", 7, rel, 1e-7}}) {
+      SCOPED_TRACE(std::string(c.name) + (big ? ", big-endian" : ""));
+      const Built b = with_times(xyz, c.name, c.type, c.values, big);
+      std::vector<float> out, times;
+      decode_xyz(b.layout, b.data.data(), b.data.size(), out);
+      ASSERT_TRUE(decode_point_times(b.layout, b.data.data(), stamp, times));
+      ASSERT_EQ(times.size(), rel.size());
+      for (std::size_t i = 0; i < rel.size(); ++i) EXPECT_NEAR(times[i], rel[i], c.tolerance) << i;
+    }
+}
+
+TEST(CloudLayout, ACloudWithoutATimeFieldHasNoPointTimes) {
+  const Built b = build(random_cloud(13, 8, 10), 4, 0, 0, 1, 0, false);
+  std::vector<float> times = {1, 2};
+  EXPECT_FALSE(decode_point_times(b.layout, b.data.data(), 0, times));
+  EXPECT_TRUE(times.empty());
+}
+
+TEST(CloudLayout, ATimeFarFromTheStampOrPastThePointIsRefusedNamingTheField) {
+  const std::vector<float> xyz = random_cloud(14, 4, 10);
+  std::vector<float> times;
+  const Built late = with_times(xyz, "time", 7, {0, 0.05, 2.5, 0.09}, false);
+  try {
+    decode_point_times(late.layout, late.data.data(), 100, times);
+    ADD_FAILURE() << "a time 2.5 s from the stamp was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("field time: point 2"), std::string::npos) << e.what();
+  }
+  Built past = with_times(xyz, "t", 6, {0, 0, 0, 0}, false);
+  past.layout.fields.back().offset = past.layout.point_step - 2;
+  try {
+    decode_point_times(past.layout, past.data.data(), 0, times);
+    ADD_FAILURE() << "a field past the point's end was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("field t: offset"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace esoc::test

@@ -8,6 +8,11 @@
 #include <Eigen/Geometry>
 
 #include "core/deskew.hpp"
+#include "core/param_table.hpp"
+#include "core/pipeline.hpp"
+#include "sim/lidar.hpp"
+#include "sim/street.hpp"
+#include "sim/trajectory.hpp"
 #include "support/support.hpp"
 
 namespace esoc::test {
@@ -111,6 +116,32 @@ TEST(Deskew, TheSmearIsTheSweepsTranslationAndArc) {
 TEST(Deskew, APhaseForEveryPointIsRequired) {
   std::vector<float> xyz = {1, 2, 3};
   EXPECT_THROW(deskew(xyz, {}, Pose3::Identity()), std::invalid_argument);
+}
+
+// A car's swept scans mapped from their own per-point times (a driver's
+// time field) and from their azimuth order alone: when the two agree the
+// deskew is the same, bit for bit, and the record says where it came from.
+TEST(Deskew, ACloudsOwnTimesDeskewAsItsAzimuthOrderDoes) {
+  const sim::World world = sim::street(1);
+  std::vector<Pose3> poses = sim::drive_down_street();
+  poses.resize(6);
+  const sim::Lidar sensor = sim::sixty_four_beams();
+  Params p = resolve_params({{"engine", "hash"}, {"registration", "off"}, {"range", "30"}, {"floor", "-100"}});
+  Pipeline by_times = pipeline_on("reference", p), by_azimuth = pipeline_on("reference", p);
+  std::mt19937_64 rng(1);
+  for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+    const sim::Sweep sweep{sim::pose_between(poses, i - 0.5), sim::pose_between(poses, i + 0.5)};
+    const std::vector<float> xyz = sim::scan(world, sweep, sensor, rng);
+    std::vector<float> times = phases_from_azimuth(xyz);
+    ASSERT_FALSE(times.empty());
+    for (float& t : times) t *= static_cast<float>(kSweepS);
+    const ScanRecord a = by_times.process(i, xyz, poses[i], 0.1 * i, &times);
+    const ScanRecord b = by_azimuth.process(i, xyz, poses[i], 0.1 * i);
+    EXPECT_EQ(a.deskewed, b.deskewed == Deskewed::No ? Deskewed::No : Deskewed::Times) << i;
+    EXPECT_EQ(b.deskewed, i == 0 ? Deskewed::No : Deskewed::Azimuth) << i;  // the first: mapped again once the motion is known
+    EXPECT_EQ(a.map_size, b.map_size) << i;
+  }
+  EXPECT_TRUE(same_bits(by_times.map(Frame::World), by_azimuth.map(Frame::World)));
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct PendingScan {
   double stamp = 0;    // the scan's own clock (its header)
   double arrived = 0;  // the receiver's clock, seconds
   std::vector<float> xyz;
+  std::vector<float> point_times;  // each point's from `stamp` (s), when the cloud has them
   std::string name;    // for log lines
   std::string frame;   // the LiDAR's frame (for its mount)
   std::optional<Pose3> pose;  // the odometry's, once paired (base_link in odom)

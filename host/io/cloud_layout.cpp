@@ -1,6 +1,7 @@
 #include "io/cloud_layout.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -47,6 +48,44 @@ Coordinate find_coordinate(const CloudLayout& layout, const char* name) {
                               "), expected x, y and z");
 }
 
+// A field's bytes in host order.
+template <typename T>
+T read_as(const std::uint8_t* p, bool swap) {
+  std::array<std::uint8_t, sizeof(T)> b;
+  std::memcpy(b.data(), p, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  T v;
+  std::memcpy(&v, b.data(), sizeof(T));
+  return v;
+}
+
+// A time field's value in seconds: floating types as they are, integers
+// as nanoseconds.
+double read_time(const std::uint8_t* p, FieldType type, bool swap) {
+  switch (type) {
+    case FieldType::Int8: return read_as<std::int8_t>(p, swap) * 1e-9;
+    case FieldType::Uint8: return read_as<std::uint8_t>(p, swap) * 1e-9;
+    case FieldType::Int16: return read_as<std::int16_t>(p, swap) * 1e-9;
+    case FieldType::Uint16: return read_as<std::uint16_t>(p, swap) * 1e-9;
+    case FieldType::Int32: return read_as<std::int32_t>(p, swap) * 1e-9;
+    case FieldType::Uint32: return read_as<std::uint32_t>(p, swap) * 1e-9;
+    case FieldType::Float32: return read_as<float>(p, swap);
+    case FieldType::Float64: return read_as<double>(p, swap);
+  }
+  return 0;
+}
+
+std::uint32_t type_bytes(FieldType t) {
+  switch (t) {
+    case FieldType::Int8: case FieldType::Uint8: return 1;
+    case FieldType::Int16: case FieldType::Uint16: return 2;
+    case FieldType::Int32: case FieldType::Uint32: case FieldType::Float32: return 4;
+    case FieldType::Float64: return 8;
+  }
+  return 0;
+}
+
 float read_coordinate(const std::uint8_t* p, std::uint32_t bytes, bool swap) {
   std::array<std::uint8_t, 8> b;
   std::memcpy(b.data(), p, bytes);
@@ -91,6 +130,41 @@ void decode_xyz(const CloudLayout& layout, const std::uint8_t* data, std::size_t
       for (int k = 0; k < 3; ++k) out[k] = read_coordinate(p + c[k].offset, c[k].bytes, swap);
     }
   }
+}
+
+bool decode_point_times(const CloudLayout& layout, const std::uint8_t* data, double stamp_s, std::vector<float>& times) {
+  times.clear();
+  const CloudField* field = nullptr;
+  for (const char* name : {"time", "t", "timestamp", "offset_time", "time_offset"}) {
+    for (const CloudField& f : layout.fields)
+      if (f.name == name) field = &f;
+    if (field) break;
+  }
+  if (!field) return false;
+  const auto type = static_cast<FieldType>(field->datatype);
+  const std::uint32_t bytes = type_bytes(type);
+  if (bytes == 0)
+    throw std::invalid_argument("field " + field->name + ": datatype " + std::to_string(field->datatype) +
+                                ", expected 1 to 8 (a PointField type)");
+  if (std::uint64_t(field->offset) + bytes > layout.point_step)
+    throw std::invalid_argument("field " + field->name + ": offset " + std::to_string(field->offset) + " + " +
+                                std::to_string(bytes) + " bytes is past point_step " + std::to_string(layout.point_step));
+  const bool swap = layout.is_bigendian != host_is_big_endian();
+  times.resize(std::size_t(layout.width) * layout.height);
+  std::size_t k = 0;
+  for (std::uint32_t row = 0; row < layout.height; ++row) {
+    const std::uint8_t* p = data + std::size_t(row) * layout.row_step + field->offset;
+    for (std::uint32_t i = 0; i < layout.width; ++i, p += layout.point_step) {
+      double t = read_time(p, type, swap);
+      if (std::fabs(t) > 1e6) t -= stamp_s;  // absolute: since an epoch
+      if (!(std::fabs(t) <= kMostPointTimeS))
+        throw std::invalid_argument("field " + field->name + ": point " + std::to_string(k) + "'s time is " +
+                                    std::to_string(t) + " s from the cloud's stamp, expected within " +
+                                    std::to_string(kMostPointTimeS) + " s");
+      times[k++] = static_cast<float>(t);
+    }
+  }
+  return true;
 }
 
 }  // namespace esoc

@@ -37,4 +37,17 @@ struct CloudLayout {
 // data shorter than row_step x height.
 void decode_xyz(const CloudLayout& layout, const std::uint8_t* data, std::size_t size, std::vector<float>& xyz);
 
+// Each point's time from `stamp_s` (seconds) into `times`, from the first
+// field of the drivers' names found: time (Velodyne, Hesai), t (Ouster),
+// timestamp (Hesai, RoboSense), offset_time (Livox), time_offset. Floating
+// fields are seconds, integer ones nanoseconds; values more than 1e6 s
+// are absolute and taken relative to the stamp. False, `times` empty, when
+// the cloud has none of them. Call after decode_xyz (it checks the sizes).
+// Throws std::invalid_argument naming the field when it is past the
+// point's end, or a time is more than kMostPointTimeS from the stamp.
+bool decode_point_times(const CloudLayout& layout, const std::uint8_t* data, double stamp_s, std::vector<float>& times);
+
+// A sweep's points lie within this of their cloud's stamp.
+constexpr double kMostPointTimeS = 1.0;
+
 }  // namespace esoc

@@ -245,7 +245,7 @@ bool BagSource::next(Scan& scan) {
                                std::to_string(s.last_stamp) + " s): stamps must increase");
     s.last_stamp = t;
     try {
-      decode_cloud(*cloud, scan.xyz);
+      decode_cloud(*cloud, scan.xyz, &scan.point_times);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(name + ": " + e.what());
     }

@@ -46,7 +46,7 @@ std::string message_name(const std::string& topic, std::size_t index, const ros:
   return topic + " message " + std::to_string(index) + " (stamp " + s + ")";
 }
 
-void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz) {
+void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz, std::vector<float>* times) {
   CloudLayout layout;
   layout.height = cloud.height;
   layout.width = cloud.width;
@@ -55,6 +55,7 @@ void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz
   layout.is_bigendian = cloud.is_bigendian;
   for (const auto& f : cloud.fields) layout.fields.push_back({f.name, f.offset, f.datatype, f.count});
   decode_xyz(layout, cloud.data.data(), cloud.data.size(), xyz);
+  if (times) decode_point_times(layout, cloud.data.data(), cloud.header.stamp.toSec(), *times);
 }
 
 Pose3 pose_of(const geometry_msgs::Pose& pose) {

@@ -24,7 +24,9 @@ std::string message_name(const std::string& topic, std::size_t index, const ros:
 
 // The cloud's points, packed xyz in its frame; throws std::invalid_argument
 // saying which field or size is wrong and what was expected.
-void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz);
+// `times`: each point's time from the cloud's stamp, when it has them (else
+// empty; io/cloud_layout).
+void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz, std::vector<float>* times = nullptr);
 
 // The pose (child frame in the header's frame); throws std::invalid_argument
 // for a NaN or infinite value or a quaternion far from unit length.

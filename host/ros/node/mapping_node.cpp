@@ -165,7 +165,7 @@ void MappingNode::on_cloud(const Serialized<sensor_msgs::PointCloud2>::ConstPtr&
   lock.unlock();
   try {
     const auto msg = deserialize_checked<sensor_msgs::PointCloud2>(raw->bytes, check_serialized_cloud);
-    decode_cloud(msg, scan.xyz);
+    decode_cloud(msg, scan.xyz, &scan.point_times);
     scan.frame = msg.header.frame_id;
     scan.stamp = msg.header.stamp.toSec();
   } catch (const std::invalid_argument& e) {
@@ -291,7 +291,8 @@ void MappingNode::map_one(PendingScan& scan) {
   ScanRecord r;
   try {
     if (!resolved_) resolve_with(scan.xyz);
-    r = pipeline_->process(processed_, scan.xyz, lidar, scan.stamp);
+    r = pipeline_->process(processed_, scan.xyz, lidar, scan.stamp,
+                           scan.point_times.empty() ? nullptr : &scan.point_times);
   } catch (const std::exception& e) {  // e.g. more points than the input capacity
     ++failed_;
     ROS_ERROR("esoc_lam: %s: %s; skipped", scan.name.c_str(), e.what());
