@@ -22,6 +22,7 @@ add_library(esoc_core STATIC
   core/reference_classify.cpp
   core/reference_stages.cpp
   core/sensor_crop.cpp
+  core/sweep_deskew.cpp
   core/registration/aligner.cpp
   core/registration/gauss_newton.cpp
   core/registration/motion_prior.cpp

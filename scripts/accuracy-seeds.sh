@@ -13,14 +13,14 @@ mkdir -p "$work"
 
 score() {  # sequence range [map flags]: prints "error / coverage" (evaluate takes the rest from the map)
   local map="$work/map.pcd"
-  $lam map --backend reference --input "$1" --range "$2" --floor -0.38 --out "$map" "${@:3}" > /dev/null  # the paper's floor
+  $lam map --backend reference --input "$1" --range "$2" --floor -0.38 --deskew off --out "$map" "${@:3}" > /dev/null  # the paper's floor
   $lam evaluate "$map" --row x | tail -n 1 | awk -F'|' '{gsub(/ /, "", $3); gsub(/ /, "", $4); print $3 " / " $4}'
 }
 echo "| seed | paper, 2 m | hash, 2 m | hash + 6-DoF reg., 2 m | paper, 5 m | hash, 5 m | hash + 6-DoF reg., 5 m | hash + planar reg., 5 m |"
 echo "|---|---|---|---|---|---|---|---|"
 for seed in 1 2 3 4 5; do
   seq="$work/drift_$seed"
-  $lam simulate --out "$seq" --seed "$seed" --realistic > /dev/null
+  $lam simulate --out "$seq" --seed "$seed" --realistic --sweep-time 0 > /dev/null  # as measured before sweeps
   echo "| $seed | $(score "$seq" 2) | $(score "$seq" 2 --engine hash --registration off) | $(score "$seq" 2 --engine hash)" \
        "| $(score "$seq" 5) | $(score "$seq" 5 --engine hash --registration off) | $(score "$seq" 5 --engine hash)" \
        "| $(score "$seq" 5 --engine hash --registration planar) |"

@@ -11,9 +11,11 @@ work=build/accuracy
 balm=tests/data/balm_indoor_5m
 mkdir -p "$work"
 
-$lam simulate --out "$work/clean" --seed 1 > /dev/null
-$lam simulate --out "$work/drift" --seed 1 --realistic > /dev/null
-$lam simulate --out "$work/tilted" --seed 1 --tilt 8 > /dev/null
+# Instantaneous sweeps, as the table was measured before the simulator
+# swept (docs/deskew.md has the swept rows), mapped as taken.
+$lam simulate --out "$work/clean" --seed 1 --sweep-time 0 > /dev/null
+$lam simulate --out "$work/drift" --seed 1 --realistic --sweep-time 0 > /dev/null
+$lam simulate --out "$work/tilted" --seed 1 --tilt 8 --sweep-time 0 > /dev/null
 
 echo "| sequence | map error | map coverage | map points | baseline error | baseline coverage | baseline points |"
 echo "|---|---|---|---|---|---|---|"
@@ -21,7 +23,7 @@ echo "|---|---|---|---|---|---|---|"
 # the platform it finds: none on BALM's hand-held walk, docs/cli.md).
 row() {  # label input range [map flags]: evaluate takes the map's settings from the map
   local map="$work/$(echo "$1" | tr ' ,()' '____').pcd"
-  $lam map --input "$2" --range "$3" --floor -0.38 --out "$map" "${@:4}" > /dev/null
+  $lam map --input "$2" --range "$3" --floor -0.38 --deskew off --out "$map" "${@:4}" > /dev/null
   $lam evaluate "$map" --input "$2" --row "$1" --out "${map%.pcd}.json" | tail -n 1
 }
 for r in 2 5; do

@@ -38,7 +38,13 @@ double azimuth_steps_per_sweep(double step_s, double shortest_step_s);
 // its sensor faces forward, the middle of a sweep cut at the back). Empty
 // when the order shows no spin (a cloud sorted otherwise, a solid-state
 // pattern): such a scan is not deskewed. Non-finite points get phase 0.
-std::vector<float> phases_from_azimuth(const std::vector<float>& xyz);
+// Into `phases` (reused: a scan's worth of memory is not paged in anew).
+void phases_from_azimuth(const std::vector<float>& xyz, std::vector<float>& phases);
+inline std::vector<float> phases_from_azimuth(const std::vector<float>& xyz) {
+  std::vector<float> phases;
+  phases_from_azimuth(xyz, phases);
+  return phases;
+}
 
 // How far a sweep lasting `sweep_steps` steps of `step` moves a point
 // `lever_m` from the sensor, at most: its translation and its rotation's
@@ -48,7 +54,7 @@ double smear_m(const Pose3& step, double sweep_steps, double lever_m);
 // Moves each point (packed xyz, LiDAR frame) from the pose it was taken at
 // to the scan's reference pose: `step` is the sensor's motion from the last
 // scan to this one (last_T_this), taken as constant; a point of phase f was
-// taken at the reference pose moved by f of that step.
-void deskew(std::vector<float>& xyz, const std::vector<float>& phases, const Pose3& step);
+// taken at the reference pose moved by f * scale of that step.
+void deskew(std::vector<float>& xyz, const std::vector<float>& phases, const Pose3& step, double scale = 1.0);
 
 }  // namespace esoc

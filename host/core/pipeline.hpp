@@ -13,12 +13,9 @@
 #include "core/registration/motion_prior.hpp"
 #include "core/registration/registrar.hpp"
 #include "core/sensor_crop.hpp"
+#include "core/sweep_deskew.hpp"
 
 namespace esoc {
-
-// Where a scan's motion within its sweep was taken out from (core/deskew).
-enum class Deskewed { No, Times, Azimuth };
-const char* deskewed_name(Deskewed d);
 
 struct ScanRecord {
   std::size_t index = 0;
@@ -58,36 +55,9 @@ class Pipeline {
   bool started() const { return started_; }
 
  private:
-  // A scan mapped as it was taken, before any motion was known (the first):
-  // its points and their times, kept to map it again deskewed.
-  struct Seed {
-    std::vector<float> xyz, along;
-    Deskewed from = Deskewed::No;  // what `along` holds; No: it cannot be deskewed
-    ScanPose at;
-  };
-
   // The sensor's motion from the last scan to this one, as the odometry
   // (or, without it, the prior) has it; none when it is unknown.
   std::optional<Pose3> step_to(const Prior& prior, const std::optional<Pose3>& odometry) const;
-  // The scan with the elevation correction applied, the blind zone and the
-  // platform's body dropped (the drops in `crop`), and deskewed under
-  // `step` over `step_s` seconds (how, in `deskewed`): a copy in prepared_,
-  // or `raw` itself when none of them applies. Each point's time or place
-  // in the sweep is left in along_ (what it holds in along_from_).
-  const std::vector<float>& prepared(const std::vector<float>& raw, const std::vector<float>* point_times,
-                                     const std::optional<Pose3>& step, double step_s, CropCounts* crop,
-                                     Deskewed* deskewed);
-  // How many steps of `step_s` one unit of `along` (of kind `from`) is.
-  double steps_per_unit(Deskewed from, double step_s) const;
-  // Whether a sweep of points at `along` moving by `step` smears them more
-  // than the noise does.
-  bool smeared(const std::vector<float>& along, Deskewed from, const Pose3& step, double step_s) const;
-  // Deskews `xyz` by `along` (of kind `from`) under `step` over `step_s`;
-  // false when it is not smeared and is left as it is.
-  bool deskew_under(std::vector<float>& xyz, std::vector<float> along, Deskewed from, const Pose3& step,
-                    double step_s) const;
-  // Maps the seeds again, deskewed under the first motion known.
-  void remap_seeds(const Pose3& step, double step_s);
 
   Params params_;
   std::unique_ptr<MapEngine> engine_;
@@ -97,19 +67,9 @@ class Pipeline {
   bool started_ = false;
   Pose3 map_pose_ = Pose3::Identity();
   std::uint32_t map_size_ = 0;
-  std::vector<float> prepared_, along_;
-  Deskewed along_from_ = Deskewed::No;
-  // The scans mapped before any motion was known, until the first motion
-  // is: then the map is built again from them deskewed, where the engine
-  // can start again (the hash engine; a car's first sweep at 10 m/s is
-  // smeared by a metre, and the map would keep it).
-  bool seeding_;
-  std::vector<Seed> seeds_;
+  SweepDeskew sweep_;
   std::optional<Pose3> last_odometry_;  // the last scan's: its step to the next without registration
   double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
-  // The shortest step between scans seen: the sweep time where it is below
-  // a 10 Hz sensor's.
-  double sweep_s_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace esoc

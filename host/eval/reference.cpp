@@ -22,14 +22,14 @@ void accumulate(ScanSource& scans, const Params& params, const std::vector<Place
     if (step_s > 0) shortest = std::min(shortest, step_s);
     last_time = scan.has_time ? scan.time : last_time;
     const double unit = i > 0 && params.scan.deskew == Deskew::Auto ? azimuth_steps_per_sweep(step_s, shortest) : 0.0;
-    phases = unit > 0 ? phases_from_azimuth(scan.xyz) : std::vector<float>{};
-    for (float& f : phases) f = static_cast<float>(f * unit);
+    phases.clear();
+    if (unit > 0) phases_from_azimuth(scan.xyz, phases);
     prepare_scan(scan.xyz, params.scan, phases.empty() ? nullptr : &phases);  // what the run saw of the world
     for (const Placement& to : into) {
       const std::vector<float>* xyz = &scan.xyz;
       if (to.deskewed && !phases.empty()) {
         moved = scan.xyz;
-        deskew(moved, phases, to.poses.at(i - 1).inverse() * to.poses.at(i));
+        deskew(moved, phases, to.poses.at(i - 1).inverse() * to.poses.at(i), unit);
         xyz = &moved;
       }
       for (std::size_t k = 0; k + 2 < xyz->size(); k += 3) {

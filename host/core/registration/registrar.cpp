@@ -12,10 +12,13 @@ namespace {
 
 // A residual this many times the median of the last kRecentScans aligned
 // scans' is clearly worse: the turn-in-place failures end at 1.6-1.9 times
-// the usual (docs/registration.md). The median is over every aligned scan,
+// the usual, 5-7 mm above it (docs/registration.md). The median is over every aligned scan,
 // not only the mapped ones, so a lasting change (a room of more clutter)
 // is followed within a few scans instead of stopping the map.
 constexpr double kWorseRatio = 1.5;
+// ... and by more than this: on a clean scan a residual of 1.6 mm against
+// 1 mm is no sign of a wrong pose (a fifth of an RS-16's range noise).
+constexpr double kWorseMargin = 0.004;  // m
 constexpr std::size_t kRecentScans = 10;
 constexpr std::size_t kLeastRecent = 5;  // no verdict before this many
 
@@ -68,7 +71,9 @@ void Registrar::compare_residual(RegistrationResult& r) {
   if (recent_residuals_.size() >= kLeastRecent && r.convergence == Convergence::Converged) {
     std::vector<double> sorted(recent_residuals_.begin(), recent_residuals_.end());
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    if (r.residual_m > kWorseRatio * sorted[sorted.size() / 2]) r.convergence = Convergence::WorseResidual;
+    const double usual = sorted[sorted.size() / 2];
+    if (r.residual_m > kWorseRatio * usual && r.residual_m > usual + kWorseMargin)
+      r.convergence = Convergence::WorseResidual;
   }
   recent_residuals_.push_back(r.residual_m);
   if (recent_residuals_.size() > kRecentScans) recent_residuals_.pop_front();
