@@ -85,7 +85,8 @@ void print_summary(const Summary& s, const std::string& out, double wall_s, bool
   std::printf("\n");
   if (!s.deskewed.empty()) {
     std::printf("deskewed:");
-    for (const auto& [from, n] : s.deskewed) std::printf(" %zu scans from %s", n, from == "times" ? "point times" : "azimuth order");
+    for (const auto& [from, n] : s.deskewed)
+      std::printf(" %zu scans from %s", n, from == "times" ? "point times" : "azimuth order");
     std::printf("\n");
   }
   print_registration(s.registration, has_poses);

@@ -1,20 +1,21 @@
 #include "core/registration/registrar.hpp"
 
+#include <algorithm>
+
 #include "core/registration/aligner.hpp"
 #include "core/registration/gauss_newton.hpp"
 #include "core/registration/point_choice.hpp"
 #include "core/registration/starts.hpp"
-
-#include <algorithm>
 
 namespace esoc {
 namespace {
 
 // A residual this many times the median of the last kRecentScans aligned
 // scans' is clearly worse: the turn-in-place failures end at 1.6-1.9 times
-// the usual, 5-7 mm above it (docs/registration.md). The median is over every aligned scan,
-// not only the mapped ones, so a lasting change (a room of more clutter)
-// is followed within a few scans instead of stopping the map.
+// the usual, 5-7 mm above it (docs/registration.md). The median is over
+// every aligned scan, not only the mapped ones, so a lasting change (a room
+// of more clutter) is followed within a few scans instead of stopping the
+// map.
 constexpr double kWorseRatio = 1.5;
 // ... and by more than this: on a clean scan a residual of 1.6 mm against
 // 1 mm is no sign of a wrong pose (a fifth of an RS-16's range noise).
