@@ -2,7 +2,10 @@
 // keyframe, a jump restarting that count, what of the keyframe's correction
 // carries on, and constant velocity from the last two scans when there is
 // no odometry.
+#include <cmath>
+
 #include "core/registration/motion_prior.hpp"
+#include "core/registration/search_distance.hpp"
 #include "support/support.hpp"
 
 namespace esoc::test {
@@ -96,6 +99,49 @@ TEST(MotionPrior, WithoutOdometryTheLastScanToScanMotionRepeats) {
   const Prior again = prior.predict(std::nullopt);
   EXPECT_TRUE(near(again.pose, at(0.1, 0, 0.05) * at(0.1, 0, 0.05)));
   EXPECT_EQ(again.source, PriorSource::Motion);
+}
+
+// The odometry's error grows with the distance driven and the angle turned
+// since the keyframe its prior counts from: a turn in place is carried in
+// the prior, and the search follows it (3 % of a turn at the lever arm),
+// up to its reach and then from the coarse levels.
+TEST(MotionPrior, AnOdometryPriorCarriesItsMotionSinceTheKeyframe) {
+  MotionPrior m(prior_params(OdometryDrift::Planar));
+  m.update(at(1, 1, 0), at(1, 1, 0), true);
+  m.update(at(1.2, 1, 0.3), at(1.2, 1, 0.3), false);  // skipped: the count stays at the keyframe
+  const Prior p = m.predict(at(1.5, 1, M_PI / 2));
+  EXPECT_EQ(p.source, PriorSource::Odometry);
+  EXPECT_NEAR(p.travelled_m, 0.5, 1e-12);
+  EXPECT_NEAR(p.turned_rad, M_PI / 2, 1e-12);
+  m.update(p.pose, at(1.5, 1, M_PI / 2), true);
+  const Prior next = m.predict(at(1.5, 1, M_PI / 2 + 0.01));
+  EXPECT_NEAR(next.travelled_m, 0.0, 1e-12);
+  EXPECT_NEAR(next.turned_rad, 0.01, 1e-12);
+}
+
+TEST(SearchDistance, AnOdometryPriorsSearchGrowsWithItsTurnUpToTheCoarseLevels) {
+  RegistrationParams r;  // 3 % odometry error, 0.1 m distance
+  HashParams h;
+  h.leaf_m = 0.1;  // the search reaches 0.2 m
+  const SearchDistance d(r, h);
+  Prior p;
+  p.source = PriorSource::Odometry;
+  const double lever = 3.0;
+  p.turned_rad = 0.1;  // a keyframe's usual: 9 mm at 3 m
+  EXPECT_DOUBLE_EQ(d.for_prior(p, lever), 0.1);
+  EXPECT_FALSE(d.may_exceed_reach(p, lever));
+  p.turned_rad = M_PI / 2;  // 0.14 m
+  EXPECT_NEAR(d.for_prior(p, lever), 0.03 * M_PI / 2 * lever, 1e-12);
+  EXPECT_FALSE(d.may_exceed_reach(p, lever));
+  p.turned_rad = M_PI;  // 0.28 m: past the reach
+  EXPECT_DOUBLE_EQ(d.for_prior(p, lever), 0.2);
+  EXPECT_TRUE(d.may_exceed_reach(p, lever));
+  p.turned_rad = 0;
+  p.travelled_m = 5;  // 0.15 m
+  EXPECT_NEAR(d.for_prior(p, lever), 0.15, 1e-12);
+  Prior motion = p;
+  motion.source = PriorSource::Motion;  // a constant-velocity guess: its own rule
+  EXPECT_DOUBLE_EQ(d.for_prior(motion, lever), 0.1);
 }
 
 }  // namespace

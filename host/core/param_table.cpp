@@ -196,6 +196,9 @@ const std::vector<ParamField>& param_fields() {
          if (t != "planar" && t != "6dof") throw std::invalid_argument("expected planar or 6dof, found '" + t + "'");
          p.registration.odometry_drift = t == "planar" ? OdometryDrift::Planar : OdometryDrift::SixDof;
        }},
+      ESOC_NUMBER("odometry-error", Registration, "F", registration.odometry_error,
+                  "how far the odometry may be off per metre driven and per radian turned since the last keyframe "
+                  "(times the scan's RMS range); the search follows it"),
       ESOC_NUMBER("odometry-tilt-error", Registration, "DEG", registration.odometry_tilt_error_deg,
                   "with planar drift: how far the odometry's roll and pitch (and so its z) may be off; weakly "
                   "seen, they are weighed against it (0: held)"),

@@ -155,6 +155,12 @@ struct RegistrationParams {
   // solve alone, they are weighed against it, not held (docs/registration.md,
   // step 7). 0 holds them.
   double odometry_tilt_error_deg = 0.1;
+  // How far the odometry may be off, relative to the distance driven and
+  // the angle turned since the keyframe its prior counts from (a
+  // TurtleBot's: 2 % wheel scale, 3 % gyro scale): the correspondence
+  // distance covers it, and beyond the search's reach the coarse levels
+  // look first.
+  double odometry_error = 0.03;
 };
 
 // Every parameter of a run, by concern; each module takes the groups it

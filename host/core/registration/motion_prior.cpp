@@ -31,6 +31,11 @@ Pose3 planar_part(const Pose3& motion) {
 Prior MotionPrior::predict(const std::optional<Pose3>& odometry, double time_s) const {
   Prior p = predict_pose(odometry);
   p.dt_s = time_s - last_time_s_;  // NaN unless both are known
+  if (p.source == PriorSource::Odometry && last_) {
+    const Pose3 since = anchor_odometry_.inverse() * *odometry;
+    p.travelled_m = since.translation().norm();
+    p.turned_rad = Eigen::AngleAxisd(since.linear()).angle();
+  }
   return p;
 }
 

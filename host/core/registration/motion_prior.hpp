@@ -40,6 +40,9 @@ struct Prior {
   PriorSource source = PriorSource::None;
   bool odometry_jump = false;
   double dt_s = std::numeric_limits<double>::quiet_NaN();  // since the last scan; NaN when a time is unknown
+  // An odometry prior's motion since the keyframe it counts from: its
+  // error grows with both (a 3 % gyro scale on a 180-degree turn: 5.4 degrees).
+  double travelled_m = 0, turned_rad = 0;
 };
 
 class MotionPrior {

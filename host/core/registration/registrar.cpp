@@ -32,19 +32,23 @@ RegistrationResult Registrar::register_scan(const std::vector<float>& xyz, const
   // A constant-velocity guess whose error may be past the search's reach is
   // aligned as one with no motion known: the whole reach, and nothing the
   // geometry sees held at the guess.
-  const bool beyond = distance_.may_exceed_reach(prior);
+  // An odometry prior whose motion since its keyframe may be off by more
+  // than the search reaches (a long turn in place) is searched from the
+  // coarse levels, with the whole reach.
+  const RegistrationPoints points = choose_registration_points(params_.scan, params_.registration.points, xyz);
+  const bool beyond = distance_.may_exceed_reach(prior, points.lever_arm_m);
   const PriorSource aligned_as = beyond && prior.source == PriorSource::Motion ? PriorSource::None : prior.source;
   RegistrationResult r;
   r.ran = true;
   r.pose = prior.pose;
-  r.max_distance_m = distance_.for_prior(aligned_as);
+  r.max_distance_m =
+      aligned_as == prior.source ? distance_.for_prior(prior, points.lever_arm_m) : distance_.for_prior(aligned_as);
   if (map_.empty()) {
     r.fallback = kEmptyMapFallback;
     r.odometry_jump = prior.odometry_jump;
     return r;
   }
   HashBackend& backend = map_.backend();
-  const RegistrationPoints points = choose_registration_points(params_.scan, params_.registration.points, xyz);
   const bool unknown = prior.source == PriorSource::None;
   const Pose3 start = beyond ? coarse_start(params_, backend, make_level_, prior.pose, points) : prior.pose;
   backend.set_registration_points(points.xyz);
