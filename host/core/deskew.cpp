@@ -26,8 +26,9 @@ float wrap_pi(float d) {
   return d > kPi ? d - 2 * kPi : d < -kPi ? d + 2 * kPi : d;
 }
 
-// atan2 within 1e-5 rad, several times faster than std::atan2: a phase
-// needs a thousandth of a sweep, and a 64-beam scan has 120,000 points.
+// atan2 within 2e-4 rad (3e-5 of a sweep), several times faster than
+// std::atan2: a phase needs a thousandth of a sweep, and a 64-beam scan
+// has 120,000 points.
 float azimuth_of(float x, float y) {
   const float ax = std::fabs(x), ay = std::fabs(y);
   const float a = std::min(ax, ay) / std::max(ax, ay), s = a * a;
