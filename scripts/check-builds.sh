@@ -24,8 +24,10 @@ variant() {  # name, ctest's -E pattern (or ""), then cmake arguments
 # coverage over whole simulated loops: the engines' code, which the
 # pipeline and engine tests run here on shorter sequences) runs under GCC
 # only (scripts/test.sh): under the sanitizers its 3 cases took 141 s (70 s
-# of the run on two cores).
+# of the run on two cores). So does the turn-in-place seed set: ten seeds
+# of the code Sweeps.ATurningRobotsSmearedSweepsMapAsInstantaneousOnes runs
+# here once.
 source scripts/sanitizer-build.sh
 CC=clang CXX=clang++ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  variant asan '^Accuracy\.' "${sanitizer_build[@]}"
+  variant asan '^(Accuracy\.|Seeds/TurnsInPlace\.)' "${sanitizer_build[@]}"
 BUILD=build-asan scripts/fuzz.sh 60

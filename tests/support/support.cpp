@@ -101,10 +101,33 @@ CliResult run_cli(const std::string& args) {
 
 std::string scratch_root() { return ESOC_TEST_SCRATCH; }
 
+namespace {
+
+std::filesystem::path scratch_of(const ::testing::TestInfo& info) {
+  return std::filesystem::path(scratch_root()) / (std::string(info.test_suite_name()) + "." + info.name());
+}
+
+// A test that did not fail leaves no scratch behind: the suite's simulated
+// sequences and bags add up to 7 GB a build, more than a CI machine's disk
+// holds for two builds. A failed test's scratch is kept to be looked at.
+class ScratchCleaner : public ::testing::EmptyTestEventListener {
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (info.result()->Failed()) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(scratch_of(info), ignored);
+  }
+};
+
+const bool scratch_cleaner_appended = [] {
+  ::testing::UnitTest::GetInstance()->listeners().Append(new ScratchCleaner);
+  return true;
+}();
+
+}  // namespace
+
 std::string temp_dir(const std::string& name) {
   namespace fs = std::filesystem;
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(scratch_root()) / (std::string(info->test_suite_name()) + "." + info->name()) / name;
+  const fs::path dir = scratch_of(*::testing::UnitTest::GetInstance()->current_test_info()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

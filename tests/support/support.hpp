@@ -59,7 +59,8 @@ std::string simulated(const std::string& name, int scans);
 // running at once (CI's clone beside a working tree) never share files.
 std::string scratch_root();
 
-// A fresh empty directory under the scratch root, named for the test.
+// A fresh empty directory under the scratch root, named for the test; removed
+// with the rest of the test's scratch when the test ends without failing.
 std::string temp_dir(const std::string& name);
 
 // ESOC_TEST_DATA/relative (tests/data); fails the test (does not skip) when missing.
