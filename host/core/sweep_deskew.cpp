@@ -44,7 +44,7 @@ const std::vector<float>& SweepDeskew::prepare(const std::vector<float>& raw, co
   if (times_wanted && point_times && point_times->size() == raw.size() / 3) {
     along_ = *point_times;
     along_from_ = Deskewed::Times;
-  } else if (times_wanted) {
+  } else if (times_wanted && (!step || azimuth_smears(*step, step_s))) {
     phases_from_azimuth(raw, along_);
     if (!along_.empty()) along_from_ = Deskewed::Azimuth;
   }
@@ -84,6 +84,11 @@ std::optional<std::uint32_t> SweepDeskew::remap(MapEngine& engine, const Pose3& 
 double SweepDeskew::steps_per_unit(Deskewed from, double step_s) const {
   if (from == Deskewed::Times) return step_s > 0 ? 1.0 / step_s : 0.0;
   return azimuth_steps_per_sweep(step_s, sweep_s_);
+}
+
+bool SweepDeskew::azimuth_smears(const Pose3& step, double step_s) const {
+  const double sweep = steps_per_unit(Deskewed::Azimuth, step_s);  // azimuth phases span one sweep
+  return sweep > 0 && smear_m(step, sweep, scan_.max_range_m / 2) >= kLeastSmearM;
 }
 
 bool SweepDeskew::smeared(const std::vector<float>& along, Deskewed from, const Pose3& step, double step_s) const {

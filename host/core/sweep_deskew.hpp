@@ -52,6 +52,9 @@ class SweepDeskew {
   // How many steps of `step_s` one unit of `along` (of kind `from`) is; 0:
   // not deskewed so.
   double steps_per_unit(Deskewed from, double step_s) const;
+  // Whether a sweep of azimuth phases moving by `step` could be smeared
+  // past the noise: tested before the phases are worked out.
+  bool azimuth_smears(const Pose3& step, double step_s) const;
   // Whether points at `along` moving by `step` are smeared past the noise.
   bool smeared(const std::vector<float>& along, Deskewed from, const Pose3& step, double step_s) const;
   // Deskews `xyz`; false when it is not smeared and is left as it is.

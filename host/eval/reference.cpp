@@ -3,37 +3,39 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/deskew.hpp"
 #include "core/gate.hpp"
-#include "core/sensor_crop.hpp"
+#include "core/sweep_deskew.hpp"
 #include "eval/nearest.hpp"
 
 namespace esoc::eval {
 
 void accumulate(ScanSource& scans, const Params& params, const std::vector<Placement>& into) {
   const double r2 = params.scan.max_range_m * params.scan.max_range_m;
+  // Each placement's scans prepared as the pipeline prepares them, deskewed
+  // under its own poses' steps when it is to be.
+  std::vector<SweepDeskew> sweeps;
+  for (const Placement& to : into) {
+    ScanParams scan = params.scan;
+    if (!to.deskewed) scan.deskew = Deskew::Off;
+    sweeps.emplace_back(scan);
+  }
   Scan scan;
-  double last_time = std::numeric_limits<double>::quiet_NaN(), shortest = kSweepS;
-  std::vector<float> phases, moved;
+  double last_time = std::numeric_limits<double>::quiet_NaN();
   while (scans.next(scan)) {
     const std::size_t i = scan.index;
-    // As the pipeline deskews from the azimuth, with the poses' own steps.
-    const double step_s = scan.has_time ? scan.time - last_time : std::numeric_limits<double>::quiet_NaN();
-    if (step_s > 0) shortest = std::min(shortest, step_s);
-    last_time = scan.has_time ? scan.time : last_time;
-    const double unit = i > 0 && params.scan.deskew == Deskew::Auto ? azimuth_steps_per_sweep(step_s, shortest) : 0.0;
-    phases.clear();
-    if (unit > 0) phases_from_azimuth(scan.xyz, phases);
-    prepare_scan(scan.xyz, params.scan, phases.empty() ? nullptr : &phases);  // what the run saw of the world
-    for (const Placement& to : into) {
-      const std::vector<float>* xyz = &scan.xyz;
-      if (to.deskewed && !phases.empty()) {
-        moved = scan.xyz;
-        deskew(moved, phases, to.poses.at(i - 1).inverse() * to.poses.at(i), unit);
-        xyz = &moved;
-      }
-      for (std::size_t k = 0; k + 2 < xyz->size(); k += 3) {
-        const Eigen::Vector3d p((*xyz)[k], (*xyz)[k + 1], (*xyz)[k + 2]);
+    const double time = scan.has_time ? scan.time : std::numeric_limits<double>::quiet_NaN();
+    const double step_s = time - last_time;  // NaN unless both are known
+    last_time = time;
+    const std::vector<float>* point_times = scan.point_times.empty() ? nullptr : &scan.point_times;
+    for (std::size_t j = 0; j < into.size(); ++j) {
+      const Placement& to = into[j];
+      std::optional<Pose3> step;
+      if (i > 0) step = to.poses.at(i - 1).inverse() * to.poses.at(i);
+      CropCounts crop;
+      Deskewed deskewed = Deskewed::No;
+      const std::vector<float>& xyz = sweeps[j].prepare(scan.xyz, point_times, step, step_s, &crop, &deskewed);
+      for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
+        const Eigen::Vector3d p(xyz[k], xyz[k + 1], xyz[k + 2]);
         if (!p.allFinite() || p.squaredNorm() > r2 || p.z() < params.scan.floor_z_m) continue;
         const Eigen::Vector3d w = to.poses.at(i) * p;
         to.grid.add(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
