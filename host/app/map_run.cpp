@@ -119,7 +119,7 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   opened.record(record);
   record.frame = o.frame;
   record.params = record_params(params);
-  if (!o.trajectory.empty()) {
+  if (!o.trajectory.empty() && o.trajectory != kStdout) {  // a file that evaluate and render can find
     record.trajectory = std::filesystem::absolute(o.trajectory).string();
     record.trajectory_format = o.trajectory_format;
   }

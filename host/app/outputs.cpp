@@ -45,7 +45,46 @@ bool can_create_beside(const std::string& path) {
   return true;
 }
 
+const char* kind_of(fs::file_type t) {
+  switch (t) {
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
 }  // namespace
+
+std::string output_path(const std::string& flag, const std::string& path, Stream stream) {
+  if (path.empty()) return path;  // not asked for
+  if (path == kStdout) {
+    if (stream == Stream::Allowed) return path;
+    throw UsageError("--" + flag + " -: this output cannot go to stdout; give a file name");
+  }
+  std::error_code followed_ec;
+  const fs::file_type followed = fs::status(path, followed_ec).type();  // the kernel's own reading of the links
+  if (followed != fs::file_type::regular && followed != fs::file_type::not_found && followed != fs::file_type::none)
+    throw UsageError("--" + flag + " " + path + ": is " + kind_of(followed) +
+                     "; expected a regular file or a new file name");
+  fs::path at = path;
+  for (int hops = 0;; ++hops) {  // 40: Linux's own bound on a chain of links
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(at, ec);
+    const fs::file_type t = st.type();
+    // Unreadable (a folder without search permission): check_outputs names it.
+    if (t == fs::file_type::not_found || t == fs::file_type::regular || t == fs::file_type::none) return at.string();
+    if (t != fs::file_type::symlink)
+      throw UsageError("--" + flag + " " + path + (at == path ? "" : " (a link to " + at.string() + ")") + ": is " +
+                       kind_of(t) + "; expected a regular file or a new file name");
+    if (hops == 40) throw UsageError("--" + flag + " " + path + ": its symlinks loop");
+    const fs::path target = fs::read_symlink(at, ec);
+    if (ec) throw UsageError("--" + flag + " " + path + ": cannot read the link " + at.string() + ": " + ec.message());
+    at = target.is_absolute() ? target : at.parent_path() / target;
+  }
+}
 
 InputFiles input_files(const std::vector<std::string>& paths) {
   return [paths](const std::function<void(const std::string&)>& each) {
@@ -59,12 +98,18 @@ void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs)
   // with every input, one stat each.
   std::vector<std::pair<const Output*, Identity>> existing;
   for (const Output& o : outputs)
-    if (const auto id = o.path.empty() ? std::nullopt : identity(o.path)) existing.emplace_back(&o, *id);
+    if (const auto id = o.path.empty() || o.path == kStdout ? std::nullopt : identity(o.path))
+      existing.emplace_back(&o, *id);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const Output& o = outputs[i];
     if (o.path.empty()) continue;
+    if (o.path == kStdout) {
+      for (std::size_t j = 0; j < i; ++j)
+        if (outputs[j].path == kStdout) throw UsageError(name(o) + ": so is " + name(outputs[j]) + "; one output can go to stdout");
+      continue;
+    }
+    if (output_path(o.flag, o.path) != o.path) throw std::logic_error(name(o) + ": a link not resolved by output_path");
     std::error_code ec;
-    if (fs::is_directory(o.path, ec)) throw UsageError(name(o) + ": is a directory; expected a file name");
     const fs::path dir = fs::absolute(o.path).parent_path();
     if (!fs::is_directory(dir, ec)) throw UsageError(name(o) + ": its folder " + dir.string() + " does not exist");
     if (!can_create_beside(o.path)) throw UsageError(name(o) + ": cannot create a file in " + dir.string() + " (read-only?)");
@@ -80,7 +125,7 @@ void check_outputs(const std::vector<Output>& outputs, const InputFiles& inputs)
           throw UsageError(name(*o) + ": is the input " + in + "; refusing to overwrite an input");
     });
   for (const Output& o : outputs)
-    if (!o.path.empty()) sweep_stale_temporaries(o.path);
+    if (!o.path.empty() && o.path != kStdout) sweep_stale_temporaries(o.path);
 }
 
 void check_snapshot_dir(const std::string& dir, const InputFiles& inputs) {

@@ -10,12 +10,24 @@
 #include <utility>
 #include <vector>
 
+#include "io/output_set.hpp"
+
 namespace esoc::app {
 
 struct Output {
   std::string flag;  // "out", "report", ...: for the message
   std::string path;
 };
+
+// Where output `path` of flag `flag` is written: the path itself, or for a
+// symlink the file it finally names (written through: the link stays and
+// its target is replaced whole, as a regular output is). Throws UsageError
+// naming the flag when that exists and is not a regular file (a device, a
+// FIFO, a socket, a folder: a run would replace it with a file), or when
+// the links loop. `stream`: "-" is taken as stdout and returned as it is.
+// An empty path (the output not asked for) is returned as it is.
+enum class Stream { Refused, Allowed };
+std::string output_path(const std::string& flag, const std::string& path, Stream stream = Stream::Refused);
 
 // Calls its argument with every input file, one at a time (a folder's
 // sequence may hold a million scans: they are not listed in memory).

@@ -1,5 +1,6 @@
 #include <cstdio>
 
+#include "app/outputs.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/params_flags.hpp"
@@ -11,7 +12,7 @@ namespace esoc::cli {
 
 int run_compile(const std::vector<std::string>& tokens) {
   Args args(tokens, {});
-  const std::string out = args.required("out");
+  const std::string out = app::output_path("out", args.required("out"));
   OpenClOptions options;
   options.device = args.text("device", "");
   const Params params = read_params(args);

@@ -102,7 +102,7 @@ std::vector<Pose3> truth_poses(const Input& opened, const InputSpec& in, const s
 int evaluate_trajectory(const std::vector<std::string>& tokens) {
   Args args(tokens, {});
   const std::string path = args.required("trajectory"), gt_path = args.required("gt-poses");
-  const std::string calib_path = args.text("gt-calib", ""), out = args.text("out", "");
+  const std::string calib_path = args.text("gt-calib", ""), out = app::output_path("out", args.text("out", ""));
   args.finish();
   app::check_outputs({{"out", out}}, app::input_files({path, gt_path, calib_path}));
   const std::vector<Pose3> estimate = poses_of(read_poses(path));
@@ -132,7 +132,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   std::string world_path = args.text("world", "");
   std::string gt_path = args.text("gt-poses", "");
   const std::string calib_path = args.text("gt-calib", "");
-  const std::string out = args.text("out", "");
+  const std::string out = app::output_path("out", args.text("out", ""));
   const std::string row = args.text("row", "");
   eval::QualityOptions qo;
   qo.error_threshold_m = args.number("error-threshold", qo.error_threshold_m);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "app/map_run.hpp"
+#include "app/outputs.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
@@ -22,7 +23,7 @@ BufferMode buffer_mode(const std::string& name) {
 
 // How many scans registration aligned and why the others kept their prior;
 // a warning on stderr when, with no poses, that prior was a guess.
-void print_registration(const RegistrationTotals& t, bool has_poses) {
+void print_registration(std::FILE* to, const RegistrationTotals& t, bool has_poses) {
   if (t.scans == 0) return;
   std::size_t kept = 0;
   std::string reasons;
@@ -30,24 +31,24 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
     kept += n;
     reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(n);
   }
-  std::printf("registration: %zu scans, %zu aligned, %zu kept the prior%s; %.1f iterations a scan, residual %.3f m",
+  std::fprintf(to, "registration: %zu scans, %zu aligned, %zu kept the prior%s; %.1f iterations a scan, residual %.3f m",
               t.scans, t.scans - kept, kept, reasons.empty() ? "" : (" (" + reasons + ")").c_str(),
               static_cast<double>(t.iterations) / static_cast<double>(t.scans),
               t.residual_sum_m / static_cast<double>(t.scans));
-  if (t.odometry_jumps > 0) std::printf(", odometry jumps %zu", t.odometry_jumps);
-  if (t.other_starts > 0) std::printf(", from another start %zu", t.other_starts);
+  if (t.odometry_jumps > 0) std::fprintf(to, ", odometry jumps %zu", t.odometry_jumps);
+  if (t.other_starts > 0) std::fprintf(to, ", from another start %zu", t.other_starts);
   std::size_t unconverged = 0;
   std::string why;
   for (const auto& [reason, n] : t.unconverged) {
     unconverged += n;
     why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
   }
-  if (unconverged > 0) std::printf("; %zu not mapped, unconverged (%s)", unconverged, why.c_str());
-  std::printf("\n");
+  if (unconverged > 0) std::fprintf(to, "; %zu not mapped, unconverged (%s)", unconverged, why.c_str());
+  std::fprintf(to, "\n");
   const auto first = t.fallbacks.find(kEmptyMapFallback);
   const std::size_t guessed = kept - (first == t.fallbacks.end() ? 0 : first->second);
   if (has_poses || guessed == 0) return;
-  std::fflush(stdout);  // the warning after the line it explains
+  std::fflush(to);  // the warning after the line it explains
   std::fprintf(stderr,
                "esoc-lam map: warning: %zu of %zu scans kept their prior, which with no poses is a "
                "constant-velocity guess: their poses were not measured, and the map may be wrong around them "
@@ -57,40 +58,40 @@ void print_registration(const RegistrationTotals& t, bool has_poses) {
 
 // What the hash engine's defaults followed: the platform, given or guessed
 // from the first scan, and the range and floor cut the run took.
-void print_platform(const Params& p, const std::optional<PlatformGuess>& guess, bool given) {
-  std::printf("platform: %s", platform_name(p.hash.platform));
-  if (given) std::printf(" (given)");
+void print_platform(std::FILE* to, const Params& p, const std::optional<PlatformGuess>& guess, bool given) {
+  std::fprintf(to, "platform: %s", platform_name(p.hash.platform));
+  if (given) std::fprintf(to, " (given)");
   else if (guess && guess->ground_found)
-    std::printf(" (from the first scan: ground %.2f m below the sensor, tilted %.1f degrees)", guess->ground_height_m,
+    std::fprintf(to, " (from the first scan: ground %.2f m below the sensor, tilted %.1f degrees)", guess->ground_height_m,
                 guess->tilt_deg);
-  else if (guess) std::printf(" (from the first scan: no ground found)");
-  std::printf("; range %s m, leaf %s m, ", find_param("range")->get(p).c_str(), find_param("leaf")->get(p).c_str());
-  if (p.scan.floor_z_m <= -p.scan.max_range_m) std::printf("no floor cut\n");
-  else std::printf("floor cut at %s m\n", find_param("floor")->get(p).c_str());
+  else if (guess) std::fprintf(to, " (from the first scan: no ground found)");
+  std::fprintf(to, "; range %s m, leaf %s m, ", find_param("range")->get(p).c_str(), find_param("leaf")->get(p).c_str());
+  if (p.scan.floor_z_m <= -p.scan.max_range_m) std::fprintf(to, "no floor cut\n");
+  else std::fprintf(to, "floor cut at %s m\n", find_param("floor")->get(p).c_str());
 }
 
-void print_summary(const Summary& s, const std::string& out, double wall_s, bool has_poses) {
-  std::printf("scans: %zu in %.1f s (", s.scans(), wall_s);
+void print_summary(std::FILE* to, const Summary& s, const std::string& out, double wall_s, bool has_poses) {
+  std::fprintf(to, "scans: %zu in %.1f s (", s.scans(), wall_s);
   bool first = true;
   for (const auto& [o, n] : s.outcomes) {
-    std::printf("%s%s %zu", first ? "" : ", ", o.c_str(), n);
+    std::fprintf(to, "%s%s %zu", first ? "" : ", ", o.c_str(), n);
     first = false;
   }
-  std::printf(")\n");
+  std::fprintf(to, ")\n");
   for (const auto& [o, l] : s.latency)
-    std::printf("latency %-10s mean %.2f ms  p50 %.2f ms  p95 %.2f ms  max %.2f ms  (%zu scans)\n", o.c_str(), l.mean,
+    std::fprintf(to, "latency %-10s mean %.2f ms  p50 %.2f ms  p95 %.2f ms  max %.2f ms  (%zu scans)\n", o.c_str(), l.mean,
                 l.p50, l.p95, l.max, l.count);
-  std::printf("drops:");
-  for (const auto& [name, n] : s.drops) std::printf(" %s %llu", name.c_str(), static_cast<unsigned long long>(n));
-  std::printf("\n");
+  std::fprintf(to, "drops:");
+  for (const auto& [name, n] : s.drops) std::fprintf(to, " %s %llu", name.c_str(), static_cast<unsigned long long>(n));
+  std::fprintf(to, "\n");
   if (!s.deskewed.empty()) {
-    std::printf("deskewed:");
+    std::fprintf(to, "deskewed:");
     for (const auto& [from, n] : s.deskewed)
-      std::printf(" %zu scans from %s", n, from == "times" ? "point times" : "azimuth order");
-    std::printf("\n");
+      std::fprintf(to, " %zu scans from %s", n, from == "times" ? "point times" : "azimuth order");
+    std::fprintf(to, "\n");
   }
-  print_registration(s.registration, has_poses);
-  std::printf("map: %u points -> %s\n", s.map_size, out.c_str());
+  print_registration(to, s.registration, has_poses);
+  std::fprintf(to, "map: %u points -> %s\n", s.map_size, out.c_str());
 }
 
 }  // namespace
@@ -98,9 +99,9 @@ void print_summary(const Summary& s, const std::string& out, double wall_s, bool
 int run_map(const std::vector<std::string>& tokens) {
   Args args(tokens, {"in-order", "onchip"});
   app::MapRunOptions o;
-  o.out = args.required("out");
-  o.report = args.text("report", "");
-  o.trajectory = args.text("trajectory", "");
+  o.out = app::output_path("out", args.required("out"));
+  o.report = app::output_path("report", args.text("report", ""), app::Stream::Allowed);
+  o.trajectory = app::output_path("trajectory", args.text("trajectory", ""), app::Stream::Allowed);
   o.trajectory_format = args.text("trajectory-format", "kitti");
   if (o.trajectory_format != "kitti" && o.trajectory_format != "tum")
     throw UsageError("--trajectory-format: expected kitti or tum, found '" + o.trajectory_format + "'");
@@ -130,11 +131,13 @@ int run_map(const std::vector<std::string>& tokens) {
   if (o.opencl.onchip && params.engine == Engine::Hash)
     throw UsageError("--onchip builds the paper engine's FPGA variant; the hash engine has none");
   const app::MapRunResult r = app::run_mapping(o);
-  std::printf("input: %s (%s)\nbackend: %s\n", o.input.input.c_str(), r.source.c_str(), r.device.c_str());
-  print_summary(r.summary, o.out, r.wall_s, r.has_poses);
-  if (r.params.engine == Engine::Hash) print_platform(r.params, r.guess, params.hash.platform != Platform::Auto);
+  // With an output on stdout, the summary goes to stderr: stdout is that output alone.
+  std::FILE* to = o.report == kStdout || o.trajectory == kStdout ? stderr : stdout;
+  std::fprintf(to, "input: %s (%s)\nbackend: %s\n", o.input.input.c_str(), r.source.c_str(), r.device.c_str());
+  print_summary(to, r.summary, o.out, r.wall_s, r.has_poses);
+  if (r.params.engine == Engine::Hash) print_platform(to, r.params, r.guess, params.hash.platform != Platform::Auto);
   const std::vector<std::string> notes = starving_notes(r.summary, r.params);
-  if (!notes.empty()) std::fflush(stdout);  // the warnings after the summary they explain
+  if (!notes.empty()) std::fflush(to);  // the warnings after the summary they explain
   for (const std::string& note : notes) std::fprintf(stderr, "esoc-lam map: warning: %s\n", note.c_str());
   return 0;
 }

@@ -19,7 +19,7 @@ int run_render(const std::vector<std::string>& given) {
   const std::string& map_path = recorded.path;
   const RunRecord* record = recorded.run();
   Args args(record ? with_recorded_params(given, *record) : given, {});
-  const std::string out = args.required("out");
+  const std::string out = app::output_path("out", args.required("out"));
   const InputSpec in = read_input_flags(args, record);
   const std::uint64_t circles = args.count("circles", 6);
   const std::uint64_t pixels = args.count("pixels", 900);

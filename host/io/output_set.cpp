@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include <filesystem>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -124,6 +125,11 @@ OutputSet::Staged& OutputSet::find(const std::string& path) {
 
 std::ostream& OutputSet::open(const std::string& path) {
   if (journaled_) throw std::logic_error(path + ": the run's outputs are already committed");
+  if (path == kStdout) {
+    if (stdout_) throw std::logic_error("two outputs to stdout");
+    stdout_ = std::make_unique<std::ostringstream>();
+    return *stdout_;
+  }
   if (path.find('\n') != std::string::npos) throw std::runtime_error(path + ": a file name with a line break");
   Staged s{path, temporary_for(path), nullptr};
   s.out = std::make_unique<std::ofstream>(s.temporary, std::ios::binary | std::ios::trunc);
@@ -132,7 +138,9 @@ std::ostream& OutputSet::open(const std::string& path) {
   return *staged_.back().out;
 }
 
-void OutputSet::close(const std::string& path) { close(find(path)); }
+void OutputSet::close(const std::string& path) {
+  if (path != kStdout) close(find(path));
+}
 
 void OutputSet::close(Staged& s) {
   const std::string& path = s.target;
@@ -150,7 +158,7 @@ void OutputSet::close(Staged& s) {
 
 void OutputSet::write(const std::string& path, const std::function<void(std::ostream&)>& write) {
   write(open(path));
-  close(staged_.back());  // the one just opened (a run may stage thousands of snapshots)
+  if (path != kStdout) close(staged_.back());  // the one just opened (a run may stage thousands of snapshots)
 }
 
 void OutputSet::remove_at_commit(const std::string& path) { removals_.push_back(path); }
@@ -190,6 +198,10 @@ void OutputSet::commit() {
   apply(parse(journal_));
   drop_journal(journal_);
   committed_ = true;
+  if (stdout_) {
+    std::cout << stdout_->str() << std::flush;
+    if (!std::cout) throw std::runtime_error("writing to stdout failed (a closed pipe?)");
+  }
 }
 
 bool recover_outputs(const std::string& first) {

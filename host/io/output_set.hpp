@@ -10,15 +10,21 @@
 // it applies the journal, flushes the folders and deletes the journal.
 // Killed before the commit point: the temporaries are stale and swept by the
 // next run; after it: the next run (recover_outputs) finishes the renames.
+// An output named kStdout is held in memory and written to stdout once the
+// files are in place: a failed run prints none of it.
 #pragma once
 
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace esoc {
+
+// The output name that stands for stdout.
+constexpr const char* kStdout = "-";
 
 class OutputSet {
  public:
@@ -52,6 +58,7 @@ class OutputSet {
   void close(Staged& s);
   std::string journal_;
   std::vector<Staged> staged_;
+  std::unique_ptr<std::ostringstream> stdout_;  // the kStdout output, when there is one
   std::vector<std::string> removals_;
   int lock_ = -1;  // the journal, locked while this run applies it
   bool journaled_ = false, committed_ = false;

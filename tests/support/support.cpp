@@ -3,8 +3,11 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "opencl/backend_factory.hpp"
 
@@ -97,6 +100,16 @@ CliResult run_cli(const std::string& args) {
   for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), p)) > 0;) out.append(buf, n);
   const int status = ::pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+CliStreams run_cli_streams(const std::string& args) {
+  const std::string dir = temp_dir("streams");
+  const int status = std::system((std::string(ESOC_CLI) + " " + args + " > " + dir + "/out 2> " + dir + "/err").c_str());
+  auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir + "/out"), read(dir + "/err")};
 }
 
 std::string scratch_root() { return ESOC_TEST_SCRATCH; }

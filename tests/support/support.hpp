@@ -50,6 +50,12 @@ struct CliResult {
   std::string output;  // stdout and stderr
 };
 CliResult run_cli(const std::string& args);
+// The same with stdout and stderr apart (an output on stdout).
+struct CliStreams {
+  int exit_code;
+  std::string out, err;
+};
+CliStreams run_cli_streams(const std::string& args);
 
 // A short simulated room sequence (seed 4) of `scans` scans, in a fresh
 // folder named for the test.
