@@ -68,6 +68,7 @@ add_library(esoc_io STATIC
   io/atomic_file.cpp
   io/cloud_layout.cpp
   io/folder_source.cpp
+  io/interrupt.cpp
   io/kitti_bin.cpp
   io/lzf.cpp
   io/output_set.cpp

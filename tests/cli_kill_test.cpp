@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -164,6 +165,47 @@ TEST(Cli, RunsKilledAtRandomMomentsLeaveOneWholeSetAndNoLeftovers) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(set_on_disk(), 60) << difference(60);
   EXPECT_EQ(leftovers(), 0u);
+}
+
+// SIGTERM, SIGINT and SIGHUP in the middle of a run: it stops at its next
+// scan with status 128+N, its temporaries gone and the last committed set
+// as it was.
+TEST(Cli, TermIntAndHupEndARunCleanlyLeavingTheLastSet) {
+  const std::string seq = simulated("sim", 300);
+  const std::string dir = fs::path(seq).parent_path().string(), snaps = dir + "/snaps";
+  fs::create_directory(snaps);
+  const std::string map = dir + "/m.pcd", report = dir + "/r.json";
+  const std::string outputs = " --engine hash --backend reference --input " + seq + " --out " + map + " --report " +
+                              report + " --snapshot-every 1 --snapshot-dir " + snaps;
+  ASSERT_EQ(run("map" + outputs + " --max-scans 3").exit_code, 0);
+  const std::string map_bytes = read_file(map), report_bytes = read_file(report);
+  auto temporaries = [&] {
+    std::size_t n = 0;
+    for (const std::string& d : {dir, snaps})
+      for (const auto& e : fs::directory_iterator(d)) n += is_temporary_name(e.path().filename().string());
+    return n;
+  };
+  for (const int signal : {SIGTERM, SIGINT, SIGHUP}) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1), ::dup2(null, 2);
+      ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + ESOC_CLI + " map" + outputs).c_str(), nullptr);
+      ::_exit(127);
+    }
+    // Its report's temporary: the run has its handlers and is at its scans.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (temporaries() == 0 && std::chrono::steady_clock::now() < end) ::usleep(1000);
+    ASSERT_GT(temporaries(), 0u) << "the run made no temporary within 60 s";
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << strsignal(signal) << ": ended by a signal";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal) << strsignal(signal);
+    EXPECT_EQ(temporaries(), 0u) << strsignal(signal);
+    EXPECT_EQ(read_file(map), map_bytes) << strsignal(signal);
+    EXPECT_EQ(read_file(report), report_bytes) << strsignal(signal);
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The esoc-lam command line, run as a user would: outputs on success; on bad
 // input a message naming the file and line, a non-zero exit, and no output.
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -275,18 +276,35 @@ TEST(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeAnyWork) {
 TEST(Cli, StaleTemporariesOfKilledRunsAreSweptAndALiveRunsKept) {
   const std::string seq = simulated("sim", 5);
   const std::string dir = fs::path(seq).parent_path().string();
-  const pid_t gone = ::fork();  // a process that has exited: its PID names a killed run's files
-  if (gone == 0) ::_exit(0);
-  ::waitpid(gone, nullptr, 0);
-  const std::string stale = dir + "/.m.pcd.esoc-tmp." + std::to_string(gone) + ".0";
-  const std::string live = dir + "/.m.pcd.esoc-tmp." + std::to_string(::getpid()) + ".0";
+  const std::string stale = dir + "/.m.pcd.esoc-tmp." + std::to_string(::getpid()) + ".999";  // held by no one
   std::ofstream(stale) << "half a map";
-  std::ofstream(live) << "a map being written";
+  const Temporary live(dir + "/m.pcd");  // this process's, held while it runs
+  ASSERT_EQ(::write(live.fd(), "a map", 5), 5);
   ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
   EXPECT_FALSE(fs::exists(stale));
-  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(live.path()));
   for (const auto& e : fs::directory_iterator(dir))  // the run left none of its own
-    EXPECT_TRUE(e.path() == live || !is_temporary_name(e.path().filename().string())) << e.path();
+    EXPECT_TRUE(e.path() == live.path() || !is_temporary_name(e.path().filename().string())) << e.path();
+}
+
+// Two containers on one volume: a run's PID means nothing in the other's
+// namespace. A temporary whose PID names no process here but that a live
+// run holds stays.
+TEST(Cli, ATemporaryHeldByALiveRunIsKeptWhateverPidItsNameCarries) {
+  const std::string seq = simulated("sim", 5);
+  const std::string dir = fs::path(seq).parent_path().string();
+  const pid_t gone = ::fork();  // a PID no process here has
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string held = dir + "/.m.pcd.esoc-tmp." + std::to_string(gone) + ".0";
+  const int fd = ::open(held.c_str(), O_WRONLY | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  EXPECT_TRUE(fs::exists(held));
+  ::close(fd);  // its run is gone now: the next run sweeps it
+  ASSERT_EQ(run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd").exit_code, 0);
+  EXPECT_FALSE(fs::exists(held));
 }
 
 TEST(Cli, EvaluateScoresAMapAndWritesJson) {

@@ -3,7 +3,6 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
 
@@ -38,11 +37,14 @@ std::string name(const Output& o) { return "--" + o.flag + " " + o.path; }
 // its temporaries are, so that a run killed before removing it leaves what
 // the next run's sweep removes.
 bool can_create_beside(const std::string& path) {
-  const fs::path probe = temporary_for(path);
-  { std::ofstream f(probe); if (!f) return false; }
-  std::error_code ignored;
-  fs::remove(probe, ignored);
-  return true;
+  try {
+    const Temporary probe(path);
+    std::error_code ignored;
+    fs::remove(probe.path(), ignored);
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
 }
 
 const char* kind_of(fs::file_type t) {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli/args.hpp"
+#include "io/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "io/kitti_bin.hpp"
@@ -86,6 +87,7 @@ int run_simulate(const std::vector<std::string>& tokens) {
     app::Progress progress("simulate", poses.size());
     std::string times;
     for (std::size_t i = 0; i < poses.size(); ++i) {
+      throw_if_interrupted();
       char name[32];
       std::snprintf(name, sizeof(name), "%06zu.bin", i);
       const sim::World now = traffic ? sim::with_traffic(world, poses, i) : world;

@@ -7,11 +7,13 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "io/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace esoc::cli;
   const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
   const std::string command = argc > 1 ? argv[1] : "";
+  esoc::handle_interrupts();
   try {
     if (command == "map") return run_map(args);
     if (command == "simulate") return run_simulate(args);
@@ -26,6 +28,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "esoc-lam: %s\n%s", command.empty() ? "no command given" : ("unknown command '" + command + "'").c_str(),
                  usage().c_str());
     return 2;
+  } catch (const esoc::Interrupted& e) {
+    std::fprintf(stderr, "esoc-lam %s: %s\n", command.c_str(), e.what());
+    return 128 + e.signal;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "esoc-lam %s: %s (see esoc-lam --help)\n", command.c_str(), e.what());
     return 2;

@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 namespace esoc {
@@ -44,17 +47,62 @@ long pid_in(const std::string& name) {
 
 bool is_temporary_name(const std::string& name) { return pid_in(name) > 0; }
 
-bool temporary_is_stale(const std::string& name) {
-  const long pid = pid_in(name);
-  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM;
+Temporary::Temporary(const std::string& target) {
+  static std::atomic<unsigned> serial{0};
+  const fs::path t(target);
+  for (int attempt = 0;; ++attempt) {
+    path_ = (directory_of(t) / ("." + t.filename().string() + kMark + std::to_string(::getpid()) + "." +
+                                std::to_string(serial++)))
+                .string();
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    // Taken: a run in another PID namespace, with this PID, writes the same output.
+    if (fd_ < 0 && errno == EEXIST && attempt < 1000) continue;
+    if (fd_ < 0) throw std::runtime_error("cannot create " + path_ + ": " + std::strerror(errno));
+    // A file system without locks (some FUSE ones) leaves the PID to tell.
+    if (::flock(fd_, LOCK_EX) != 0) return;
+    struct stat st;
+    if (::fstat(fd_, &st) == 0 && st.st_nlink > 0) return;
+    ::close(fd_);  // swept between its creation and its lock: another name
+    fd_ = -1;
+  }
 }
 
-std::string temporary_for(const std::string& path) {
-  static std::atomic<unsigned> serial{0};
-  const fs::path target(path);
-  return (directory_of(target) / ("." + target.filename().string() + kMark + std::to_string(::getpid()) + "." +
-                                  std::to_string(serial++)))
-      .string();
+Temporary::~Temporary() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Temporary::Temporary(Temporary&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) { other.fd_ = -1; }
+
+Temporary& Temporary::operator=(Temporary&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    path_ = std::move(other.path_);
+    fd_ = other.fd_;
+    other.fd_ = -1;
+  }
+  return *this;
+}
+
+bool remove_if_stale(const std::string& path) {
+  // O_NONBLOCK: a FIFO with a temporary's name does not hang the sweep.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  bool removed = false;
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    bool stale = false;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      stale = true;  // no one holds it; removed while this lock keeps its writer from starting on it
+    } else if (errno != EWOULDBLOCK) {  // no locks here: the PID, if it is this namespace's
+      const long pid = pid_in(fs::path(path).filename().string());
+      stale = pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM;
+    }
+    struct stat now;
+    if (stale && ::stat(path.c_str(), &now) == 0 && now.st_dev == st.st_dev && now.st_ino == st.st_ino)
+      removed = ::unlink(path.c_str()) == 0;
+  }
+  ::close(fd);
+  return removed;
 }
 
 std::string folder_of(const std::string& path) { return directory_of(fs::path(path)).string(); }
@@ -65,7 +113,13 @@ void flush_folder(const std::string& dir) { fsync_path(dir, O_RDONLY | O_DIRECTO
 
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, Sync sync) {
   const fs::path target(path);
-  const fs::path tmp = temporary_for(path);
+  std::optional<Temporary> held;
+  try {
+    held.emplace(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  const fs::path tmp = held->path();
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -97,9 +151,7 @@ std::size_t sweep(const fs::path& dir, const std::string& prefix) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || !temporary_is_stale(name)) continue;  // not one, or its writer still runs
-    std::error_code ignored;
-    removed += fs::remove(entry.path(), ignored);
+    if (name.rfind(prefix, 0) == 0 && is_temporary_name(name)) removed += remove_if_stale(entry.path().string());
   }
   return removed;
 }

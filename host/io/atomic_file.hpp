@@ -3,6 +3,11 @@
 // flushed to the disk, renamed over the target, and the directory flushed,
 // so that a power cut leaves the old file or the new one, never a torn or a
 // lost one.
+//
+// A run holds a lock (flock) on each of its temporaries while it lives; a
+// temporary that nobody holds is stale. The lock is the file's own, so it
+// is seen by a run in another PID namespace (two containers writing to one
+// volume), where the PID in the name means nothing.
 #pragma once
 
 #include <functional>
@@ -10,6 +15,26 @@
 #include <string>
 
 namespace esoc {
+
+// A new temporary file beside `target`, created and locked: the lock goes
+// with the object (moved, not copied); the file stays (its owner renames or
+// removes it).
+class Temporary {
+ public:
+  explicit Temporary(const std::string& target);
+  ~Temporary();
+  Temporary(Temporary&& other) noexcept;
+  Temporary& operator=(Temporary&& other) noexcept;
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+
+  const std::string& path() const { return path_; }
+  int fd() const { return fd_; }  // open for writing
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 // Durable: fsync the file before the rename and the directory after it.
 // Fast: rename only (files that are cheap to remake, e.g. simulated scans).
@@ -21,19 +46,16 @@ enum class Sync { Durable, Fast };
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                       Sync sync = Sync::Durable);
 
-// Removes the temporary files of `path` left by runs that were killed (their
-// process is gone); returns how many. Those of a running process stay.
+// Removes the temporary files of `path` left by runs that were killed (no
+// one holds them); returns how many. Those of a running process stay.
 std::size_t sweep_stale_temporaries(const std::string& path);
 // The same for every file of folder `dir` (snapshots).
 std::size_t sweep_stale_temporaries_in(const std::string& dir);
 
 // Whether `name` (a file name, no folder) is a temporary of write_atomically.
 bool is_temporary_name(const std::string& name);
-// Whether it is one whose process is gone.
-bool temporary_is_stale(const std::string& name);
-
-// A new temporary name beside `path` (".NAME.esoc-tmp.PID.N").
-std::string temporary_for(const std::string& path);
+// Removes temporary `path` when no run holds it; whether it did.
+bool remove_if_stale(const std::string& path);
 // The folder holding `path` ("." for a bare name).
 std::string folder_of(const std::string& path);
 // fsync of a file's data, and of a folder's entries (a rename or a removal in it).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "io/interrupt.hpp"
+
 namespace esoc {
 
 FolderSource::FolderSource(const Sequence& sequence, std::size_t limit)
@@ -14,6 +16,7 @@ std::string FolderSource::describe() const {
 }
 
 bool FolderSource::next(Scan& scan) {
+  throw_if_interrupted();
   if (at_ == count_) return false;
   const ScanEntry& e = sequence_.scan(at_);
   sequence_.load(at_, scan.xyz);

@@ -108,12 +108,11 @@ std::string journal_path(const std::string& first) {
 OutputSet::OutputSet(std::string first) : journal_(journal_path(first)) {}
 
 OutputSet::~OutputSet() {
-  if (lock_ >= 0) ::close(lock_);
   if (journaled_) return;  // the journal owns the temporaries now
   for (auto& s : staged_) {
     s.out.reset();
     std::error_code ignored;
-    fs::remove(s.temporary, ignored);
+    fs::remove(s.temporary.path(), ignored);
   }
 }
 
@@ -131,9 +130,18 @@ std::ostream& OutputSet::open(const std::string& path) {
     return *stdout_;
   }
   if (path.find('\n') != std::string::npos) throw std::runtime_error(path + ": a file name with a line break");
-  Staged s{path, temporary_for(path), nullptr};
-  s.out = std::make_unique<std::ofstream>(s.temporary, std::ios::binary | std::ios::trunc);
-  if (!*s.out) throw std::runtime_error(path + ": cannot create " + s.temporary);
+  std::optional<Temporary> held;
+  try {
+    held.emplace(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  Staged s{path, std::move(*held), nullptr};
+  s.out = std::make_unique<std::ofstream>(s.temporary.path(), std::ios::binary | std::ios::trunc);
+  if (!*s.out) {
+    fs::remove(s.temporary.path());
+    throw std::runtime_error(path + ": cannot open " + s.temporary.path());
+  }
   staged_.push_back(std::move(s));
   return *staged_.back().out;
 }
@@ -148,9 +156,9 @@ void OutputSet::close(Staged& s) {
   s.out->flush();
   const bool good = static_cast<bool>(*s.out);
   s.out.reset();
-  if (!good) throw std::runtime_error(path + ": writing " + s.temporary + " failed (disk full?)");
+  if (!good) throw std::runtime_error(path + ": writing " + s.temporary.path() + " failed (disk full?)");
   try {
-    flush_file(s.temporary);
+    flush_file(s.temporary.path());
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
@@ -168,20 +176,20 @@ void OutputSet::write_journal() {
   std::set<std::string> folders;
   for (auto& s : staged_) {
     close(s);
-    j.renames.emplace_back(fs::absolute(s.temporary).string(), fs::absolute(s.target).string());
-    folders.insert(folder_of(s.temporary));
+    j.renames.emplace_back(fs::absolute(s.temporary.path()).string(), fs::absolute(s.target).string());
+    folders.insert(folder_of(s.temporary.path()));
   }
   for (const auto& r : removals_) j.removals.push_back(fs::absolute(r).string());
   for (const auto& f : folders) flush_folder(f);  // the temporaries' names, before the journal names them
   // Written like write_atomically, but locked from before the rename until the
   // journal is applied: the lock tells a later run whether its writer is alive.
-  const std::string tmp = temporary_for(journal_), text = text_of(j);
-  lock_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (lock_ < 0) throw failed(tmp, "cannot create the journal");
+  const std::string text = text_of(j);
+  journal_lock_.emplace(journal_);
+  const std::string tmp = journal_lock_->path();
+  const int fd = journal_lock_->fd();
   try {
-    if (::flock(lock_, LOCK_EX) != 0) throw failed(tmp, "cannot lock the journal");
-    if (::write(lock_, text.data(), text.size()) != static_cast<ssize_t>(text.size())) throw failed(tmp, "writing the journal");
-    if (::fsync(lock_) != 0) throw failed(tmp, "flushing the journal");
+    if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) throw failed(tmp, "writing the journal");
+    if (::fsync(fd) != 0) throw failed(tmp, "flushing the journal");
     fs::rename(tmp, journal_);
   } catch (...) {
     std::error_code ignored;

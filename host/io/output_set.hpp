@@ -17,9 +17,12 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "io/atomic_file.hpp"
 
 namespace esoc {
 
@@ -51,7 +54,8 @@ class OutputSet {
 
  private:
   struct Staged {
-    std::string target, temporary;
+    std::string target;
+    Temporary temporary;  // held until the set goes: a live run's, to another run's sweep
     std::unique_ptr<std::ofstream> out;  // null once closed
   };
   Staged& find(const std::string& path);
@@ -60,7 +64,7 @@ class OutputSet {
   std::vector<Staged> staged_;
   std::unique_ptr<std::ostringstream> stdout_;  // the kStdout output, when there is one
   std::vector<std::string> removals_;
-  int lock_ = -1;  // the journal, locked while this run applies it
+  std::optional<Temporary> journal_lock_;  // the journal, locked while this run applies it
   bool journaled_ = false, committed_ = false;
 };
 

@@ -14,6 +14,7 @@
 #include "ros/bag_check.hpp"
 #include "core/frame_tree.hpp"
 #include "core/pose_track.hpp"
+#include "io/interrupt.hpp"
 #include "ros/ros_messages.hpp"
 #include "ros/serialized_check.hpp"
 #include "ros/serialized_message.hpp"
@@ -232,6 +233,7 @@ std::optional<std::size_t> BagSource::size() const {
 }
 
 bool BagSource::next(Scan& scan) {
+  throw_if_interrupted();
   Impl& s = *impl_;
   while (s.at != s.clouds->end() && !(s.limit && s.yielded == s.limit)) {
     const rosbag::MessageInstance& m = *s.at;
