@@ -121,6 +121,21 @@ TEST(Cli, SimulateRefusesToReplaceADirectoryItDidNotWrite) {
   EXPECT_TRUE(fs::exists(dir + "/precious.txt"));
 }
 
+TEST(Cli, SimulateRefusesToReplaceASimulatedFolderHoldingFilesItDidNotWrite) {
+  const std::string seq = simulated("sim", 2);
+  for (const std::string& other : {seq + "/map.pcd", seq + "/velodyne/notes.txt"}) {
+    std::ofstream(other) << "keep";
+    const Result r = run("simulate --out " + seq + " --scans 2");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(other + ": not a file esoc-lam simulate writes"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(other));
+    fs::remove(other);
+  }
+  const Result again = run("simulate --out " + seq + " --scans 3");  // its own files alone: replaced
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(fs::exists(seq + "/velodyne/000002.bin"));
+}
+
 // Bad inputs: the message names the file (and line), the exit is non-zero and
 // no map is left behind.
 void expect_clean_failure(const std::string& seq, const std::string& message, const std::string& extra = "") {

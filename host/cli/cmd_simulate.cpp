@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <set>
+#include <string>
 
 #include <unistd.h>
 
@@ -25,6 +27,26 @@ namespace {
 
 // A marker that lets a later simulate replace its own output, and nothing else.
 constexpr const char* kMarker = ".esoc-lam-simulated";
+
+// The first file in a simulated folder `out` that a simulation did not
+// write (a map or a report left there), or "": the folder is replaced whole.
+std::string foreign_file(const fs::path& out) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return "";
+  const std::set<std::string> own = {"poses.txt", "gt_poses.txt", "world.txt", "times.txt", kMarker, "velodyne"};
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (!own.count(name) || (name == "velodyne") != e.is_directory()) return e.path().string();
+  }
+  if (!fs::is_directory(out / "velodyne", ec)) return "";
+  for (const auto& e : fs::directory_iterator(out / "velodyne")) {
+    const std::string name = e.path().filename().string();
+    const bool scan = name.size() == 10 && name.compare(6, 4, ".bin") == 0 &&
+                      name.find_first_not_of("0123456789") == 6 && e.is_regular_file();
+    if (!scan) return e.path().string();
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -77,6 +99,9 @@ int run_simulate(const std::vector<std::string>& tokens) {
 
   if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(out / kMarker))
     throw std::runtime_error(out.string() + ": exists and was not written by esoc-lam simulate; not replacing it");
+  if (const std::string other = foreign_file(out); !other.empty())
+    throw std::runtime_error(other + ": not a file esoc-lam simulate writes; not replacing the folder " + out.string() +
+                             " that holds it (move it, or simulate into another folder)");
   // Build the sequence beside the target, then swap it in whole.
   const fs::path tmp = out.string() + ".tmp" + std::to_string(::getpid());
   fs::remove_all(tmp);
