@@ -19,6 +19,7 @@ foreach(name
     real_data_test
     cli_test
     cli_outputs_test
+    cli_bounds_test
     cli_kill_test
     cli_registration_test
     cli_sweeps_test
@@ -57,7 +58,7 @@ target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main
 gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
 # The command-line tests run the built binary.
-foreach(name cli_test cli_outputs_test cli_kill_test cli_registration_test cli_defaults_test cli_sweeps_test
+foreach(name cli_test cli_outputs_test cli_bounds_test cli_kill_test cli_registration_test cli_defaults_test cli_sweeps_test
              registration_convergence_test)
   add_dependencies(${name} esoc-lam)
 endforeach()

@@ -216,7 +216,7 @@ TEST(Cli, ARunWhoseRangeOrFloorDropsNearlyEveryPointSaysSoNamingTheFlag) {
 
 TEST(Cli, ScanOverTheRawCapacityIsAnErrorNamingTheFile) {
   const std::string seq = simulated("sim", 3);
-  expect_clean_failure(seq, "000000.bin: scan of", "--raw-capacity 1000");
+  expect_clean_failure(seq, "000000.bin: 28800 points exceed the raw capacity of 1000", "--raw-capacity 1000");
 }
 
 TEST(Cli, ScanOverTheRawCapacityIsAnErrorEvenWhereTheGateSkipsIt) {
@@ -225,7 +225,7 @@ TEST(Cli, ScanOverTheRawCapacityIsAnErrorEvenWhereTheGateSkipsIt) {
   const std::string twice = read_file(bin) + read_file(bin);
   std::ofstream(bin, std::ios::binary) << twice;
   const std::size_t points = read_file(seq + "/velodyne/000000.bin").size() / 16;
-  expect_clean_failure(seq, "000001.bin: scan of", "--raw-capacity " + std::to_string(points + 1));
+  expect_clean_failure(seq, "000001.bin: " + std::to_string(2 * points) + " points exceed the raw capacity", "--raw-capacity " + std::to_string(points + 1));
 }
 
 TEST(Cli, APoseBeyondAnyPlaceIsAnErrorNamingTheLineAndField) {

@@ -41,10 +41,12 @@ ros1::BagOptions bag_options(const InputSpec& f, bool poses_optional) {
 
 }  // namespace
 
-Input::Input(const InputSpec& flags, bool poses_optional) : flags_(flags), poses_optional_(poses_optional) {
+Input::Input(const InputSpec& flags, bool poses_optional, std::size_t max_points)
+    : flags_(flags), poses_optional_(poses_optional) {
   if (!flags.bag) {
     SequenceOptions so = flags.sequence;
     so.poses_optional = poses_optional;
+    so.max_points = max_points;
     sequence_ = std::make_unique<Sequence>(Sequence::open(flags.input, so));
     return;
   }

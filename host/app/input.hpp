@@ -3,6 +3,7 @@
 // commands read scans through it, and record it in the map's run record.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -28,8 +29,10 @@ struct InputSpec {
 class Input {
  public:
   // Opens (and checks) the input; `poses_optional`: an input without poses
-  // is accepted (registration alone, or ground truth given).
-  Input(const InputSpec& flags, bool poses_optional);
+  // is accepted (registration alone, or ground truth given). A folder's
+  // scan of more than `max_points` points (the raw capacity) is refused
+  // before it is read.
+  Input(const InputSpec& flags, bool poses_optional, std::size_t max_points = SIZE_MAX);
 
   // A new pass over the scans from the first; at most `limit` (0: all).
   std::unique_ptr<ScanSource> scans(std::size_t limit = 0) const;

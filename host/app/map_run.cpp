@@ -48,7 +48,8 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   MapRunResult result;
   result.params = resolve_params(o.settings);
   Params& params = result.params;
-  const Input opened(o.input, params.registration.mode != Registration::Off);  // registration alone maps without poses
+  // Registration alone maps without poses.
+  const Input opened(o.input, params.registration.mode != Registration::Off, params.scan.raw_capacity);
   // Before any work: a run killed after its commit point is finished, every
   // output can be written, and none is an input.
   recover_outputs(o.out);

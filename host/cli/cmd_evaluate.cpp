@@ -150,7 +150,7 @@ int run_evaluate(const std::vector<std::string>& given) {
   if (!in.bag && gt_path.empty() && fs::exists(folder / "gt_poses.txt")) gt_path = (folder / "gt_poses.txt").string();
   const std::vector<float>& map = recorded.xyz;
   if (map.empty()) throw std::runtime_error(map_path + ": the map is empty: there is nothing to evaluate");
-  const Input opened(in, !gt_path.empty());  // a map made by registration alone
+  const Input opened(in, !gt_path.empty(), params.scan.raw_capacity);  // a map made by registration alone
   app::check_outputs({{"out", out}}, [&](const auto& each) {
     opened.for_each_file(each);
     app::input_files({map_path, world_path, gt_path, calib_path})(each);

@@ -49,10 +49,9 @@ InputSpec read_input_flags(Args& args, const RunRecord* record) {
 
 RecordedMap read_recorded_map(const std::string& path) {
   recover_outputs(path);  // a run killed after its commit point: its set is finished first
-  const std::string bytes = read_file(path);
   RecordedMap m;
   m.path = path;
-  m.record = parse_record(parse_pcd_header(bytes, path).comments, path);
+  m.record = parse_record(read_pcd_header(path).comments, path);
   m.xyz = read_pcd(path);
   return m;
 }

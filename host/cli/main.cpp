@@ -2,6 +2,7 @@
 // CPU reference.
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "esoc-lam %s: %s (see esoc-lam --help)\n", command.c_str(), e.what());
     return 2;
+  } catch (const std::bad_alloc&) {  // where no reader named what it was reading
+    std::fprintf(stderr, "esoc-lam %s: error: out of memory (a capacity flag, --raw-capacity or --map-capacity, "
+                 "bounds what a run holds)\n", command.c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "esoc-lam %s: error: %s\n", command.c_str(), e.what());
     return 1;

@@ -1,6 +1,9 @@
 #include "io/folder_source.hpp"
 
 #include <algorithm>
+#include <new>
+#include <stdexcept>
+#include <string>
 
 #include "io/interrupt.hpp"
 
@@ -19,7 +22,12 @@ bool FolderSource::next(Scan& scan) {
   throw_if_interrupted();
   if (at_ == count_) return false;
   const ScanEntry& e = sequence_.scan(at_);
-  sequence_.load(at_, scan.xyz);
+  try {
+    sequence_.load(at_, scan.xyz);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(e.path + ": out of memory reading the scan (" + std::to_string(scan.xyz.capacity() / 3) +
+                             " points held)");
+  }
   scan.index = at_;
   scan.time = e.time;
   scan.has_time = e.has_time;

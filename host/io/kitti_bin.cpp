@@ -19,7 +19,7 @@ std::vector<float> read_kitti_bin(const std::string& path) {
   return xyz;
 }
 
-void read_kitti_bin(const std::string& path, std::vector<float>& xyz) {
+void read_kitti_bin(const std::string& path, std::vector<float>& xyz, std::size_t max_points) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, &std::fclose);
@@ -32,6 +32,9 @@ void read_kitti_bin(const std::string& path, std::vector<float>& xyz) {
                              " bytes is not a whole number of 16-byte points (x, y, z, intensity as float32): "
                              "truncated file?");
   const std::size_t n = bytes / record;
+  if (n > max_points)
+    throw std::runtime_error(path + ": " + std::to_string(n) + " points exceed the raw capacity of " +
+                             std::to_string(max_points) + " (--raw-capacity); not read");
   xyz.resize(3 * n);
   // Records a block at a time through a small buffer, x y z kept.
   float block[4 * 1024];

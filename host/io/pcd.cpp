@@ -258,8 +258,33 @@ void read_ascii(const PcdHeader& h, const std::string& text, const std::string& 
 
 }  // namespace
 
-std::vector<float> read_pcd(const std::string& path) {
-  const std::string text = read_file(path);
+PcdHeader read_pcd_header(const std::string& path) {
+  const std::string prefix = read_prefix(path, kMaxPcdHeaderBytes);
+  try {
+    return parse_pcd_header(prefix, path);
+  } catch (const std::runtime_error&) {
+    if (prefix.size() < kMaxPcdHeaderBytes) throw;
+    throw bad(path, 1, "no DATA line in the first " + std::to_string(kMaxPcdHeaderBytes) +
+                           " bytes; expected a PCD header shorter than that");
+  }
+}
+
+std::vector<float> read_pcd(const std::string& path, std::size_t max_points) {
+  const PcdHeader head = read_pcd_header(path);
+  if (head.points > max_points)
+    throw bad(path, head.data_line, "POINTS " + std::to_string(head.points) + " exceed the raw capacity of " +
+                                        std::to_string(max_points) + " (--raw-capacity); not read");
+  // The most bytes its POINTS can fill: binary records (PCL pads a page of
+  // zeros), LZF's worst case of 1 byte in 32 more, or ascii lines.
+  std::size_t record = 0;
+  field_offsets(head, &record, path);
+  std::size_t records = 0;
+  if (!checked_mul(std::max<std::size_t>(record, 1), head.points, &records)) records = SIZE_MAX;
+  if (head.data == "ascii" && !checked_mul(kMaxLineBytes, head.points + 1, &records)) records = SIZE_MAX;
+  std::size_t most = 0;
+  if (!checked_add(records, records / 32 + 4096 + 16, &most) || !checked_add(most, head.data_offset, &most))
+    most = SIZE_MAX;
+  const std::string text = read_file(path, most);
   const PcdHeader h = parse_pcd_header(text, path);
   const auto* data = reinterpret_cast<const std::uint8_t*>(text.data()) + h.data_offset;
   const std::size_t available = text.size() - h.data_offset;

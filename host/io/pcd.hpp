@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,9 +29,16 @@ struct PcdHeader {
 // Parses the header of `text` (the file's bytes); errors name `path` and the line.
 PcdHeader parse_pcd_header(const std::string& text, const std::string& path);
 
+// A header is this long at most: 2,000 fields take 40 kB.
+constexpr std::size_t kMaxPcdHeaderBytes = std::size_t{1} << 20;
+
 // Reads the points' x, y, z (packed) of a PCD file. Throws std::runtime_error
-// naming the file and the line or field at fault.
-std::vector<float> read_pcd(const std::string& path);
+// naming the file and the line or field at fault. The header is read first
+// (at most kMaxPcdHeaderBytes); a file of more than `max_points` POINTS, or
+// larger than its POINTS can fill, is refused before its data is read.
+std::vector<float> read_pcd(const std::string& path, std::size_t max_points = SIZE_MAX);
+// The header alone (its comments hold a map's run record).
+PcdHeader read_pcd_header(const std::string& path);
 
 // Writes packed xyz as a binary PCD (fields x y z, float32), atomically,
 // with `comments` as header comment lines (PCL skips them). A comment may

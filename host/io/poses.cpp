@@ -94,10 +94,11 @@ namespace {
 // its line number and the byte offset where it starts.
 class DataLines {
  public:
-  DataLines(std::istream& in, std::size_t line, std::uint64_t offset) : in_(in), line_(line), offset_(offset) {}
+  DataLines(std::istream& in, std::string path, std::size_t line, std::uint64_t offset)
+      : in_(in), path_(std::move(path)), line_(line), offset_(offset) {}
   // The next data line into `l`; false at the end of the file.
   bool next(Line& l, std::uint64_t* offset = nullptr) {
-    for (std::string text; std::getline(in_, text);) {
+    for (std::string text; read_line(in_, text, path_, line_ + 1);) {
       const std::uint64_t at = offset_;
       offset_ += text.size() + 1;
       ++line_;
@@ -113,6 +114,7 @@ class DataLines {
 
  private:
   std::istream& in_;
+  std::string path_;
   std::size_t line_;       // of the last line read
   std::uint64_t offset_;  // of the next line
 };
@@ -178,7 +180,7 @@ std::ifstream open_text(const std::string& path, const char* what = "pose file")
 
 PoseIndex PoseIndex::open(const std::string& path, PoseFormat format, const std::function<void(const PoseEntry&)>& each) {
   std::ifstream in = open_text(path);
-  DataLines lines(in, 0, 0);
+  DataLines lines(in, path, 0, 0);
   PoseIndex index;
   index.path_ = path;
   Line l;
@@ -200,7 +202,7 @@ PoseEntry PoseIndex::at(std::size_t i) const {
   if (!in_) in_ = std::make_shared<std::ifstream>(open_text(path_));
   in_->clear();
   in_->seekg(static_cast<std::streamoff>(p.offset));
-  DataLines lines(*in_, p.line, p.offset);
+  DataLines lines(*in_, path_, p.line, p.offset);
   Line l;
   if (!lines.next(l)) throw std::runtime_error(path_ + ": changed while it was read (pose " + std::to_string(i) + ")");
   return parse_pose(l, lines, format_, path_);
@@ -214,7 +216,7 @@ PoseFile read_poses(const std::string& path, PoseFormat format) {
 
 Pose3 read_kitti_calibration(const std::string& path) {
   std::ifstream in = open_text(path, "calibration file");
-  DataLines lines(in, 0, 0);
+  DataLines lines(in, path, 0, 0);
   for (Line l; lines.next(l);) {
     std::vector<std::string> tokens = split_whitespace(l.text);
     if (tokens.front() != "Tr:") continue;

@@ -112,7 +112,7 @@ std::vector<double> listed_times(const fs::path& listed, std::size_t scans) {
   std::ifstream in(listed);
   if (!in) throw std::runtime_error(listed.string() + ": cannot open");
   std::size_t line = 0;
-  for (std::string text; std::getline(in, text);) {
+  for (std::string text; read_line(in, text, listed.string(), line + 1);) {
     ++line;
     const auto tokens = split_whitespace(text);
     if (tokens.empty()) continue;
@@ -147,6 +147,7 @@ Sequence Sequence::open(const std::string& dir_name, const SequenceOptions& opti
     seq.names_.push_back(std::move(name));
   }
   seq.tolerance_s_ = options.time_tolerance_s;
+  seq.max_points_ = options.max_points;
   if (fs::exists(dir / "times.txt")) seq.listed_ = listed_times(dir / "times.txt", seq.size());
 
   const std::string pose_path = options.poses.empty() ? discover_poses(dir, options.poses_optional) : options.poses;
@@ -204,9 +205,13 @@ std::vector<Pose3> Sequence::poses() const {
   return out;
 }
 
-std::vector<float> Sequence::load(std::size_t i) const { return read_scan(scan(i).path); }
+std::vector<float> Sequence::load(std::size_t i) const {
+  std::vector<float> xyz;
+  read_scan(scan(i).path, xyz, max_points_);
+  return xyz;
+}
 
-void Sequence::load(std::size_t i, std::vector<float>& xyz) const { read_scan(path(i), xyz); }
+void Sequence::load(std::size_t i, std::vector<float>& xyz) const { read_scan(path(i), xyz, max_points_); }
 
 std::vector<float> read_scan(const std::string& path) {
   std::vector<float> xyz;
@@ -214,10 +219,10 @@ std::vector<float> read_scan(const std::string& path) {
   return xyz;
 }
 
-void read_scan(const std::string& path, std::vector<float>& xyz) {
+void read_scan(const std::string& path, std::vector<float>& xyz, std::size_t max_points) {
   const std::string ext = fs::path(path).extension().string();
-  if (ext == ".bin") read_kitti_bin(path, xyz);
-  else if (ext == ".pcd") xyz = read_pcd(path);
+  if (ext == ".bin") read_kitti_bin(path, xyz, max_points);
+  else if (ext == ".pcd") xyz = read_pcd(path, max_points);
   else throw std::runtime_error(path + ": unknown scan format (expected .bin or .pcd)");
 }
 

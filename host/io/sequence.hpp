@@ -24,6 +24,9 @@ struct SequenceOptions {
   // With no pose file given or found: scans without poses (for registration
   // alone) instead of an error.
   bool poses_optional = false;
+  // A scan of more points is refused from its file before it is read (the
+  // raw capacity).
+  std::size_t max_points = SIZE_MAX;
 };
 
 struct ScanEntry {
@@ -73,11 +76,13 @@ class Sequence {
   std::vector<double> listed_;      // times.txt, when there is one
   std::optional<PoseIndex> poses_;
   double tolerance_s_ = 0.05;
+  std::size_t max_points_ = SIZE_MAX;
 };
 
 // Packed xyz of a .bin or .pcd scan, by its extension.
 std::vector<float> read_scan(const std::string& path);
-// The same into `xyz`; a .bin scan reuses its memory.
-void read_scan(const std::string& path, std::vector<float>& xyz);
+// The same into `xyz`; a .bin scan reuses its memory. A scan of more than
+// `max_points` points is refused before its points are read.
+void read_scan(const std::string& path, std::vector<float>& xyz, std::size_t max_points = SIZE_MAX);
 
 }  // namespace esoc

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <memory>
@@ -12,18 +13,62 @@
 
 namespace esoc {
 
-std::string read_file(const std::string& path) {
-  // One read into a string sized from the file: no growing copies per scan.
+namespace {
+
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+
+File open_regular(const std::string& path, std::size_t* size) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, &std::fclose);
+  File file(f, &std::fclose);
   struct stat st {};
   if (fstat(fileno(f), &st) != 0) throw std::runtime_error(path + ": cannot stat (" + std::strerror(errno) + ")");
   if (!S_ISREG(st.st_mode)) throw std::runtime_error(path + ": not a regular file");
-  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
-  if (std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fgetc(f) != EOF)
+  *size = static_cast<std::size_t>(st.st_size);
+  return file;
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  // One read into a string sized from the file: no growing copies per scan.
+  std::size_t size = 0;
+  const File f = open_regular(path, &size);
+  if (size > max_bytes)
+    throw std::runtime_error(path + ": " + std::to_string(size) + " bytes, more than the " + std::to_string(max_bytes) +
+                             " this reader takes for it");
+  std::string bytes(size, '\0');
+  if (std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() || std::fgetc(f.get()) != EOF)
     throw std::runtime_error(path + ": read error or the file changed while it was read");
   return bytes;
+}
+
+std::string read_prefix(const std::string& path, std::size_t max_bytes) {
+  std::size_t size = 0;
+  const File f = open_regular(path, &size);
+  std::string bytes(std::min(size, max_bytes), '\0');
+  if (std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
+    throw std::runtime_error(path + ": read error or the file shrank while it was read");
+  return bytes;
+}
+
+bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t line_no) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !line.empty();
+    }
+    if (c == '\n') return true;
+    auto bad = [&](const std::string& what) {
+      return std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what + "; expected a line of text");
+    };
+    if (c == '\0') throw bad("a NUL byte at column " + std::to_string(line.size() + 1));
+    if (line.size() == kMaxLineBytes) throw bad("a line longer than " + std::to_string(kMaxLineBytes) + " bytes");
+    line.push_back(static_cast<char>(c));
+  }
 }
 
 std::vector<std::string> split_whitespace(const std::string& line) {

@@ -28,7 +28,7 @@ sim::World read_world(const std::string& path) {
   sim::World w;
   bool have_room = false;
   std::size_t line_no = 0;
-  for (std::string line; std::getline(in, line);) {
+  for (std::string line; read_line(in, line, path, line_no + 1);) {
     ++line_no;
     auto tokens = split_whitespace(line);
     if (tokens.empty() || tokens[0][0] == '#') continue;
