@@ -136,6 +136,42 @@ TEST(Cli, SimulateRefusesToReplaceASimulatedFolderHoldingFilesItDidNotWrite) {
   EXPECT_TRUE(fs::exists(seq + "/velodyne/000002.bin"));
 }
 
+TEST(Cli, AnInputPathWithALineBreakIsRefusedBeforeAnyWork) {
+  const std::string seq = simulated("sim", 3);
+  const std::string broken = seq + "\nx";
+  fs::rename(seq, broken);
+  const Result r = run("map --backend reference --input '" + broken + "' --out " + seq + ".pcd");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("a path with a line break cannot be recorded"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("scans:"), std::string::npos) << "refused after the run: " << r.output;
+}
+
+TEST(Cli, APcdHeaderErrorEchoesNoRawBytes) {
+  const std::string dir = temp_dir("pcd");
+  std::ofstream(dir + "/bad.pcd", std::ios::binary) << "VERSION 0.7\nBLAH \x1b[31m\x01\xff\n";
+  const Result r = run("render " + dir + "/bad.pcd --out " + dir + "/b.png");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("bad.pcd:2: unexpected header line 'BLAH \\x1b[31m\\x01\\xff'"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find_first_of("\x1b\x01\xff"), std::string::npos) << r.output;
+}
+
+TEST(Cli, AScanOfTheOtherFormatInAScanFolderIsAnErrorNotAGap) {
+  const std::string seq = simulated("sim", 3);
+  fs::rename(seq + "/velodyne/000001.bin", seq + "/velodyne/000001.pcd");
+  const Result r = run("map --backend reference --input " + seq + " --out " + seq + "/../m.pcd");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("000001.pcd: a .pcd scan among the .bin scans of"), std::string::npos) << r.output;
+}
+
+TEST(Cli, AnUnwritableHomeStillFindsPoclsDevice) {
+  const std::string seq = simulated("sim", 3);
+  // A home that no one can make a cache folder in, root included: a file.
+  const Result r = run_cli("map --backend opencl --input " + seq + " --out " + seq + "/../m.pcd", "env -u XDG_CACHE_HOME -u POCL_CACHE_DIR HOME=" + seq + "/poses.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("cannot be written; PoCL's kernel cache is in"), std::string::npos) << r.output;
+}
+
 // Bad inputs: the message names the file (and line), the exit is non-zero and
 // no map is left behind.
 void expect_clean_failure(const std::string& seq, const std::string& message, const std::string& extra = "") {

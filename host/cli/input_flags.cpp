@@ -27,6 +27,9 @@ InputSpec read_input_flags(Args& args, const RunRecord* record) {
   if (args.has("input") && args.has("bag")) throw UsageError("--input and --bag: give one input");
   f.bag = args.has("bag") || (!args.has("input") && recorded_bag);
   f.input = f.bag ? bag : folder;
+  if (f.input.find_first_of("\r\n") != std::string::npos)  // found now, not after the whole run
+    throw UsageError(std::string(f.bag ? "--bag" : "--input") + " '" + f.input +
+                     "': a path with a line break cannot be recorded in the map's header; rename it");
   f.cloud_topic = args.text("cloud-topic", recorded_bag ? record->cloud_topic : "");
   f.odom_topic = args.text("odom-topic", recorded_bag ? record->odom_topic : "");
   f.imu_topic = args.text("imu-topic", recorded_bag ? record->imu_topic : "");

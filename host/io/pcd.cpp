@@ -27,7 +27,7 @@ std::size_t parse_count(const std::string& token, const std::string& path, std::
   const unsigned long long v = std::strtoull(token.c_str(), &end, 10);
   if (token.empty() || *end != '\0' || token[0] == '-' || errno == ERANGE || v > SIZE_MAX)
     throw bad(path, line, std::string(key) + ": expected a non-negative integer that fits in " +
-                              std::to_string(sizeof(std::size_t) * 8) + " bits, found '" + token + "'");
+                              std::to_string(sizeof(std::size_t) * 8) + " bits, found '" + printable(token) + "'");
   return static_cast<std::size_t>(v);
 }
 
@@ -38,7 +38,7 @@ std::vector<std::size_t> field_offsets(const PcdHeader& h, std::size_t* record, 
   for (const auto& f : h.fields) {
     offsets.push_back(at);
     if (!checked_mul(f.size, f.count, &bytes) || !checked_add(at, bytes, &at))
-      throw bad(path, h.data_line, "COUNT of field '" + f.name + "': " + std::to_string(f.count) +
+      throw bad(path, h.data_line, "COUNT of field '" + printable(f.name) + "': " + std::to_string(f.count) +
                                        " elements make a point record too large to address");
   }
   *record = at;
@@ -113,13 +113,13 @@ PcdHeader parse_pcd_header(const std::string& text, const std::string& path) {
       h.data_line = line_no;
       break;
     } else {
-      throw bad(path, line_no, "unexpected header line '" + line + "'");
+      throw bad(path, line_no, "unexpected header line '" + printable(line) + "'");
     }
   }
   const std::size_t at = h.data_line ? h.data_line : line_no;
   if (h.data.empty()) throw bad(path, at, "header ends without a DATA line");
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed")
-    throw bad(path, at, "DATA: expected ascii, binary or binary_compressed, found '" + h.data + "'");
+    throw bad(path, at, "DATA: expected ascii, binary or binary_compressed, found '" + printable(h.data) + "'");
   if (names.empty()) throw bad(path, at, "header has no FIELDS line");
   if (sizes.size() != names.size() || types.size() != names.size())
     throw bad(path, at, "FIELDS, SIZE and TYPE must list the same number of fields (" + std::to_string(names.size()) +
@@ -132,14 +132,14 @@ PcdHeader parse_pcd_header(const std::string& text, const std::string& path) {
     f.size = parse_count(sizes[i], path, at, "SIZE");
     f.count = counts.empty() ? 1 : parse_count(counts[i], path, at, "COUNT");
     if (types[i].size() != 1 || std::string("FUI").find(types[i][0]) == std::string::npos)
-      throw bad(path, at, "TYPE of field '" + f.name + "': expected F, U or I, found '" + types[i] + "'");
+      throw bad(path, at, "TYPE of field '" + printable(f.name) + "': expected F, U or I, found '" + printable(types[i]) + "'");
     f.type = types[i][0];
     const bool ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
                                   : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
     if (!ok)
-      throw bad(path, at, "SIZE of field '" + f.name + "': " + std::to_string(f.size) + " bytes is not valid for TYPE " +
+      throw bad(path, at, "SIZE of field '" + printable(f.name) + "': " + std::to_string(f.size) + " bytes is not valid for TYPE " +
                               f.type);
-    if (f.count < 1) throw bad(path, at, "COUNT of field '" + f.name + "' must be at least 1");
+    if (f.count < 1) throw bad(path, at, "COUNT of field '" + printable(f.name) + "' must be at least 1");
     h.fields.push_back(f);
   }
   for (const char* axis : {"x", "y", "z"}) {
@@ -246,7 +246,7 @@ void read_ascii(const PcdHeader& h, const std::string& text, const std::string& 
     for (int a = 0; a < 3; ++a) {
       double v;
       if (!parse_number(tokens[token_of[a]], &v))
-        throw bad(path, line_no, "field '" + h.fields[ix[a]].name + "': '" + tokens[token_of[a]] + "' is not a number");
+        throw bad(path, line_no, "field '" + h.fields[ix[a]].name + "': '" + printable(tokens[token_of[a]]) + "' is not a number");
       xyz->push_back(static_cast<float>(v));
     }
     ++n;

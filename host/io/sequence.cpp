@@ -54,7 +54,12 @@ struct Listing {
 Listing list_scans(const fs::path& dir, const std::string& ext) {
   Listing out;
   bool first = true;
+  const std::string other = ext == ".bin" ? ".pcd" : ".bin";
   for (const auto& e : fs::directory_iterator(dir)) {
+    // A scan of the other format would be skipped, leaving a gap.
+    if (e.path().extension() == other)
+      throw std::runtime_error(e.path().string() + ": a " + other + " scan among the " + ext + " scans of " +
+                               dir.string() + "; expected one format in a folder (convert it, or move it out)");
     if (e.path().extension() != ext) continue;
     // A scan's name on anything but a readable file is an error, not a gap.
     if (!e.is_regular_file())

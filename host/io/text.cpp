@@ -71,6 +71,22 @@ bool read_line(std::istream& in, std::string& line, const std::string& path, std
   }
 }
 
+std::string printable(const std::string& text, std::size_t max) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (i == max) return out + "...";
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out.push_back(static_cast<char>(c));
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof(hex), "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> split_whitespace(const std::string& line) {
   std::vector<std::string> out;
   std::istringstream in(line);

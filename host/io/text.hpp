@@ -25,6 +25,11 @@ std::string read_prefix(const std::string& path, std::size_t max_bytes);
 // file, or a text file torn): found before the line is read whole.
 bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t line_no);
 
+// `text` fit to be echoed in a message: bytes that are not printable ASCII
+// (control codes, escape sequences, binary) as \xNN, and at most `max` of
+// them, then "...".
+std::string printable(const std::string& text, std::size_t max = 60);
+
 std::vector<std::string> split_whitespace(const std::string& line);
 
 // Splits on `sep`, trimming blanks; a trailing empty item (as in "1,2,") is dropped.

@@ -1,7 +1,14 @@
 #include "opencl/cl_runtime.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 namespace esoc::cl_runtime {
 
@@ -80,7 +87,37 @@ std::runtime_error error(const std::string& what, const cl::Error& e) {
                             std::to_string(e.err()) + ")");
 }
 
+namespace {
+
+// PoCL keeps compiled kernels in $POCL_CACHE_DIR, else $XDG_CACHE_HOME/pocl
+// or $HOME/.cache/pocl, and reports no device at all when it cannot write
+// there (a service account's read-only home). Where that folder cannot be
+// made, the cache goes to a folder of this user's in $TMPDIR, said on stderr.
+void ensure_pocl_cache() {
+  static bool done = false;
+  if (done || std::getenv("POCL_CACHE_DIR")) return;
+  done = true;
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (!xdg && !home) return;
+  const std::filesystem::path cache = xdg ? std::filesystem::path(xdg) / "pocl" : std::filesystem::path(home) / ".cache/pocl";
+  std::error_code ec;  // made as PoCL would make it: whether it can be is the test (root passes access())
+  std::filesystem::create_directories(cache, ec);
+  if (!ec && ::access(cache.c_str(), W_OK | X_OK) == 0) return;
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string own = std::string(tmp ? tmp : "/tmp") + "/esoc-lam-pocl-" + std::to_string(::getuid());
+  struct stat st {};
+  if (::mkdir(own.c_str(), 0700) != 0 && errno != EEXIST) return;
+  if (::lstat(own.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::getuid()) return;  // not ours
+  ::setenv("POCL_CACHE_DIR", own.c_str(), 0);
+  std::fprintf(stderr, "esoc-lam: warning: %s cannot be written; PoCL's kernel cache is in %s (set POCL_CACHE_DIR "
+               "to choose)\n", cache.c_str(), own.c_str());
+}
+
+}  // namespace
+
 std::vector<DeviceEntry> list_devices() {
+  ensure_pocl_cache();
   std::vector<DeviceEntry> out;
   std::vector<cl::Platform> platforms;
   try {

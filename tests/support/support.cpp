@@ -92,8 +92,8 @@ template <class T>
   return same_prefix("points", a, b, 0, a.size());
 }
 
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(ESOC_CLI) + " " + args + " 2>&1";
+CliResult run_cli(const std::string& args, const std::string& env) {
+  const std::string cmd = (env.empty() ? "" : env + " ") + ESOC_CLI + " " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];

@@ -49,7 +49,8 @@ struct CliResult {
   int exit_code;
   std::string output;  // stdout and stderr
 };
-CliResult run_cli(const std::string& args);
+// `env`: a prefix for the command ("env -u VAR NAME=VALUE").
+CliResult run_cli(const std::string& args, const std::string& env = "");
 // The same with stdout and stderr apart (an output on stdout).
 struct CliStreams {
   int exit_code;
