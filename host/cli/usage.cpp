@@ -25,8 +25,8 @@ esoc-lam map --input DIR | --bag FILE --out MAP.pcd [options]
   --lidar-mount X,Y,Z,ROLL,PITCH,YAW   the LiDAR on base_link (m, degrees);
                          default: the bag's /tf_static
   --out MAP.pcd          the map, binary PCD (x y z float32), written atomically
-  --report R.json        per-scan report: outcome, drops, voxels, latency, device times
-  --trajectory FILE      the pose each scan was mapped with, one line per scan
+  --report R.json        per-scan report: outcome, drops, voxels, latency, device times ('-': stdout)
+  --trajectory FILE      the pose each scan was mapped with, one line per scan ('-': stdout)
   --trajectory-format kitti|tum   default kitti (TUM: the scan's time, else its index)
   --frame world|lidar    map frame: world (default) or the last scan's LiDAR frame
   --backend opencl|reference   default opencl
