@@ -107,6 +107,63 @@ TEST(LivePairing, AClockThatGoesBackStartsPairingAgainAndIsCounted) {
   EXPECT_EQ(p.counts().time_resets, 1u);
 }
 
+// One message stamped 5 s back among messages on time (a driver's stale
+// buffer, a clock glitch) is not a clock gone back: it is skipped and
+// counted, and the queue and the histories stay.
+TEST(LivePairing, AMessageStampedFarBackAloneIsCountedStaleAndClearsNothing) {
+  LivePairing p(4, 5, true, false);
+  for (int i = 0; i < 20; ++i) p.add_odometry(10 + 0.1 * i, at_x(i));
+  EXPECT_TRUE(p.add_scan(scan(10.55, 20)));
+  EXPECT_TRUE(p.add_scan(scan(10.65, 20)));
+  EXPECT_TRUE(p.add_scan(scan(5.65, 20)));  // held
+  EXPECT_EQ(p.held(), 1u);
+  p.add_odometry(12.0, at_x(20));  // on the clock that was: the held scan was stale
+  EXPECT_TRUE(p.add_odometry(6.0, at_x(0)));  // held, then stale
+  EXPECT_TRUE(p.add_scan(scan(10.75, 20)));
+  EXPECT_EQ(p.counts().stale, 1u);
+  EXPECT_EQ(p.counts().odometry_stale, 1u);
+  EXPECT_EQ(p.counts().time_resets, 0u);
+  EXPECT_EQ(p.held(), 0u);
+  std::vector<double> paired;
+  while (const auto s = p.next(21)) paired.push_back(s->stamp);
+  EXPECT_EQ(paired, (std::vector<double>{10.55, 10.65, 10.75}));
+}
+
+// Every scan added ends in one count, or is still queued or held, over
+// seeded streams of scans, odometry and takes with stamps on time, repeated,
+// a little back, far back alone and far back for good (clock resets).
+TEST(LivePairing, EveryScanEndsInExactlyOneCountOrIsStillQueued) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    LivePairing p(4, 0.3, true, false);
+    double clock = 100, now = 0, odometry = 100;
+    std::size_t delivered = 0;
+    for (int event = 0; event < 3000; ++event) {
+      now += 0.01;
+      const double r = u(rng);
+      if (r < 0.005) clock -= 20;  // the clock goes back for good
+      if (r < 0.4) {
+        odometry = (odometry > clock + 10 ? clock : std::max(odometry, clock)) + 0.02;  // its clock goes back too
+        p.add_odometry(u(rng) < 0.01 ? odometry - 5 : odometry, at_x(odometry));
+      } else if (r < 0.7) {
+        clock += 0.1;
+        const double pick = u(rng);
+        const double stamp = pick < 0.02 ? clock - 5 : pick < 0.05 ? clock - 0.3 : pick < 0.07 ? clock - 0.1 : clock;
+        p.add_scan(scan(stamp, now));
+      } else if (const auto s = p.next(now)) {
+        ++delivered;
+      }
+    }
+    const PairingCounts& c = p.counts();
+    EXPECT_EQ(c.received, delivered + c.dropped_queue + c.unbracketed + c.out_of_order + c.stale + c.dropped_reset +
+                              p.queued() + p.held())
+        << "seed " << seed;
+    EXPECT_GT(c.time_resets, 0u) << "seed " << seed;
+    EXPECT_GT(c.stale, 0u) << "seed " << seed;
+  }
+}
+
 TEST(LivePairing, WithoutOdometryScansAreReadyAtOnce) {
   LivePairing p(4, 0.5, false, false);
   p.add_scan(scan(1.0, 0));

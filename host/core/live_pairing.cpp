@@ -28,9 +28,41 @@ void LivePairing::reset() {
   last_stamp_.reset();
 }
 
+void LivePairing::on_time() {
+  counts_.stale += held_scans_.size();
+  for (const HeldPose& h : held_poses_) ++(h.stream == Stream::Odometry ? counts_.odometry_stale : counts_.imu_stale);
+  held_scans_.clear();
+  held_poses_.clear();
+}
+
+bool LivePairing::held_one_more() {
+  if (held_scans_.size() + held_poses_.size() < kResetAfter) return false;
+  reset();
+  const std::vector<HeldPose> poses = std::move(held_poses_);
+  std::vector<PendingScan> scans = std::move(held_scans_);
+  held_poses_.clear();
+  held_scans_.clear();
+  for (const HeldPose& h : poses) {
+    const bool odometry = h.stream == Stream::Odometry;
+    add_to(odometry ? odometry_ : imu_, h.stream, odometry ? counts_.odometry_out_of_order : counts_.imu_out_of_order,
+           h.stamp, h.pose);
+  }
+  for (PendingScan& s : scans) queue_scan(std::move(s));
+  return true;
+}
+
 bool LivePairing::add_scan(PendingScan scan) {
   ++counts_.received;
-  if (last_stamp_ && scan.stamp < *last_stamp_ - kTimeResetS) reset();
+  if (last_stamp_ && scan.stamp < *last_stamp_ - kTimeResetS) {
+    held_scans_.push_back(std::move(scan));
+    held_one_more();
+    return true;
+  }
+  on_time();
+  return queue_scan(std::move(scan));
+}
+
+bool LivePairing::queue_scan(PendingScan scan) {
   if (last_stamp_ && !(scan.stamp > *last_stamp_)) {
     ++counts_.out_of_order;
     return false;
@@ -45,15 +77,20 @@ bool LivePairing::add_scan(PendingScan scan) {
 }
 
 bool LivePairing::add_odometry(double stamp, const Pose3& base) {
-  return add_to(odometry_, counts_.odometry_out_of_order, stamp, base);
+  return add_to(odometry_, Stream::Odometry, counts_.odometry_out_of_order, stamp, base);
 }
 
 bool LivePairing::add_imu(double stamp, const Pose3& orientation) {
-  return add_to(imu_, counts_.imu_out_of_order, stamp, orientation);
+  return add_to(imu_, Stream::Imu, counts_.imu_out_of_order, stamp, orientation);
 }
 
-bool LivePairing::add_to(PoseTrack& track, std::size_t& refused, double stamp, const Pose3& pose) {
-  if (!track.empty() && stamp < track.last_time() - kTimeResetS) reset();
+bool LivePairing::add_to(PoseTrack& track, Stream stream, std::size_t& refused, double stamp, const Pose3& pose) {
+  if (!track.empty() && stamp < track.last_time() - kTimeResetS) {
+    held_poses_.push_back({stream, stamp, pose});
+    held_one_more();
+    return true;
+  }
+  on_time();
   if (!track.add(stamp, pose)) {
     ++refused;
     return false;

@@ -10,6 +10,7 @@
 #include <future>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -253,13 +254,16 @@ TEST_F(Live, ABagPlayedAgainIsMappedAgainAndADuplicatedStampIsSkipped) {
   EXPECT_EQ(heard("time_resets"), "1");
   EXPECT_EQ(heard("skipped_stamp_order"), "2");
   const std::string log = read_log(node_->log(), 1 << 20);
-  // Named by the second play's first message to arrive: its odometry and
-  // its cloud come on two connections, in either order.
-  const auto reset_named_by = [&](const std::string& topic) {
-    return log.find(topic + " message 40 (stamp 1000.000000000): the clock went back more than a second") !=
-           std::string::npos;
-  };
-  EXPECT_TRUE(reset_named_by("/odom") != reset_named_by("/rslidar_points")) << log;
+  // Named once, by the second play's message that made three far back in
+  // a row: its odometry and its clouds come on two connections, in any
+  // order, so which topic's is not fixed.
+  const std::regex reset(R"((/odom|/rslidar_points) message (\d+) \(stamp [0-9.]+\): the clock went back)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, reset)) << log;
+  EXPECT_GE(std::stoi(m[2]), 40) << log;
+  EXPECT_LE(std::stoi(m[2]), 42) << log;
+  EXPECT_EQ(std::distance(std::sregex_iterator(log.begin(), log.end(), reset), std::sregex_iterator()), 1) << log;
+  EXPECT_EQ(heard("skipped_stale"), "0");
   EXPECT_EQ(log.find("TF_REPEATED_DATA"), std::string::npos);  // the node's TF history was cleared with it
   EXPECT_FALSE(requested_map().empty());
   node_->stop();

@@ -150,7 +150,14 @@ MappingNode::~MappingNode() {
 }
 
 void MappingNode::warn_if_reset(std::size_t resets_before, const std::string& name) {
-  if (pairing_.counts().time_resets == resets_before) return;
+  const PairingCounts& c = pairing_.counts();
+  const std::size_t stale = c.stale + c.odometry_stale + c.imu_stale;
+  if (stale != stale_warned_) {
+    ROS_WARN("esoc_lam: %zu message(s) stamped more than a second before their topic's newest, followed by messages "
+             "on time, were skipped as stale (before %s)", stale - stale_warned_, name.c_str());
+    stale_warned_ = stale;
+  }
+  if (c.time_resets == resets_before) return;
   tf_buffer_.clear();  // as tf2_ros does when ROS time jumps back; static transforms stay
   ROS_WARN("esoc_lam: %s: the clock went back more than a second (a bag played again?); the queued scans and "
              "the odometry history are cleared, mapping goes on into the same map", name.c_str());
@@ -368,7 +375,8 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
     queued = pairing_.queued();
   }
   const std::size_t lost =
-      c.dropped_queue + c.unbracketed + c.out_of_order + c.dropped_reset + malformed + no_mount_ + failed_;
+      c.dropped_queue + c.unbracketed + c.out_of_order + c.stale + c.odometry_stale + c.imu_stale + c.dropped_reset +
+      malformed + no_mount_ + failed_;
   const std::vector<std::string> starving = starving_notes(totals_.counts(), options_.params);
   s.level = lost || !starving.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
   s.message = lost ? std::to_string(lost) + " scans or messages lost (see values)"
@@ -396,6 +404,9 @@ void MappingNode::publish_diagnostics(const ScanRecord* r, double latency_ms) {
               kv("dropped_queue_full", n(c.dropped_queue)),
               kv("skipped_no_odometry", n(c.unbracketed)),
               kv("skipped_stamp_order", n(c.out_of_order)),
+              kv("skipped_stale", n(c.stale)),
+              kv("odometry_stale", n(c.odometry_stale)),
+              kv("imu_stale", n(c.imu_stale)),
               kv("skipped_no_mount", n(no_mount_)),
               kv("skipped_pipeline_error", n(failed_)),
               kv("malformed_clouds", n(malformed_clouds_)),

@@ -70,7 +70,8 @@ class MappingNode {
   void publish_pose(const Pose3& lidar, const ros::Time& stamp);
   void publish_diagnostics(const ScanRecord* r, double latency_ms);
   // After adding a message: when it reset the pairing (the clock went back),
-  // the TF history is cleared too and a warning names the message.
+  // the TF history is cleared too and a warning names the message; when it
+  // showed held messages stale, a warning counts them.
   void warn_if_reset(std::size_t resets_before, const std::string& name);
 
   ros::NodeHandle private_nh_;
@@ -97,6 +98,7 @@ class MappingNode {
   // The worker's own (no lock).
   std::optional<Pose3> mount_;
   std::size_t processed_ = 0, integrated_ = 0, no_mount_ = 0, failed_ = 0;
+  std::size_t stale_warned_ = 0;  // stale messages warned about (under mutex_)
   SummaryBuilder totals_;  // drops and registration over the processed scans
   // The last kLatencyWindow scans, rings: subscription to publication, and
   // the pipeline's share of it (the rest is waiting for the odometry after
