@@ -71,16 +71,10 @@ std::string output_path(const std::string& flag, const std::string& path, Stream
   if (followed != fs::file_type::regular && followed != fs::file_type::not_found && followed != fs::file_type::none)
     throw UsageError("--" + flag + " " + path + ": is " + kind_of(followed) +
                      "; expected a regular file or a new file name");
-  fs::path at = path;
+  fs::path at = path;  // the links followed by hand: where the file is to be made
   for (int hops = 0;; ++hops) {  // 40: Linux's own bound on a chain of links
     std::error_code ec;
-    const fs::file_status st = fs::symlink_status(at, ec);
-    const fs::file_type t = st.type();
-    // Unreadable (a folder without search permission): check_outputs names it.
-    if (t == fs::file_type::not_found || t == fs::file_type::regular || t == fs::file_type::none) return at.string();
-    if (t != fs::file_type::symlink)
-      throw UsageError("--" + flag + " " + path + (at == path ? "" : " (a link to " + at.string() + ")") + ": is " +
-                       kind_of(t) + "; expected a regular file or a new file name");
+    if (fs::symlink_status(at, ec).type() != fs::file_type::symlink) return at.string();
     if (hops == 40) throw UsageError("--" + flag + " " + path + ": its symlinks loop");
     const fs::path target = fs::read_symlink(at, ec);
     if (ec) throw UsageError("--" + flag + " " + path + ": cannot read the link " + at.string() + ": " + ec.message());

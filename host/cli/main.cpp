@@ -1,5 +1,7 @@
 // esoc-lam: the eSoC-SLAM mapping pipeline on OpenCL (PoCL or an FPGA) or the
 // CPU reference.
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -15,6 +17,12 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
   const std::string command = argc > 1 ? argv[1] : "";
   esoc::handle_interrupts();
+  // Each output's temporary is held open (its lock) until the commit: a run
+  // staging thousands of snapshots needs as many descriptors.
+  if (rlimit files{}; ::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = files.rlim_max;
+    ::setrlimit(RLIMIT_NOFILE, &files);
+  }
   try {
     if (command == "map") return run_map(args);
     if (command == "simulate") return run_simulate(args);

@@ -11,7 +11,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <stdexcept>
 
 namespace esoc {
@@ -57,7 +56,7 @@ Temporary::Temporary(const std::string& target) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     // Taken: a run in another PID namespace, with this PID, writes the same output.
     if (fd_ < 0 && errno == EEXIST && attempt < 1000) continue;
-    if (fd_ < 0) throw std::runtime_error("cannot create " + path_ + ": " + std::strerror(errno));
+    if (fd_ < 0) throw std::runtime_error(target + ": cannot create " + path_ + ": " + std::strerror(errno));
     // A file system without locks (some FUSE ones) leaves the PID to tell.
     if (::flock(fd_, LOCK_EX) != 0) return;
     struct stat st;
@@ -113,13 +112,8 @@ void flush_folder(const std::string& dir) { fsync_path(dir, O_RDONLY | O_DIRECTO
 
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, Sync sync) {
   const fs::path target(path);
-  std::optional<Temporary> held;
-  try {
-    held.emplace(path);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  const fs::path tmp = held->path();
+  const Temporary held(path);
+  const fs::path tmp = held.path();
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -18,7 +18,7 @@ namespace esoc {
 
 // A new temporary file beside `target`, created and locked: the lock goes
 // with the object (moved, not copied); the file stays (its owner renames or
-// removes it).
+// removes it). Throws naming `target` when it cannot be created.
 class Temporary {
  public:
   explicit Temporary(const std::string& target);

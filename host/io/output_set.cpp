@@ -130,17 +130,12 @@ std::ostream& OutputSet::open(const std::string& path) {
     return *stdout_;
   }
   if (path.find('\n') != std::string::npos) throw std::runtime_error(path + ": a file name with a line break");
-  std::optional<Temporary> held;
-  try {
-    held.emplace(path);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  Staged s{path, std::move(*held), nullptr};
+  Staged s{path, Temporary(path), nullptr};
   s.out = std::make_unique<std::ofstream>(s.temporary.path(), std::ios::binary | std::ios::trunc);
   if (!*s.out) {
+    const std::string why = std::strerror(errno);  // EMFILE: each staged output holds its temporary open
     fs::remove(s.temporary.path());
-    throw std::runtime_error(path + ": cannot open " + s.temporary.path());
+    throw std::runtime_error(path + ": cannot open " + s.temporary.path() + ": " + why);
   }
   staged_.push_back(std::move(s));
   return *staged_.back().out;
