@@ -1,6 +1,9 @@
 // Ground robots turning in place and sweeps smeared by motion, as a new
 // user maps them: the hash engine's defaults, the map scored against the
 // simulator's world.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +13,8 @@
 
 namespace esoc::test {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct Quality {
   double error_share = 1, coverage_share = 0;
@@ -73,6 +78,42 @@ TEST(Sweeps, ACarsSmearedSweepsMapAsInstantaneousOnes) {
   EXPECT_LT(deskewed.error_share, smeared.error_share / 3) << deskewed.output;
   EXPECT_LT(deskewed.error_share, still.error_share + 0.005) << deskewed.output;
   EXPECT_GT(deskewed.coverage_share, still.coverage_share - 0.02) << deskewed.output;
+}
+
+// A car at 10 m/s whose driver dropped one frame, or three: its odometry
+// steps 2 m or 4 m between two scans, which is motion at the scans' times,
+// not the reset a 1 m bound alone took it for (ATE 0.53 m and 1.50 m then).
+// With the hash engine's defaults every drop maps as the street without one.
+TEST(Sweeps, ACarsDroppedFramesAreMotionNotOdometryJumps) {
+  const std::string dir = temp_dir("dropped");
+  ASSERT_EQ(run_cli("simulate --scene street --out " + dir + "/seq").exit_code, 0);
+  for (const int dropped : {0, 1, 3}) {
+    SCOPED_TRACE(std::to_string(dropped) + " dropped");
+    const std::string seq = dir + "/seq" + std::to_string(dropped);
+    fs::copy(dir + "/seq", seq, fs::copy_options::recursive);
+    std::istringstream times(read_file(seq + "/times.txt")), truth(read_file(seq + "/gt_poses.txt"));
+    std::string kept_times, kept_truth;
+    std::string t, g;
+    for (int i = 0; std::getline(times, t) && std::getline(truth, g); ++i) {
+      if (i >= 50 && i < 50 + dropped) {
+        fs::remove(seq + "/velodyne/0000" + std::to_string(i) + ".bin");
+        continue;
+      }
+      kept_times += t + "\n";
+      kept_truth += g + "\n";
+    }
+    std::ofstream(seq + "/times.txt") << kept_times;
+    std::ofstream(dir + "/truth" + std::to_string(dropped) + ".txt") << kept_truth;
+    const CliResult m = run_cli("map --backend reference --engine hash --input " + seq + " --out " + seq +
+                                ".pcd --trajectory " + seq + ".traj");
+    ASSERT_EQ(m.exit_code, 0) << m.output;
+    EXPECT_EQ(m.output.find("odometry jumps"), std::string::npos) << m.output;
+    const CliResult e = run_cli("evaluate --trajectory " + seq + ".traj --gt-poses " + dir + "/truth" +
+                                std::to_string(dropped) + ".txt --out " + seq + ".json");
+    ASSERT_EQ(e.exit_code, 0) << e.output;
+    const double ate = nlohmann::json::parse(read_file(seq + ".json")).at("trajectory").at("ate_aligned_m").get<double>();
+    EXPECT_LT(ate, 0.02) << e.output;
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // carries on, and constant velocity from the last two scans when there is
 // no odometry.
 #include <cmath>
+#include <limits>
 
 #include "core/registration/motion_prior.hpp"
 #include "core/registration/search_distance.hpp"
@@ -57,6 +58,28 @@ TEST(MotionPrior, AnOdometryJumpRestartsTheCountFromThatScan) {
   EXPECT_TRUE(near(after.pose, registered * at(0.1, 0, 0)));
   EXPECT_FALSE(after.odometry_jump);
   EXPECT_EQ(after.source, PriorSource::Odometry);
+}
+
+// A car's odometry steps 4 m over the 0.4 s of three dropped frames: with
+// the scans' times, within its plausible speed, that is motion; 10 m in a
+// tenth of a second is not, and without times the step bound alone holds.
+TEST(MotionPrior, AStepWithinThePlatformsSpeedOverTheTimeBetweenScansIsMotion) {
+  RegistrationParams params = prior_params(OdometryDrift::Planar);
+  params.max_speed_mps = 42;
+  for (const bool timed : {true, false}) {
+    SCOPED_TRACE(timed ? "timed" : "untimed");
+    const double no_time = std::numeric_limits<double>::quiet_NaN();
+    MotionPrior prior(params);
+    prior.update(at(0, 0, 0), at(0, 0, 0), true, timed ? 10.0 : no_time);
+    prior.update(at(1, 0, 0), at(1, 0, 0), true, timed ? 10.1 : no_time);
+    const Prior dropped = prior.predict(at(5, 0, 0), timed ? 10.5 : no_time);
+    EXPECT_EQ(dropped.odometry_jump, !timed);
+    if (timed) {
+      EXPECT_TRUE(near(dropped.pose, at(5, 0, 0)));
+    }
+    const Prior leap = prior.predict(at(11, 0, 0), timed ? 10.2 : no_time);  // 100 m/s
+    EXPECT_TRUE(leap.odometry_jump);
+  }
 }
 
 // A tilted sensor on a ground robot, its keyframe registered off its

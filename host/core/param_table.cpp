@@ -54,6 +54,9 @@ constexpr double kFloorAboveGround = 0.02;
 // bonnet return within about 2.5 m of a roof LiDAR, a walker's body within
 // one, and they move with it. A tenth of the range, at most this.
 constexpr double kMaxMinRange = 3.0;
+// A car's fastest plausible speed (a motorway's 150 km/h); a ground robot's
+// and a walker's is the table's 3 m/s.
+constexpr double kCarMaxSpeed = 42.0;
 
 // The hash engine's defaults that follow the platform (resolve_params).
 template <typename Given>
@@ -73,6 +76,7 @@ void follow_platform(Params& p, const Given& given, const std::vector<float>* fi
     else if (seen && seen->ground_found)
       p.scan.floor_z_m = -std::round((seen->ground_height_m - kFloorAboveGround) * 100) / 100;
   }
+  if (!given("max-speed")) p.registration.max_speed_mps = p.hash.platform == Platform::Car ? kCarMaxSpeed : 3.0;
   if (!given("odometry-drift"))
     p.registration.odometry_drift = p.hash.platform == Platform::Handheld ? OdometryDrift::SixDof : OdometryDrift::Planar;
   if (!given("min-range") && p.hash.platform != Platform::Ground && !p.scan.has_self_box)
@@ -189,6 +193,8 @@ const std::vector<ParamField>& param_fields() {
                   "the same for directions of x, y and yaw without odometry (constant-velocity priors)"),
       ESOC_NUMBER("odometry-jump", Registration, "M", registration.odometry_jump_m,
                   "an odometry step longer than this between scans is ignored by the prior (a reset)"),
+      ESOC_NUMBER("max-speed", Registration, "M_PER_S", registration.max_speed_mps,
+                  "... unless within this speed over the time between them (hash engine: per --platform)"),
       {"odometry-drift", ParamGroup::Registration, "planar|6dof",
        "what the odometry errs in: x/y/yaw (ground robots; the prior keeps its z/roll/pitch) or all six", false,
        [](const Params& p) { return std::string(p.registration.odometry_drift == OdometryDrift::Planar ? "planar" : "6dof"); },

@@ -79,6 +79,7 @@ void Params::validate() const {
   require(r.degeneracy_no_odometry > 0 && r.degeneracy_no_odometry < 1,
           "registration-degeneracy-no-odometry", "an eigenvalue per unit of weight above 0 and below 1");
   require(std::isfinite(r.odometry_jump_m) && r.odometry_jump_m > 0, "odometry-jump", "a positive distance");
+  require(std::isfinite(r.max_speed_mps) && r.max_speed_mps >= 0, "max-speed", "a non-negative speed");
   require(std::isfinite(r.odometry_tilt_error_deg) && r.odometry_tilt_error_deg >= 0,
           "odometry-tilt-error", "an angle of 0 or more");
   require(r.mode == Registration::Off || (std::isfinite(r.distance_m) && r.distance_m > 0 &&

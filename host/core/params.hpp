@@ -142,8 +142,12 @@ struct RegistrationParams {
   // change little, and the guess keeps them.
   double degeneracy_no_odometry = 0.005;
   // An odometry step longer than this between two scans is a reset or a
-  // fault, not motion: the prior ignores it for that scan (counted).
+  // fault, not motion: the prior ignores it for that scan (counted). Where
+  // the scans' times are known, a step within `max_speed_mps` times the time
+  // between them is motion however long (a car at 10 m/s steps 1 m a scan,
+  // 4 m over three frames a driver dropped).
   double odometry_jump_m = 1.0;
+  double max_speed_mps = 3.0;  // a ground robot's or a walker's; a car's per --platform
   // With planar drift (a ground robot's) the prior keeps the odometry's own
   // height, roll and pitch, and the last keyframe's correction in x, y and
   // yaw alone: what registration got wrong in the others, where a scan sees

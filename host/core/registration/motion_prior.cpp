@@ -29,7 +29,7 @@ Pose3 planar_part(const Pose3& motion) {
 }  // namespace
 
 Prior MotionPrior::predict(const std::optional<Pose3>& odometry, double time_s) const {
-  Prior p = predict_pose(odometry);
+  Prior p = predict_pose(odometry, time_s);
   p.dt_s = time_s - last_time_s_;  // NaN unless both are known
   if (p.source == PriorSource::Odometry && last_) {
     const Pose3 since = anchor_odometry_.inverse() * *odometry;
@@ -39,14 +39,14 @@ Prior MotionPrior::predict(const std::optional<Pose3>& odometry, double time_s) 
   return p;
 }
 
-Prior MotionPrior::predict_pose(const std::optional<Pose3>& odometry) const {
+Prior MotionPrior::predict_pose(const std::optional<Pose3>& odometry, double time_s) const {
   if (!last_) {
     if (odometry) return {*odometry, PriorSource::Odometry, false};
     return {Pose3::Identity(), PriorSource::None, false};
   }
   bool jumped = false;
   if (odometry && last_odometry_) {
-    if (steps_from_last(odometry)) {
+    if (steps_from_last(odometry, time_s)) {
       if (drift_ == OdometryDrift::Planar)
         return {orthonormal(planar_part(anchor_ * anchor_odometry_.inverse()) * *odometry), PriorSource::Odometry, false};
       return {orthonormal(anchor_ * (anchor_odometry_.inverse() * *odometry)), PriorSource::Odometry, false};
@@ -57,21 +57,24 @@ Prior MotionPrior::predict_pose(const std::optional<Pose3>& odometry) const {
   return {*last_, PriorSource::None, jumped};
 }
 
-bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry) const {
-  return odometry && last_odometry_ && (last_odometry_->inverse() * *odometry).translation().norm() <= jump_m_;
+bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry, double time_s) const {
+  if (!odometry || !last_odometry_) return false;
+  const double step_m = (last_odometry_->inverse() * *odometry).translation().norm();
+  const double dt_s = time_s - last_time_s_;  // NaN unless both are known
+  return step_m <= jump_m_ || (dt_s > 0 && step_m <= max_speed_mps_ * dt_s);
 }
 
 void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe, double time_s) {
-  last_time_s_ = time_s;
   // Where the odometry's chain from the anchor breaks (no odometry, or a
   // jump) it starts again at this scan.
-  if (odometry && (keyframe || !steps_from_last(odometry))) {
+  if (odometry && (keyframe || !steps_from_last(odometry, time_s))) {
     anchor_ = registered;
     anchor_odometry_ = *odometry;
   }
   before_last_ = last_;
   last_ = registered;
   last_odometry_ = odometry;
+  last_time_s_ = time_s;
 }
 
 }  // namespace esoc

@@ -3,9 +3,10 @@
 // the odometry's motion since that keyframe, or, without odometry, the last
 // scan-to-scan motion's x, y and yaw again (constant velocity on the
 // ground). The first scan starts at its odometry pose, or at the origin. An
-// odometry step longer than `jump_m` (a wheel odometry reset, a driver
-// restart) is not motion: that scan is predicted as if it had no odometry,
-// and the odometry is counted from it on. With planar drift (a ground
+// odometry step longer than `jump_m`, and faster than the platform's
+// plausible speed where the scans' times tell (a wheel odometry reset, a
+// driver restart), is not motion: that scan is predicted as if it had no
+// odometry, and the odometry is counted from it on. With planar drift (a ground
 // robot's odometry) the prior keeps the odometry's height, roll and pitch:
 // of the correction that maps the odometry onto the last keyframe's
 // registered pose, only x, y and yaw carry on.
@@ -48,7 +49,7 @@ struct Prior {
 class MotionPrior {
  public:
   explicit MotionPrior(const RegistrationParams& params)
-      : jump_m_(params.odometry_jump_m), drift_(params.odometry_drift) {}
+      : jump_m_(params.odometry_jump_m), max_speed_mps_(params.max_speed_mps), drift_(params.odometry_drift) {}
   // `time_s`: the scan's time (NaN: unknown), for Prior::dt_s.
   Prior predict(const std::optional<Pose3>& odometry, double time_s = std::numeric_limits<double>::quiet_NaN()) const;
   // The pose the scan was registered at, its odometry if any, and whether
@@ -59,10 +60,11 @@ class MotionPrior {
   const std::optional<Pose3>& last() const { return last_; }
 
  private:
-  bool steps_from_last(const std::optional<Pose3>& odometry) const;  // an odometry step, not a jump
-  Prior predict_pose(const std::optional<Pose3>& odometry) const;
+  // An odometry step, not a jump, for a scan at `time_s`.
+  bool steps_from_last(const std::optional<Pose3>& odometry, double time_s) const;
+  Prior predict_pose(const std::optional<Pose3>& odometry, double time_s) const;
 
-  double jump_m_;
+  double jump_m_, max_speed_mps_;
   OdometryDrift drift_;
   std::optional<Pose3> last_, before_last_, last_odometry_;
   double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
