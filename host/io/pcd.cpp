@@ -262,8 +262,8 @@ PcdHeader read_pcd_header(const std::string& path) {
   const std::string prefix = read_prefix(path, kMaxPcdHeaderBytes);
   try {
     return parse_pcd_header(prefix, path);
-  } catch (const std::runtime_error&) {
-    if (prefix.size() < kMaxPcdHeaderBytes) throw;
+  } catch (const std::runtime_error&) {  // a header cut by the bound reads as one without its DATA line
+    if (prefix.size() < kMaxPcdHeaderBytes || prefix.find("\nDATA") != std::string::npos) throw;
     throw bad(path, 1, "no DATA line in the first " + std::to_string(kMaxPcdHeaderBytes) +
                            " bytes; expected a PCD header shorter than that");
   }

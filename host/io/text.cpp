@@ -54,6 +54,9 @@ std::string read_prefix(const std::string& path, std::size_t max_bytes) {
 
 bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t line_no) {
   line.clear();
+  auto bad = [&](const std::string& what) {
+    return std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what + "; expected a line of text");
+  };
   std::streambuf* buf = in.rdbuf();
   for (;;) {
     const int c = buf->sbumpc();
@@ -62,9 +65,6 @@ bool read_line(std::istream& in, std::string& line, const std::string& path, std
       return !line.empty();
     }
     if (c == '\n') return true;
-    auto bad = [&](const std::string& what) {
-      return std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what + "; expected a line of text");
-    };
     if (c == '\0') throw bad("a NUL byte at column " + std::to_string(line.size() + 1));
     if (line.size() == kMaxLineBytes) throw bad("a line longer than " + std::to_string(kMaxLineBytes) + " bytes");
     line.push_back(static_cast<char>(c));
