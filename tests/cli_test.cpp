@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/kitti_bin.hpp"
@@ -170,6 +171,41 @@ TEST(Cli, AnUnwritableHomeStillFindsPoclsDevice) {
   const Result r = run_cli("map --backend opencl --input " + seq + " --out " + seq + "/../m.pcd", "env -u XDG_CACHE_HOME -u POCL_CACHE_DIR HOME=" + seq + "/poses.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("cannot be written; PoCL's kernel cache is in"), std::string::npos) << r.output;
+}
+
+// The paper engine maps each scan at its pose as given, and says where the
+// poses step further and faster than the platform can move: a pose line
+// 9,999 m off is the steps into scan 10 and out of it.
+TEST(Cli, APaperRunFlagsOdometryStepsBeyondThePlatform) {
+  const std::string seq = simulated("sim", 20);
+  const std::string dir = fs::path(seq).parent_path().string();
+  const Result clean = run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd");
+  ASSERT_EQ(clean.exit_code, 0) << clean.output;
+  EXPECT_EQ(clean.output.find("odometry step"), std::string::npos) << clean.output;
+  std::istringstream in(read_file(seq + "/poses.txt"));
+  std::string poses;
+  int i = 0;
+  for (std::string line; std::getline(in, line); ++i) {
+    if (i == 10) {  // the x translation, the fourth field, 9,999 m off
+      std::istringstream fields(line);
+      std::vector<double> v(12);
+      for (double& f : v) fields >> f;
+      v[3] += 9999;
+      line.clear();
+      for (const double f : v) line += std::to_string(f) + " ";
+    }
+    poses += line + "\n";
+  }
+  std::ofstream(seq + "/poses.txt") << poses;
+  const Result r = run("map --backend reference --input " + seq + " --out " + dir + "/m.pcd --report " + dir + "/r.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: 2 odometry steps longer than 1 m and faster than 3 m/s, at scans 10, 11"),
+            std::string::npos)
+      << r.output;
+  const auto report = nlohmann::json::parse(read_file(dir + "/r.json"));
+  EXPECT_EQ(report["totals"]["implausible_steps"], 2);
+  for (const auto& scan : report["scans"])
+    EXPECT_EQ(scan["implausible_step"].get<bool>(), scan["index"] == 10 || scan["index"] == 11) << scan["index"];
 }
 
 // Bad inputs: the message names the file (and line), the exit is non-zero and

@@ -136,7 +136,18 @@ int run_map(const std::vector<std::string>& tokens) {
   std::fprintf(to, "input: %s (%s)\nbackend: %s\n", o.input.input.c_str(), r.source.c_str(), r.device.c_str());
   print_summary(to, r.summary, o.out, r.wall_s, r.has_poses);
   if (r.params.engine == Engine::Hash) print_platform(to, r.params, r.guess, params.hash.platform != Platform::Auto);
-  const std::vector<std::string> notes = starving_notes(r.summary, r.params);
+  std::vector<std::string> notes = starving_notes(r.summary, r.params);
+  if (const std::size_t n = r.summary.implausible_steps) {
+    std::string scans;
+    for (const std::size_t i : r.summary.implausible_scans) scans += (scans.empty() ? "" : ", ") + std::to_string(i);
+    char bound[160];
+    std::snprintf(bound, sizeof(bound), "longer than %g m and faster than %g m/s",
+                  r.params.registration.odometry_jump_m, r.params.registration.max_speed_mps);
+    notes.push_back(std::to_string(n) + " odometry step" + (n == 1 ? "" : "s") + " " + bound + ", at scan" +
+                    (n == 1 ? " " : "s ") + scans + (n > r.summary.implausible_scans.size() ? ", ..." : "") +
+                    ": a fault in the poses or a reset? Without registration each scan is mapped at its pose as "
+                    "given (the report's implausible_step names them all)");
+  }
   if (!notes.empty()) std::fflush(to);  // the warnings after the summary they explain
   for (const std::string& note : notes) std::fprintf(stderr, "esoc-lam map: warning: %s\n", note.c_str());
   return 0;

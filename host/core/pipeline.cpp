@@ -40,6 +40,9 @@ ScanRecord Pipeline::process(std::size_t index, const std::vector<float>& raw, c
   if (step && sweep_.seeding())
     if (const auto size = sweep_.remap(*engine_, *step, step_s)) map_size_ = *size;
   const std::vector<float>& xyz = sweep_.prepare(raw, point_times, step, step_s, &crop, &r.deskewed);
+  if (!registrar_ && odometry && last_odometry_)
+    r.implausible_step = !plausible_step((last_odometry_->inverse() * *odometry).translation().norm(), step_s,
+                                         params_.registration);
   last_odometry_ = odometry;
   // The gate decides on the registered pose (every scan is registered).
   if (registrar_) {

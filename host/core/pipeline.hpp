@@ -28,6 +28,9 @@ struct ScanRecord {
   Pose3 pose = Pose3::Identity();  // the pose the scan was mapped at (registered, or the odometry's)
   RegistrationResult registration;  // ran: false without registration
   Deskewed deskewed = Deskewed::No;
+  // Without registration: the odometry stepped further and faster than the
+  // platform can (a pose file's fault, a reset); the scan is mapped as given.
+  bool implausible_step = false;
 };
 
 class Pipeline {

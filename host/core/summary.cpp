@@ -5,6 +5,12 @@
 #include "core/param_table.hpp"
 
 namespace esoc {
+namespace {
+
+// The implausible steps a summary names; the rest are counted.
+constexpr std::size_t kNamedScans = 10;
+
+}  // namespace
 
 std::vector<std::pair<std::string, std::uint64_t>> drop_counts(const Counters& c) {
   std::uint64_t quadrant = 0, voxel = 0;
@@ -38,6 +44,7 @@ void SummaryBuilder::add(const ScanRecord& r) {
   for (std::size_t i = 0; i < d.size(); ++i) totals_.drops[i].second += d[i].second;
   totals_.map_size = r.map_size;
   if (r.deskewed != Deskewed::No) ++totals_.deskewed[deskewed_name(r.deskewed)];
+  if (r.implausible_step && ++totals_.implausible_steps <= kNamedScans) totals_.implausible_scans.push_back(r.index);
   const RegistrationResult& g = r.registration;
   if (!g.ran) return;
   RegistrationTotals& t = totals_.registration;

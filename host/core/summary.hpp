@@ -31,6 +31,10 @@ struct Summary {
   std::uint64_t points_scoped = 0;  // points the scope limiter took, over the scans it ran on
   std::uint32_t map_size = 0;
   std::map<std::string, std::size_t> deskewed;  // scans deskewed, by where their times came from
+  // Scans whose odometry stepped beyond the platform (without registration):
+  // how many, and the first few.
+  std::size_t implausible_steps = 0;
+  std::vector<std::size_t> implausible_scans;
   RegistrationTotals registration;
   std::size_t scans() const;
 };

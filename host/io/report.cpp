@@ -78,6 +78,7 @@ Json record(const ScanRecord& r) {
           {"map_appended", c[ESOC_C_MAP_APPENDED]},
           {"map_size", r.map_size},
           {"deskew", deskewed_name(r.deskewed)},
+          {"implausible_step", r.implausible_step},
           {"latency_ms", number(r.latency_ms)},
           {"device_ms", device}};
   if (r.registration.ran) out["registration"] = registration(r.registration);
@@ -110,6 +111,7 @@ void ReportWriter::finish(const Summary& s, const std::vector<std::pair<std::str
   for (const auto& [why, n] : skipped) totals["skipped_inputs"][why] = n;
   for (const auto& [o, n] : s.outcomes) totals["outcomes"][o] = n;
   for (const auto& [name, n] : s.drops) totals["drops"][name] = n;
+  totals["implausible_steps"] = s.implausible_steps;
   totals["deskewed"] = Json::object();
   for (const auto& [from, n] : s.deskewed) totals["deskewed"][from] = n;
   if (registration_) totals["registration"] = registration_totals(s.registration);

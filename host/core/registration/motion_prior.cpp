@@ -57,11 +57,14 @@ Prior MotionPrior::predict_pose(const std::optional<Pose3>& odometry, double tim
   return {*last_, PriorSource::None, jumped};
 }
 
+bool plausible_step(double step_m, double dt_s, const RegistrationParams& params) {
+  return step_m <= params.odometry_jump_m || (dt_s > 0 && step_m <= params.max_speed_mps * dt_s);
+}
+
 bool MotionPrior::steps_from_last(const std::optional<Pose3>& odometry, double time_s) const {
   if (!odometry || !last_odometry_) return false;
-  const double step_m = (last_odometry_->inverse() * *odometry).translation().norm();
-  const double dt_s = time_s - last_time_s_;  // NaN unless both are known
-  return step_m <= jump_m_ || (dt_s > 0 && step_m <= max_speed_mps_ * dt_s);
+  // The time since the last scan: NaN unless both are known.
+  return plausible_step((last_odometry_->inverse() * *odometry).translation().norm(), time_s - last_time_s_, params_);
 }
 
 void MotionPrior::update(const Pose3& registered, const std::optional<Pose3>& odometry, bool keyframe, double time_s) {

@@ -46,10 +46,15 @@ struct Prior {
   double travelled_m = 0, turned_rad = 0;
 };
 
+// Whether an odometry step of `step_m` over `dt_s` seconds (NaN: unknown)
+// is motion the platform can make: within the jump bound, or within its
+// plausible speed over that time. Otherwise a reset or a fault.
+bool plausible_step(double step_m, double dt_s, const RegistrationParams& params);
+
 class MotionPrior {
  public:
   explicit MotionPrior(const RegistrationParams& params)
-      : jump_m_(params.odometry_jump_m), max_speed_mps_(params.max_speed_mps), drift_(params.odometry_drift) {}
+      : params_(params), drift_(params.odometry_drift) {}
   // `time_s`: the scan's time (NaN: unknown), for Prior::dt_s.
   Prior predict(const std::optional<Pose3>& odometry, double time_s = std::numeric_limits<double>::quiet_NaN()) const;
   // The pose the scan was registered at, its odometry if any, and whether
@@ -64,7 +69,7 @@ class MotionPrior {
   bool steps_from_last(const std::optional<Pose3>& odometry, double time_s) const;
   Prior predict_pose(const std::optional<Pose3>& odometry, double time_s) const;
 
-  double jump_m_, max_speed_mps_;
+  RegistrationParams params_;
   OdometryDrift drift_;
   std::optional<Pose3> last_, before_last_, last_odometry_;
   double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
