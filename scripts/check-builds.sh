@@ -26,8 +26,9 @@ variant() {  # name, ctest's -E pattern (or ""), then cmake arguments
 # only (scripts/test.sh): under the sanitizers its 3 cases took 141 s (70 s
 # of the run on two cores). So does the turn-in-place seed set: ten seeds
 # of the code Sweeps.ATurningRobotsSmearedSweepsMapAsInstantaneousOnes runs
-# here once.
+# here once. The out-of-memory case runs the CLI under `ulimit -v`, where no
+# sanitized process starts (ASan reserves terabytes of shadow address space).
 source scripts/sanitizer-build.sh
 CC=clang CXX=clang++ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  variant asan '^(Accuracy\.|Seeds/TurnsInPlace\.)' "${sanitizer_build[@]}"
+  variant asan '^(Accuracy\.|Seeds/TurnsInPlace\.|CliBounds\.AnAllocationThatFails)' "${sanitizer_build[@]}"
 BUILD=build-asan scripts/fuzz.sh 60

@@ -193,10 +193,16 @@ TEST(Cli, TermIntAndHupEndARunCleanlyLeavingTheLastSet) {
       ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + ESOC_CLI + " map" + outputs).c_str(), nullptr);
       ::_exit(127);
     }
-    // Its report's temporary: the run has its handlers and is at its scans.
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (temporaries() == 0 && std::chrono::steady_clock::now() < end) ::usleep(1000);
-    ASSERT_GT(temporaries(), 0u) << "the run made no temporary within 60 s";
+    // A snapshot's temporary: the run is at its scans (the probes that check
+    // the outputs' folders before any work are named otherwise).
+    auto snapshots_staged = [&] {
+      for (const auto& e : fs::directory_iterator(snaps))
+        if (e.path().filename().string().rfind(".map_", 0) == 0) return true;
+      return false;
+    };
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!snapshots_staged() && std::chrono::steady_clock::now() < end) ::usleep(1000);
+    ASSERT_TRUE(snapshots_staged()) << "the run staged no snapshot within 120 s";
     ::kill(pid, signal);
     int status = 0;
     ::waitpid(pid, &status, 0);
