@@ -3,9 +3,7 @@
 // length, a header against a maximum size; the message names the file and
 // the limit, and a failed allocation names what was being read.
 #include <sys/resource.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -89,15 +87,11 @@ TEST(CliBounds, AnAllocationThatFailsIsReportedAsOutOfMemoryNamingTheCapacities)
   const std::string seq = simulated("sim", 3);
   const std::string dir = fs::path(seq).parent_path().string();
   // Capacities past the memory the process may take (ulimit -v: 256 MB).
-  const std::string command = "sh -c 'ulimit -v 262144; exec " + std::string(ESOC_CLI) +
-                              " map --backend reference --input " + seq + " --out " + dir +
-                              "/m.pcd --map-capacity 60000000' 2>&1";
-  FILE* p = ::popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), p)) > 0;) out.append(buf, n);
-  const int status = ::pclose(p);
-  EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+  const CliResult r = run_cli("map --backend reference --input " + seq + " --out " + dir +
+                                  "/m.pcd --map-capacity 60000000",
+                              "ulimit -v 262144;");
+  const std::string& out = r.output;
+  EXPECT_EQ(r.exit_code, 1) << out;
   EXPECT_NE(out.find("error: out of memory (a capacity flag, --raw-capacity or --map-capacity"), std::string::npos)
       << out;
   EXPECT_FALSE(fs::exists(dir + "/m.pcd"));

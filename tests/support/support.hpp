@@ -49,7 +49,7 @@ struct CliResult {
   int exit_code;
   std::string output;  // stdout and stderr
 };
-// `env`: a prefix for the command ("env -u VAR NAME=VALUE").
+// `env`: a shell prefix for the command ("env -u VAR NAME=VALUE", "ulimit -v N;").
 CliResult run_cli(const std::string& args, const std::string& env = "");
 // The same with stdout and stderr apart (an output on stdout).
 struct CliStreams {
