@@ -76,6 +76,8 @@ add_library(esoc_io STATIC
   io/png.cpp
   io/pose_pairing.cpp
   io/poses.cpp
+  io/recorded_poses.cpp
+  io/recorded_topics.cpp
   io/report.cpp
   io/run_record.cpp
   io/sequence.cpp
@@ -120,6 +122,27 @@ if(ESOC_ROS)
   target_link_libraries(esoc_ros PUBLIC esoc::core esoc_ros::bag PRIVATE esoc::io)
 endif()
 
+# ROS 2 recordings (rosbag2: MCAP and SQLite files, metadata.yaml) and the
+# MCAP the map command writes; no ROS 2 library is needed for either.
+find_package(PkgConfig REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+add_library(esoc_ros2 STATIC
+  ros2/bag_source.cpp
+  ros2/cdr.cpp
+  ros2/mcap_reader.cpp
+  ros2/mcap_storage.cpp
+  ros2/messages.cpp
+  ros2/recording.cpp
+  ros2/sqlite_storage.cpp)
+add_library(esoc::ros2 ALIAS esoc_ros2)
+target_include_directories(esoc_ros2 PUBLIC "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(esoc_ros2 PUBLIC esoc::core esoc::io
+                      PRIVATE SQLite::SQLite3 yaml-cpp ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::LZ4)
+
 # The application layer under the command line: inputs (folders, and bags
 # when built with ROS), the outputs checked before any work, the run loop.
 add_library(esoc_app STATIC
@@ -129,7 +152,7 @@ add_library(esoc_app STATIC
   app/progress.cpp)
 add_library(esoc::app ALIAS esoc_app)
 target_include_directories(esoc_app PUBLIC "${PROJECT_SOURCE_DIR}/host")
-target_link_libraries(esoc_app PUBLIC esoc::core esoc::io esoc::opencl)
+target_link_libraries(esoc_app PUBLIC esoc::core esoc::io esoc::opencl PRIVATE esoc::ros2)
 if(ESOC_ROS)
   target_link_libraries(esoc_app PRIVATE esoc::ros)
   target_compile_definitions(esoc_app PRIVATE ESOC_HAVE_ROS)

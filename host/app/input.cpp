@@ -8,6 +8,8 @@
 #include "app/usage_error.hpp"
 #include "io/poses.hpp"
 #include "io/folder_source.hpp"
+#include "ros2/bag_source.hpp"
+#include "ros2/recording.hpp"
 #ifdef ESOC_HAVE_ROS
 #include "ros/bag_source.hpp"
 #endif
@@ -15,9 +17,8 @@
 namespace esoc::app {
 namespace {
 
-#ifdef ESOC_HAVE_ROS
-ros1::BagOptions bag_options(const InputSpec& f, bool poses_optional) {
-  ros1::BagOptions o;
+RecordingOptions recording_options(const InputSpec& f, bool poses_optional) {
+  RecordingOptions o;
   o.path = f.input;
   o.cloud_topic = f.cloud_topic;
   o.odom_topic = f.odom_topic;
@@ -32,12 +33,19 @@ ros1::BagOptions bag_options(const InputSpec& f, bool poses_optional) {
   o.poses_optional = poses_optional;
   return o;
 }
+
+// A rosbag2 recording (a folder, an MCAP or SQLite file) or a ROS 1 bag.
+std::unique_ptr<RecordingSource> open_recording(const InputSpec& f, bool poses_optional, std::size_t limit) {
+  const RecordingOptions o = recording_options(f, poses_optional);
+  if (ros2::is_rosbag2(f.input)) return std::make_unique<ros2::BagSource>(o, limit);
+#ifdef ESOC_HAVE_ROS
+  return std::make_unique<ros1::BagSource>(o, limit);
 #else
-[[noreturn]] void no_ros() {
-  throw UsageError("--bag: this esoc-lam was built without ROS (its configure found no ROS 1 packages; "
-                   "scripts/install-deps.sh installs them)");
-}
+  throw UsageError("--bag " + f.input + ": a ROS 1 bag, and this esoc-lam was built without ROS 1 (its configure "
+                   "found no ROS 1 packages; scripts/install-deps.sh installs them); rosbag2 recordings are read "
+                   "without them");
 #endif
+}
 
 }  // namespace
 
@@ -50,27 +58,18 @@ Input::Input(const InputSpec& flags, bool poses_optional, std::size_t max_points
     sequence_ = std::make_unique<Sequence>(Sequence::open(flags.input, so));
     return;
   }
-#ifdef ESOC_HAVE_ROS
-  auto bag = std::make_unique<ros1::BagSource>(bag_options(flags, poses_optional));  // checks the bag and its topics
-  cloud_topic_ = bag->cloud_topic();
-  odom_topic_ = bag->odom_topic();
-  opened_ = std::move(bag);
-#else
-  no_ros();
-#endif
+  opened_ = open_recording(flags, poses_optional, 0);  // checks the recording and its topics
+  cloud_topic_ = opened_->cloud_topic();
+  odom_topic_ = opened_->odom_topic();
 }
 
 std::unique_ptr<ScanSource> Input::scans(std::size_t limit) const {
   if (sequence_) return std::make_unique<FolderSource>(*sequence_, limit);
-#ifdef ESOC_HAVE_ROS
   if (opened_) {
-    static_cast<ros1::BagSource&>(*opened_).limit_to(limit);
+    opened_->limit_to(limit);
     return std::move(opened_);
   }
-  return std::make_unique<ros1::BagSource>(bag_options(flags_, poses_optional_), limit);
-#else
-  no_ros();
-#endif
+  return open_recording(flags_, poses_optional_, limit);
 }
 
 bool Input::has_poses() const { return sequence_ ? sequence_->has_poses() : !odom_topic_.empty(); }
@@ -86,9 +85,8 @@ void Input::collect() const {
     }
     return;
   }
-#ifdef ESOC_HAVE_ROS
-  // The bag as opened, when no pass has taken it yet, rewound after.
-  auto* bag = static_cast<ros1::BagSource*>(opened_.get());
+  // The recording as opened, when no pass has taken it yet, rewound after.
+  RecordingSource* bag = opened_.get();
   const std::unique_ptr<ScanSource> fresh = bag ? nullptr : scans();
   ScanSource& source = bag ? *bag : *fresh;
   for (Scan scan; source.next(scan);) {
@@ -96,7 +94,6 @@ void Input::collect() const {
     times_.push_back(scan.time);
   }
   if (bag) bag->rewind();
-#endif
 }
 
 const std::vector<Pose3>& Input::poses() const {

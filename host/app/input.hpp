@@ -12,6 +12,7 @@
 
 #include "io/run_record.hpp"
 #include "core/scan_source.hpp"
+#include "io/recording_source.hpp"
 #include "io/sequence.hpp"
 
 namespace esoc::app {
@@ -60,7 +61,7 @@ class Input {
   std::string cloud_topic_, odom_topic_;  // a bag's, as resolved
   // The bag as opening it checked it and read its odometry: the first pass
   // over the scans, so that a bag is checked and its tracks read once.
-  mutable std::unique_ptr<ScanSource> opened_;
+  mutable std::unique_ptr<RecordingSource> opened_;
   mutable std::optional<std::vector<Pose3>> poses_;
   mutable std::vector<double> times_;
 };

@@ -12,9 +12,9 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "ros/bag_check.hpp"
-#include "core/frame_tree.hpp"
-#include "core/pose_track.hpp"
 #include "io/interrupt.hpp"
+#include "io/recorded_poses.hpp"
+#include "io/recorded_topics.hpp"
 #include "ros/ros_messages.hpp"
 #include "ros/serialized_check.hpp"
 #include "ros/serialized_message.hpp"
@@ -27,41 +27,11 @@ const char* const kOdomType = "nav_msgs/Odometry";
 const char* const kImuType = "sensor_msgs/Imu";
 
 // topic -> type of every connection in the bag.
-std::map<std::string, std::string> topics_of(rosbag::Bag& bag) {
-  std::map<std::string, std::string> topics;
+TopicTypes topics_of(rosbag::Bag& bag) {
+  TopicTypes topics;
   rosbag::View all(bag);
   for (const rosbag::ConnectionInfo* c : all.getConnections()) topics[c->topic] = c->datatype;
   return topics;
-}
-
-std::string listing(const std::map<std::string, std::string>& topics) {
-  std::string s;
-  for (const auto& [topic, type] : topics) s += "\n  " + topic + " [" + type + "]";
-  return s.empty() ? " (none)" : s;
-}
-
-// The topic of `type` to read: `given` (which must have that type), else the
-// only one; empty when there is none and `optional`.
-std::string pick(const std::map<std::string, std::string>& topics, const std::string& given, const char* type,
-                 const char* flag, bool optional, const std::string& bag) {
-  if (!given.empty()) {
-    const auto t = topics.find(given);
-    if (t == topics.end())
-      throw std::runtime_error(bag + ": no topic " + given + " (" + flag + "); its topics:" + listing(topics));
-    if (t->second != type)
-      throw std::runtime_error(bag + ": topic " + given + " is " + t->second + ", expected " + type);
-    return given;
-  }
-  std::vector<std::string> found;
-  for (const auto& [topic, t] : topics)
-    if (t == type) found.push_back(topic);
-  if (found.size() == 1) return found[0];
-  if (found.empty() && optional) return "";
-  const bool odometry = std::string(type) == kOdomType;
-  throw std::runtime_error(bag + ": " + std::to_string(found.size()) + " topics of " + type + "; give " + flag +
-                           (found.empty() && odometry ? " (without registration every scan needs an odometry pose)"
-                                                      : "") +
-                           ". Its topics:" + listing(topics));
 }
 
 // The message's type and lengths checked (serialized_check), then
@@ -128,34 +98,14 @@ struct BagSource::Impl {
   std::size_t limit = 0;
   std::unique_ptr<rosbag::Bag> own;
   rosbag::Bag& bag;
-  std::string cloud_topic, odom_topic, imu_topic, base_frame;
-  PoseTrack odometry, imu;
-  FrameTree frames;
-  std::optional<Pose3> mount;  // resolved at the first cloud, from its frame
-  std::string mount_from;      // how: "given", "/tf_static", "same frame"
+  std::string cloud_topic, odom_topic, imu_topic;
+  std::optional<RecordedPoses> poses;
   BagCounts counts;
   std::unique_ptr<rosbag::View> clouds;
   rosbag::View::iterator at;
   std::size_t yielded = 0;
   double last_stamp = 0;
   std::vector<std::uint8_t> bytes;  // the cloud message being read
-
-  Pose3 resolve_mount(const std::string& frame, const std::string& name) {
-    if (options.mount) {
-      mount_from = "given";
-      return *options.mount;
-    }
-    if (frame == base_frame || odom_topic.empty()) {
-      mount_from = "the cloud's frame is the odometry's";
-      return Pose3::Identity();
-    }
-    if (const auto m = frames.find(base_frame, frame)) {
-      mount_from = "/tf_static " + base_frame + " -> " + frame;
-      return *m;
-    }
-    throw std::runtime_error(name + ": no /tf_static transform from " + base_frame + " (the odometry's child) to " +
-                             frame + " (the cloud's frame): give --lidar-mount");
-  }
 };
 
 BagSource::BagSource(const BagOptions& options, std::size_t limit, rosbag::Bag* reuse)
@@ -170,16 +120,20 @@ BagSource::BagSource(const BagOptions& options, std::size_t limit, rosbag::Bag* 
     throw std::runtime_error(options.path + ": not a readable ROS bag: " + e.what());
   }
   const auto topics = topics_of(s.bag);
-  s.cloud_topic = pick(topics, options.cloud_topic, kCloudType, "--cloud-topic", false, options.path);
-  s.odom_topic = pick(topics, options.odom_topic, kOdomType, "--odom-topic", options.poses_optional, options.path);
+  s.cloud_topic = pick_topic(topics, options.cloud_topic, kCloudType, "--cloud-topic", false, false, options.path);
+  s.odom_topic =
+      pick_topic(topics, options.odom_topic, kOdomType, "--odom-topic", options.poses_optional, true, options.path);
   if (!options.imu_topic.empty())
-    s.imu_topic = pick(topics, options.imu_topic, kImuType, "--imu-topic", false, options.path);
+    s.imu_topic = pick_topic(topics, options.imu_topic, kImuType, "--imu-topic", false, false, options.path);
+  s.poses.emplace(options.mount, !s.odom_topic.empty(), !s.imu_topic.empty(), "/tf_static");
+  RecordedPoses& poses = *s.poses;
   if (!s.odom_topic.empty())
     s.counts.odometry =
-        read_track<nav_msgs::Odometry>(s.bag, s.odom_topic, s.odometry, &s.base_frame, check_serialized_odometry,
+        read_track<nav_msgs::Odometry>(s.bag, s.odom_topic, poses.odometry, &poses.base_frame,
+                                       check_serialized_odometry,
                                        [](const nav_msgs::Odometry& o) { return pose_of(o.pose.pose); });
   if (!s.imu_topic.empty())
-    s.counts.imu = read_track<sensor_msgs::Imu>(s.bag, s.imu_topic, s.imu, nullptr, check_serialized_imu,
+    s.counts.imu = read_track<sensor_msgs::Imu>(s.bag, s.imu_topic, poses.imu, nullptr, check_serialized_imu,
                                                 [](const sensor_msgs::Imu& m) { return orientation_of(m); });
   if (topics.count("/tf_static")) {
     rosbag::View view(s.bag, rosbag::TopicQuery("/tf_static"));
@@ -189,7 +143,7 @@ BagSource::BagSource(const BagOptions& options, std::size_t limit, rosbag::Bag* 
       const auto msg = instantiate<tf2_msgs::TFMessage>(m, index, check_serialized_tf, bytes);
       for (const auto& t : msg->transforms) {
         try {
-          s.frames.add(t.header.frame_id, t.child_frame_id, pose_of(t.transform));
+          poses.frames.add(t.header.frame_id, t.child_frame_id, pose_of(t.transform));
         } catch (const std::invalid_argument& e) {
           throw std::runtime_error(message_name("/tf_static", index, t.header.stamp) + ": " + e.what());
         }
@@ -218,7 +172,7 @@ std::string BagSource::describe() const {
   if (s.odom_topic.empty()) d += ", no odometry";
   else d += ", " + std::to_string(s.counts.odometry) + " odometry on " + s.odom_topic;
   if (!s.imu_topic.empty()) d += ", " + std::to_string(s.counts.imu) + " IMU on " + s.imu_topic;
-  if (!s.mount_from.empty()) d += "; mount: " + s.mount_from;
+  if (!s.poses->mount_from().empty()) d += "; mount: " + s.poses->mount_from();
   d += "; skipped (no odometry on both sides) " + std::to_string(s.counts.unbracketed);
   return d;
 }
@@ -251,19 +205,10 @@ bool BagSource::next(Scan& scan) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(name + ": " + e.what());
     }
-    if (!s.mount) s.mount = s.resolve_mount(cloud->header.frame_id, name);
-    scan.pose.reset();
-    if (!s.odom_topic.empty()) {
-      std::optional<Pose3> base = s.odometry.at(t);
-      if (base && !s.imu_topic.empty()) {
-        const std::optional<Pose3> heading = s.imu.at(t);
-        base = heading ? std::optional<Pose3>(with_yaw(*base, planar(*heading).yaw)) : std::nullopt;
-      }
-      if (!base) {
-        ++s.counts.unbracketed;
-        continue;
-      }
-      scan.pose = *base * *s.mount;
+    scan.pose = s.poses->at(t, cloud->header.frame_id, name);
+    if (!scan.pose && s.poses->has_odometry()) {
+      ++s.counts.unbracketed;
+      continue;
     }
     scan.index = s.yielded++;
     scan.time = t;

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "core/scan_source.hpp"
+#include "io/recording_source.hpp"
 
 namespace rosbag {
 class Bag;
@@ -21,22 +21,10 @@ class Bag;
 
 namespace esoc::ros1 {
 
-struct BagOptions {
-  std::string path;
-  // Empty: the bag's only PointCloud2 / Odometry topic (none with an
-  // Odometry topic is allowed when poses are optional). No IMU when empty.
-  std::string cloud_topic, odom_topic, imu_topic;
-  std::optional<Pose3> mount;  // base_T_lidar; nothing: from /tf_static
-  bool poses_optional = false;
-};
+using BagOptions = RecordingOptions;
+using BagCounts = RecordingCounts;
 
-struct BagCounts {
-  std::size_t clouds = 0;        // cloud messages read
-  std::size_t unbracketed = 0;   // skipped: no odometry (or IMU) message on both sides of the stamp
-  std::size_t odometry = 0, imu = 0;
-};
-
-class BagSource final : public ScanSource {
+class BagSource final : public RecordingSource {
  public:
   // Opens the bag, resolves the topics and reads the odometry, IMU and
   // static transforms; throws naming the bag (listing its topics when one
@@ -50,19 +38,19 @@ class BagSource final : public ScanSource {
   ~BagSource() override;
 
   // At most `limit` scans (0: all) from here; before the first next().
-  void limit_to(std::size_t limit);
+  void limit_to(std::size_t limit) override;
   // Back to the first cloud, for another pass without opening (and
   // checking) the bag again; the counts of clouds and skips start over.
-  void rewind();
+  void rewind() override;
 
   std::string describe() const override;
   std::optional<std::size_t> size() const override;
   bool next(Scan& scan) override;
   std::vector<std::pair<std::string, std::size_t>> skipped() const override;
 
-  const BagCounts& counts() const;
-  const std::string& cloud_topic() const;
-  const std::string& odom_topic() const;  // empty: none (registration alone)
+  const BagCounts& counts() const override;
+  const std::string& cloud_topic() const override;
+  const std::string& odom_topic() const override;  // empty: none (registration alone)
 
  private:
   struct Impl;

@@ -1,49 +1,16 @@
 #include "ros/ros_messages.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 #include "io/cloud_layout.hpp"
+#include "io/recorded_poses.hpp"
+#include "io/recorded_topics.hpp"
 
 namespace esoc::ros1 {
-namespace {
-
-void require_finite(double v, const char* field) {
-  if (!std::isfinite(v)) throw std::invalid_argument(std::string(field) + " is " + std::to_string(v) + ", expected a finite number");
-}
-
-Eigen::Quaterniond quaternion_of(const geometry_msgs::Quaternion& q, const char* field) {
-  const std::string f(field);
-  require_finite(q.x, (f + ".x").c_str());
-  require_finite(q.y, (f + ".y").c_str());
-  require_finite(q.z, (f + ".z").c_str());
-  require_finite(q.w, (f + ".w").c_str());
-  const Eigen::Quaterniond e(q.w, q.x, q.y, q.z);
-  // Publishers round, so a small deviation is normalised; a large one is a bug upstream.
-  if (std::fabs(e.norm() - 1) > 1e-3)
-    throw std::invalid_argument(f + " has norm " + std::to_string(e.norm()) + ", expected a unit quaternion");
-  return e.normalized();
-}
-
-Pose3 pose_from(double x, double y, double z, const Eigen::Quaterniond& q, const char* field) {
-  const std::string f(field);
-  require_finite(x, (f + ".x").c_str());
-  require_finite(y, (f + ".y").c_str());
-  require_finite(z, (f + ".z").c_str());
-  Pose3 p = Pose3::Identity();
-  p.linear() = q.toRotationMatrix();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
-}
-
-}  // namespace
 
 std::string message_name(const std::string& topic, std::size_t index, const ros::Time& stamp) {
-  char s[48];
-  std::snprintf(s, sizeof(s), "%u.%09u", stamp.sec, stamp.nsec);
-  return topic + " message " + std::to_string(index) + " (stamp " + s + ")";
+  return esoc::message_name(topic, index, stamp.sec, stamp.nsec);
 }
 
 void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz, std::vector<float>* times) {
@@ -58,20 +25,19 @@ void decode_cloud(const sensor_msgs::PointCloud2& cloud, std::vector<float>& xyz
   if (times) decode_point_times(layout, cloud.data.data(), cloud.header.stamp.toSec(), *times);
 }
 
-Pose3 pose_of(const geometry_msgs::Pose& pose) {
-  return pose_from(pose.position.x, pose.position.y, pose.position.z, quaternion_of(pose.orientation, "orientation"),
-                   "position");
+Pose3 pose_of(const geometry_msgs::Pose& p) {
+  const auto& q = p.orientation;
+  return checked_pose(p.position.x, p.position.y, p.position.z, q.x, q.y, q.z, q.w, "position", "orientation");
 }
 
 Pose3 pose_of(const geometry_msgs::Transform& t) {
-  return pose_from(t.translation.x, t.translation.y, t.translation.z, quaternion_of(t.rotation, "rotation"),
-                   "translation");
+  const auto& q = t.rotation;
+  return checked_pose(t.translation.x, t.translation.y, t.translation.z, q.x, q.y, q.z, q.w, "translation", "rotation");
 }
 
 Pose3 orientation_of(const sensor_msgs::Imu& imu) {
-  Pose3 p = Pose3::Identity();
-  p.linear() = quaternion_of(imu.orientation, "orientation").toRotationMatrix();
-  return p;
+  const auto& q = imu.orientation;
+  return checked_rotation(q.x, q.y, q.z, q.w, "orientation");
 }
 
 geometry_msgs::Quaternion quaternion_message(const Pose3& pose) {

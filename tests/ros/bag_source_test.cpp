@@ -90,6 +90,28 @@ TEST(BagSource, Float64CloudsWithExtraFieldsMapLikeTheFolderOnBothEngines) {
   }
 }
 
+// The rosbag2 fixtures (tests/data/rosbag2, written by rosbags and the mcap
+// library) and the same drive written here as a ROS 1 bag map alike.
+TEST(BagSource, TheSameDriveAsARos1BagAndAsRosbag2sMapsAlike) {
+  const std::string seq = test_data("rosbag2/seq"), dir = temp_dir("bag_vs_rosbag2");
+  BagWriting w;
+  w.mount = mount();  // the fixtures' mount
+  write_bag(dir + "/seq.bag", scans_of_folder(seq, kT0), w);
+  for (const char* engine : {"paper", "hash"}) {
+    const std::string flags = std::string(" --backend reference --engine ") + engine;
+    const CliResult a = run_cli("map --bag " + dir + "/seq.bag --out " + dir + "/ros1.pcd" + flags);
+    ASSERT_EQ(a.exit_code, 0) << a.output;
+    const std::vector<float> ros1 = read_pcd(dir + "/ros1.pcd");
+    EXPECT_GT(ros1.size(), 3 * 50u);
+    for (const char* recording : {"sqlite3", "zstd.mcap", "lz4.mcap", "big_endian.mcap"}) {
+      const CliResult b = run_cli("map --bag " + test_data(std::string("rosbag2/") + recording) + " --out " + dir +
+                                  "/ros2.pcd" + flags);
+      ASSERT_EQ(b.exit_code, 0) << b.output;
+      EXPECT_TRUE(same_map(ros1, read_pcd(dir + "/ros2.pcd"))) << engine << " " << recording;
+    }
+  }
+}
+
 TEST(BagSource, BigEndianFloat32CloudsDecodeToTheFolderScans) {
   BagWriting w;
   w.big_endian = true;

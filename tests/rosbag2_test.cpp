@@ -1,0 +1,243 @@
+// rosbag2 recordings (ros2/): the fixtures in tests/data/rosbag2, written by
+// rosbags and the mcap library from one simulated drive, map like that
+// drive's folder, whichever storage, compression and byte order; broken
+// files end the run naming the file, the byte or message, and what was
+// expected, with no output written.
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <sqlite3.h>
+
+#include "io/pcd.hpp"
+#include "io/sequence.hpp"
+#include "ros2/bag_source.hpp"
+#include "support/support.hpp"
+
+namespace esoc::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kRecordings[] = {"sqlite3",           "mcap",           "zstd.mcap",       "lz4.mcap",
+                                   "uncompressed.mcap", "unchunked.mcap", "big_endian.mcap", "no_summary.mcap",
+                                   "split"};
+
+std::string fixture(const std::string& name) { return test_data("rosbag2/" + name); }
+
+// The recording's poses pass through quaternions and the mount, the
+// folder's do not: a map point may differ by a few ulp (as with ROS 1 bags).
+::testing::AssertionResult same_map(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::fabs(a[i] - b[i]) <= 2e-6f))
+      return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " vs " << b[i];
+  return ::testing::AssertionSuccess();
+}
+
+std::vector<std::uint8_t> bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& b) {
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+std::uint64_t u64(const std::vector<std::uint8_t>& b, std::size_t at) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v |= std::uint64_t(b[at + i]) << (8 * i);
+  return v;
+}
+
+// The offset of the first top-level record with `opcode`.
+std::size_t first_record(const std::vector<std::uint8_t>& b, std::uint8_t opcode) {
+  for (std::size_t at = 8; at + 9 <= b.size(); at += 9 + u64(b, at + 1))
+    if (b[at] == opcode) return at;
+  ADD_FAILURE() << "no record " << int(opcode);
+  return 0;
+}
+
+// The file with its data section's CRC unset (0), so that an edit meets the
+// check it is aimed at rather than that one.
+void unset_data_crc(std::vector<std::uint8_t>& b) {
+  const std::size_t data_end = first_record(b, 0x0F);
+  for (int i = 0; i < 4; ++i) b[data_end + 9 + i] = 0;
+}
+
+// esoc-lam map of `recording`: its exit code and output; no map may be left.
+CliResult map_of(const std::string& recording, const std::string& flags = "") {
+  const std::string out = temp_dir("rosbag2_out") + "/map.pcd";
+  const CliResult r = run_cli("map --backend reference --bag " + recording + " --out " + out + " " + flags);
+  if (r.exit_code != 0) {
+    EXPECT_FALSE(fs::exists(out)) << "a failed run left its map";
+  }
+  return r;
+}
+
+// The fixture edited by `edit`, as a new file.
+std::string edited(const std::string& name, const std::string& as,
+                   const std::function<void(std::vector<std::uint8_t>&)>& edit) {
+  std::vector<std::uint8_t> b = bytes_of(fixture(name));
+  edit(b);
+  const std::string path = temp_dir("rosbag2_edit") + "/" + as;
+  write_bytes(path, b);
+  return path;
+}
+
+TEST(Rosbag2, EveryKindOfRecordingMapsLikeItsFolderOnBothEngines) {
+  const std::string dir = temp_dir("rosbag2_maps");
+  for (const char* engine : {"paper", "hash"}) {
+    const std::string flags = std::string(" --backend reference --engine ") + engine;
+    const CliResult f = run_cli("map --input " + fixture("seq") + " --out " + dir + "/folder.pcd" + flags);
+    ASSERT_EQ(f.exit_code, 0) << f.output;
+    const std::vector<float> folder = read_pcd(dir + "/folder.pcd");
+    ASSERT_GT(folder.size(), 3 * 50u) << engine;
+    std::vector<float> first;
+    for (const char* name : kRecordings) {
+      const std::string out = dir + "/" + name + ".pcd";
+      const CliResult r = run_cli("map --bag " + fixture(name) + " --out " + out + flags);
+      ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
+      const std::vector<float> map = read_pcd(out);
+      EXPECT_TRUE(same_map(folder, map)) << engine << " " << name;
+      // Every storage, compression and byte order decodes the same values.
+      if (first.empty()) first = map;
+      EXPECT_TRUE(same_bits(first, map)) << engine << " " << name;
+    }
+  }
+}
+
+TEST(Rosbag2, CloudsAndPosesDecodeToTheFolderInEitherByteOrder) {
+  const Sequence seq = Sequence::open(fixture("seq"));
+  for (const char* name : {"zstd.mcap", "big_endian.mcap", "sqlite3"}) {
+    ros2::BagSource source({fixture(name), "", "", "", std::nullopt, false});
+    std::size_t n = 0;
+    for (Scan scan; source.next(scan); ++n) {
+      ASSERT_TRUE(same_bits(scan.xyz, seq.load(n))) << name << " " << scan.name;
+      ASSERT_TRUE(scan.pose);
+      EXPECT_LT((scan.pose->matrix() - seq.scan(n).pose.matrix()).cwiseAbs().maxCoeff(), 1e-9) << name << " " << n;
+      EXPECT_NEAR(scan.time, 1000 + seq.scan(n).time, 1e-9);
+    }
+    EXPECT_EQ(n, seq.size()) << name;
+    EXPECT_NE(source.describe().find("mount: /tf_static base_link -> rslidar"), std::string::npos) << source.describe();
+  }
+}
+
+TEST(Rosbag2, TheMountComesFromTfWhenTheRecordingHasNoStaticTransforms) {
+  ros2::BagSource source({fixture("lz4.mcap"), "", "", "", std::nullopt, false});
+  Scan scan;
+  ASSERT_TRUE(source.next(scan));
+  EXPECT_NE(source.describe().find("mount: /tf base_link -> rslidar"), std::string::npos) << source.describe();
+}
+
+TEST(Rosbag2, ATopicMissingOrOfAnotherTypeIsRefusedListingTheTopics) {
+  const CliResult missing = map_of(fixture("zstd.mcap"), "--cloud-topic /points");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("no topic /points (--cloud-topic)"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("/odom [nav_msgs/msg/Odometry]"), std::string::npos) << missing.output;
+  const CliResult wrong = map_of(fixture("sqlite3"), "--cloud-topic /odom");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("topic /odom is nav_msgs/msg/Odometry, expected sensor_msgs/msg/PointCloud2"),
+            std::string::npos)
+      << wrong.output;
+}
+
+TEST(Rosbag2, AFileCutInsideARecordNamesTheByte) {
+  const std::string cut = edited("uncompressed.mcap", "cut.mcap", [](auto& b) { b.resize(b.size() / 2); });
+  const CliResult r = map_of(cut);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("cut.mcap: byte "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("runs past the end of the file"), std::string::npos) << r.output;
+}
+
+TEST(Rosbag2, ARecordLengthPastItsChunkIsRefused) {
+  const std::string bad = edited("uncompressed.mcap", "length.mcap", [](auto& b) {
+    unset_data_crc(b);
+    const std::size_t chunk = first_record(b, 0x06);
+    // The chunk's first inner record: after the chunk's 8+8+8+4 bytes, its
+    // compression string (empty) and its records' length.
+    const std::size_t inner = chunk + 9 + 28 + 4 + 8;
+    for (int i = 0; i < 8; ++i) b[inner + 1 + i] = 0xFF;
+    // Its CRC unset too, so the length is what is met.
+    for (int i = 0; i < 4; ++i) b[chunk + 9 + 24 + i] = 0;
+  });
+  const CliResult r = map_of(bad);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("runs past the chunk's end"), std::string::npos) << r.output;
+}
+
+TEST(Rosbag2, AnUnknownChunkCompressionIsNamed) {
+  const std::string bad = edited("zstd.mcap", "zstx.mcap", [](auto& b) {
+    unset_data_crc(b);
+    const std::size_t chunk = first_record(b, 0x06);
+    ASSERT_EQ(std::string(b.begin() + long(chunk + 9 + 32), b.begin() + long(chunk + 9 + 36)), "zstd");
+    b[chunk + 9 + 35] = 'x';
+  });
+  const CliResult r = map_of(bad);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("chunk compression \"zstx\", expected zstd, lz4 or none"), std::string::npos) << r.output;
+}
+
+TEST(Rosbag2, ACorruptChunkFailsItsCrc) {
+  const auto flip = [](std::vector<std::uint8_t>& b) { b[first_record(b, 0x06) + 200] ^= 0x10; };
+  const std::string data = edited("uncompressed.mcap", "data_crc.mcap", flip);
+  const CliResult d = map_of(data);
+  EXPECT_EQ(d.exit_code, 1);
+  EXPECT_NE(d.output.find("the data section's CRC does not match its bytes"), std::string::npos) << d.output;
+  const std::string chunk = edited("uncompressed.mcap", "chunk_crc.mcap", [&](auto& b) {
+    unset_data_crc(b);
+    flip(b);
+  });
+  const CliResult c = map_of(chunk);
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.output.find("the chunk's CRC does not match its records"), std::string::npos) << c.output;
+}
+
+TEST(Rosbag2, AMessageShorterThanItsFieldsNamesFileTopicIndexAndStamp) {
+  const std::string dir = temp_dir("rosbag2_short") + "/rec";
+  fs::copy(fixture("sqlite3"), dir);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir + "/sqlite3.db3").c_str(), &db), SQLITE_OK);
+  // The third cloud cut inside its fields list.
+  const char* sql =
+      "UPDATE messages SET data = substr(data, 1, 40) WHERE id = (SELECT m.id FROM messages m JOIN topics t ON "
+      "m.topic_id = t.id WHERE t.name = '/rslidar_points' ORDER BY m.timestamp LIMIT 1 OFFSET 2)";
+  EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_close(db);
+  const CliResult r = map_of(dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("sqlite3.db3: /rslidar_points message 2 (stamp 1000.200000000): fields"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("fields has 5 elements of at least 13 bytes, but 4 bytes are left"), std::string::npos)
+      << r.output;
+}
+
+TEST(Rosbag2, MetadataThatIsNotRosbag2sNamesItsLine) {
+  const std::string dir = temp_dir("rosbag2_meta") + "/rec";
+  fs::copy(fixture("split"), dir);
+  {
+    std::ofstream(dir + "/metadata.yaml", std::ios::app) << "  relative_file_paths: [unclosed\n";
+  }
+  const CliResult r = map_of(dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("metadata.yaml: line "), std::string::npos) << r.output;
+  fs::remove(dir + "/split_1.mcap");
+  fs::copy(fixture("split/metadata.yaml"), dir + "/metadata.yaml", fs::copy_options::overwrite_existing);
+  const CliResult gone = map_of(dir);
+  EXPECT_EQ(gone.exit_code, 1);
+  EXPECT_NE(gone.output.find("split_1.mcap: cannot"), std::string::npos) << gone.output;
+}
+
+TEST(Rosbag2, AFolderWithoutMetadataIsReadInSplitOrder) {
+  const std::string dir = temp_dir("rosbag2_nometa") + "/rec";
+  fs::copy(fixture("split"), dir);
+  fs::remove(dir + "/metadata.yaml");
+  const CliResult a = run_cli("map --backend reference --bag " + dir + " --out " + dir + "/../a.pcd");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const CliResult b = run_cli("map --backend reference --bag " + fixture("zstd.mcap") + " --out " + dir + "/../b.pcd");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_TRUE(same_bits(read_pcd(dir + "/../a.pcd"), read_pcd(dir + "/../b.pcd")));
+}
+
+}  // namespace
+}  // namespace esoc::test
