@@ -127,21 +127,24 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(ZLIB REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 add_library(esoc_ros2 STATIC
   ros2/bag_source.cpp
   ros2/cdr.cpp
   ros2/mcap_reader.cpp
   ros2/mcap_storage.cpp
+  ros2/mcap_writer.cpp
   ros2/messages.cpp
   ros2/recording.cpp
+  ros2/run_mcap.cpp
+  ros2/run_messages.cpp
   ros2/sqlite_storage.cpp)
 add_library(esoc::ros2 ALIAS esoc_ros2)
 target_include_directories(esoc_ros2 PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(esoc_ros2 PUBLIC esoc::core esoc::io
-                      PRIVATE SQLite::SQLite3 yaml-cpp ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::LZ4)
+                      PRIVATE SQLite::SQLite3 yaml-cpp PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::DEFLATE)
 
 # The application layer under the command line: inputs (folders, and bags
 # when built with ROS), the outputs checked before any work, the run loop.

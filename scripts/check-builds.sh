@@ -8,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh clang
+scripts/python-tools.sh
 
 variant() {  # name, ctest's -E pattern (or ""), then cmake arguments
   local dir="build-$1" exclude="$2"

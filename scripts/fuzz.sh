@@ -27,7 +27,7 @@ tools=(esoc-lam)
 ros=$(cmake --build "$build" --target help | grep -c ' fuzz_bag$' || true)
 ((ros)) && tools+=(esoc-write-bag)  # for the bag seeds
 if [[ ${#targets[@]} -eq 0 ]]; then
-  targets=(pcd kitti_bin poses world program_file cloud_layout cli_flags)
+  targets=(pcd kitti_bin poses world program_file cloud_layout cli_flags mcap cdr_message)
   ((ros)) && targets+=(bag bag_check ros_message)  # the build has ROS
 fi
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" "${tools[@]}" > "$build/fuzz-build.log" 2>&1 ||

@@ -17,7 +17,7 @@ packages=(cmake g++ make ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers 
           libeigen3-dev libgtest-dev libnanoflann-dev libpng-dev nlohmann-json3-dev
           liblzf-dev
           # rosbag2 recordings and the MCAP output (no ROS 2 library needed)
-          libsqlite3-dev libyaml-cpp-dev zlib1g-dev libzstd-dev liblz4-dev pkg-config
+          libsqlite3-dev libyaml-cpp-dev libzstd-dev liblz4-dev libdeflate-dev pkg-config
           # ROS 1 for --bag and esoc_lam_node, and its tests (a master, rosbag play)
           ros-core libroscpp-dev librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-ros-dev
           libdiagnostic-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-nav-msgs python3-std-srvs

@@ -62,10 +62,13 @@ find_package(SQLite3 REQUIRED)
 add_executable(rosbag2_test rosbag2_test.cpp)
 target_link_libraries(rosbag2_test PRIVATE esoc_test_support esoc::ros2 SQLite::SQLite3 GTest::gtest_main)
 gtest_discover_tests(rosbag2_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_executable(mcap_output_test mcap_output_test.cpp)
+target_link_libraries(mcap_output_test PRIVATE esoc_test_support esoc::ros2 GTest::gtest_main)
+gtest_discover_tests(mcap_output_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command-line tests run the built binary.
 foreach(name cli_test cli_outputs_test cli_bounds_test cli_kill_test cli_registration_test cli_defaults_test cli_sweeps_test
-             registration_convergence_test rosbag2_test)
+             registration_convergence_test rosbag2_test mcap_output_test)
   add_dependencies(${name} esoc-lam)
 endforeach()
 

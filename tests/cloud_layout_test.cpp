@@ -75,14 +75,18 @@ TEST(CloudLayout, AnEmptyCloudDecodesToNoPoints) {
 }
 
 // A billion rows of no points (row_step 0 needs no data): no points, at
-// once, not a loop over every empty row (found by fuzz_ros_message).
+// once, not a loop over every empty row (found by fuzz_ros_message; and for
+// the points' times, by fuzz_cdr_message).
 TEST(CloudLayout, ABillionEmptyRowsDecodeToNoPoints) {
   Built b = build({}, 4, 0, 0, 1, 0, false);
-  b.layout.height = 1u << 30;
+  b.layout.height = 0xFFFFFFFFu;
   b.layout.row_step = 0;
-  std::vector<float> out = {1, 2, 3};
+  b.layout.fields.push_back({"time", 0, static_cast<std::uint8_t>(FieldType::Float32), 1});
+  std::vector<float> out = {1, 2, 3}, times = {4};
   decode_xyz(b.layout, b.data.data(), b.data.size(), out);
   EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(decode_point_times(b.layout, b.data.data(), 0, times));
+  EXPECT_TRUE(times.empty());
 }
 
 TEST(CloudLayout, DataShorterThanRowsTimesHeightIsRefused) {

@@ -12,6 +12,8 @@
 #include "io/pcd.hpp"
 #include "io/sequence.hpp"
 #include "ros2/bag_source.hpp"
+#include "ros2/cdr.hpp"
+#include "ros2/run_messages.hpp"
 #include "support/support.hpp"
 
 namespace esoc::test {
@@ -237,6 +239,81 @@ TEST(Rosbag2, AFolderWithoutMetadataIsReadInSplitOrder) {
   const CliResult b = run_cli("map --backend reference --bag " + fixture("zstd.mcap") + " --out " + dir + "/../b.pcd");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_TRUE(same_bits(read_pcd(dir + "/../a.pcd"), read_pcd(dir + "/../b.pcd")));
+}
+
+// A rosbag2 SQLite file written here (rows through SQLite, messages through
+// the project's CDR writer): the simulated room's scans on /points in frame
+// base_link, each scan's true pose as Odometry on /odom, logged (the order
+// a reader takes them in) `odom_delay_s` after its stamp.
+std::string written_db3(const std::string& dir, const std::string& seq_dir, double odom_delay_s) {
+  const std::string path = dir + "/rec.db3";
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  const char* schema =
+      "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, serialization_format "
+      "TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
+      "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, "
+      "data BLOB NOT NULL);"
+      "INSERT INTO topics VALUES (1, '/points', 'sensor_msgs/msg/PointCloud2', 'cdr', ''),"
+      "(2, '/odom', 'nav_msgs/msg/Odometry', 'cdr', '');";
+  EXPECT_EQ(sqlite3_exec(db, schema, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_stmt* insert = nullptr;
+  sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)", -1, &insert, nullptr);
+  const auto add = [&](int topic, double log_s, const std::vector<std::uint8_t>& data) {
+    sqlite3_bind_int(insert, 1, topic);
+    sqlite3_bind_int64(insert, 2, static_cast<sqlite3_int64>(log_s * 1e9));
+    sqlite3_bind_blob(insert, 3, data.data(), static_cast<int>(data.size()), SQLITE_TRANSIENT);
+    EXPECT_EQ(sqlite3_step(insert), SQLITE_DONE);
+    sqlite3_reset(insert);
+  };
+  sqlite3_exec(db, "BEGIN", nullptr, nullptr, nullptr);
+  const Sequence seq = Sequence::open(seq_dir);
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const double t = 1000 + seq.scan(i).time;
+    add(1, t, ros2::cloud_cdr(seq.load(i), ros2::stamp_of(t), "base_link"));
+    ros2::CdrWriter w;
+    const ros2::Stamp s = ros2::stamp_of(t);
+    w.write(s.sec);
+    w.write(s.nanosec);
+    w.string("odom");
+    w.string("base_link");
+    const Pose3& p = seq.scan(i).pose;
+    const Eigen::Quaterniond q(p.linear());
+    for (const double v : {p.translation().x(), p.translation().y(), p.translation().z(), q.x(), q.y(), q.z(), q.w()})
+      w.write(v);
+    for (int k = 0; k < 36 + 6 + 36; ++k) w.write(0.0);  // covariance, twist, its covariance
+    add(2, t + odom_delay_s, w.data());
+  }
+  sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_finalize(insert);
+  sqlite3_close(db);
+  return path;
+}
+
+// The clouds are read with the odometry in one pass, each waiting for the
+// odometry past its stamp: odometry logged 1 s late (10 clouds ahead) or
+// after every cloud (100 ahead: past the read-ahead, the odometry is read
+// in a pass of its own first) poses every scan as it does in time.
+TEST(Rosbag2, OdometryLoggedLateOrAfterEveryCloudPosesTheScansAlike) {
+  const std::string dir = temp_dir("rosbag2_late");
+  const std::string seq = simulated("rosbag2_late_seq", 100);
+  std::vector<std::vector<Pose3>> runs;
+  for (const double delay : {0.0, 1.0, 1e4}) {
+    const std::string sub = dir + "/" + std::to_string(runs.size());
+    fs::create_directories(sub);
+    ros2::BagSource source({written_db3(sub, seq, delay), "", "", "", std::nullopt, false});
+    std::vector<Pose3> poses;
+    for (Scan scan; source.next(scan);) {
+      ASSERT_TRUE(scan.pose) << scan.name;
+      poses.push_back(*scan.pose);
+    }
+    EXPECT_EQ(poses.size(), 100u) << "odometry " << delay << " s late";
+    EXPECT_EQ(source.counts().odometry, 100u);
+    runs.push_back(poses);
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+      ASSERT_TRUE(runs[r][i].isApprox(runs[0][i], 0)) << "run " << r << " scan " << i;
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "io/pcd.hpp"
 #include "io/poses.hpp"
 #include "io/report.hpp"
+#include "ros2/run_mcap.hpp"
 #include "io/run_record.hpp"
 #include "opencl/backend_factory.hpp"
 
@@ -54,7 +55,7 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   // output can be written, and none is an input.
   recover_outputs(o.out);
   const InputFiles inputs = [&](const auto& each) { opened.for_each_file(each); };
-  check_outputs({{"out", o.out}, {"report", o.report}, {"trajectory", o.trajectory}}, inputs);
+  check_outputs({{"out", o.out}, {"report", o.report}, {"trajectory", o.trajectory}, {"mcap", o.mcap}}, inputs);
   sweep_stale_temporaries(journal_path(o.out));
   if (!o.snapshot_dir.empty()) check_snapshot_dir(o.snapshot_dir, inputs);
   const std::unique_ptr<ScanSource> scans = opened.scans(o.max_scans);
@@ -79,12 +80,15 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   std::optional<PoseWriter> trajectory_out;
   if (!o.trajectory.empty())
     trajectory_out.emplace(outputs.open(o.trajectory), o.trajectory_format == "tum" ? PoseFormat::Tum : PoseFormat::Kitti);
+  std::optional<ros2::McapRun> mcap_out;
+  if (!o.mcap.empty()) mcap_out.emplace(outputs.open(o.mcap), result.device);
   std::set<std::string> snapshots;
 
   SummaryBuilder totals;
   RunRecord record;
   Progress progress("map", source.size().value_or(0));
   std::size_t mapped = 0;
+  double last_stamp = 0;
   for (; more; more = source.next(scan)) {
     ScanRecord r;
     try {
@@ -98,10 +102,15 @@ MapRunResult run_mapping(const MapRunOptions& o) {
     record.outcomes.add(r.outcome);
     if (report_out) report_out->add(r);
     if (trajectory_out) trajectory_out->add(scan.time, r.pose);  // the pose the pipeline ran the scan on
+    // An MCAP is stamped at the scans' times; a folder's without them, at 10 Hz.
+    const double stamp = std::max(0.0, scan.has_time ? scan.time : 0.1 * double(scan.index));
+    if (mcap_out) mcap_out->add_scan(stamp, r);
+    last_stamp = stamp;
     if (maps(r.outcome) && o.snapshot_every && ++mapped % o.snapshot_every == 0) {
       const std::string name = snapshot_name(o.snapshot_dir, scan.index);
       outputs.write(name, [&](std::ostream& out) { write_pcd(out, pipeline.map(frame)); });
       snapshots.insert(name);
+      if (mcap_out) mcap_out->add_map(stamp, pipeline.map(Frame::World));
     }
     progress.update(scan.index + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
   }
@@ -126,6 +135,10 @@ MapRunResult run_mapping(const MapRunOptions& o) {
   }
   if (report_out) report_out->finish(result.summary, source.skipped());
   outputs.write(o.out, [&](std::ostream& out) { write_pcd(out, map, record_comments(record)); });
+  if (mcap_out) {
+    mcap_out->add_map(last_stamp, frame == Frame::World ? map : pipeline.map(Frame::World));
+    mcap_out->finish();
+  }
   if (!o.snapshot_dir.empty())  // the previous run's snapshots go with its set
     for (const auto& old : previous_snapshots(o.snapshot_dir))
       if (!snapshots.count(old)) outputs.remove_at_commit(old);

@@ -18,7 +18,7 @@ namespace esoc::app {
 
 struct MapRunOptions {
   InputSpec input;
-  std::string out, report, trajectory;  // report and trajectory: empty for none
+  std::string out, report, trajectory, mcap;  // all but out: empty for none
   std::string trajectory_format = "kitti";  // kitti or tum
   std::string backend = "opencl";           // a backend_factory name
   std::string frame = "world";              // world or lidar

@@ -102,6 +102,7 @@ int run_map(const std::vector<std::string>& tokens) {
   o.out = app::output_path("out", args.required("out"));
   o.report = app::output_path("report", args.text("report", ""), app::Stream::Allowed);
   o.trajectory = app::output_path("trajectory", args.text("trajectory", ""), app::Stream::Allowed);
+  o.mcap = app::output_path("mcap", args.text("mcap", ""));
   o.trajectory_format = args.text("trajectory-format", "kitti");
   if (o.trajectory_format != "kitti" && o.trajectory_format != "tum")
     throw UsageError("--trajectory-format: expected kitti or tum, found '" + o.trajectory_format + "'");

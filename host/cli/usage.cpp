@@ -17,16 +17,19 @@ commands:
 esoc-lam map --input DIR | --bag FILE --out MAP.pcd [options]
   --input DIR            KITTI sequence (velodyne/*.bin + poses.txt) or PCD
                          scans (DIR/scans/*.pcd or DIR/*.pcd) with a pose file
-  --bag FILE             a ROS 1 bag: sensor_msgs/PointCloud2 scans, each posed
-                         by the nav_msgs/Odometry interpolated at its stamp
+  --bag PATH             a ROS 1 bag, or a ROS 2 recording (a rosbag2 folder,
+                         .mcap or .db3): PointCloud2 scans, each posed by the
+                         Odometry interpolated at its stamp
   --cloud-topic T        default: the bag's only PointCloud2 topic
   --odom-topic T         default: the bag's only Odometry topic
   --imu-topic T          take the heading from sensor_msgs/Imu (default: none)
   --lidar-mount X,Y,Z,ROLL,PITCH,YAW   the LiDAR on base_link (m, degrees);
-                         default: the bag's /tf_static
+                         default: the bag's /tf_static (a ROS 2 one's /tf without it)
   --out MAP.pcd          the map, binary PCD (x y z float32), written atomically
   --report R.json        per-scan report: outcome, drops, voxels, latency, device times ('-': stdout)
   --trajectory FILE      the pose each scan was mapped with, one line per scan ('-': stdout)
+  --mcap FILE            the run as a ROS 2 MCAP (Foxglove, ros2 bag play): the map,
+                         each scan's pose, /tf, the path, per-scan /diagnostics
   --trajectory-format kitti|tum   default kitti (TUM: the scan's time, else its index)
   --frame world|lidar    map frame: world (default) or the last scan's LiDAR frame
   --backend opencl|reference   default opencl

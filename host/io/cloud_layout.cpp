@@ -151,6 +151,7 @@ bool decode_point_times(const CloudLayout& layout, const std::uint8_t* data, dou
                                 std::to_string(bytes) + " bytes is past point_step " + std::to_string(layout.point_step));
   const bool swap = layout.is_bigendian != host_is_big_endian();
   times.resize(std::size_t(layout.width) * layout.height);
+  if (times.empty()) return true;  // no points: not a billion empty rows either
   std::size_t k = 0;
   for (std::uint32_t row = 0; row < layout.height; ++row) {
     const std::uint8_t* p = data + std::size_t(row) * layout.row_step + field->offset;

@@ -41,6 +41,11 @@ Pose3 checked_pose(double x, double y, double z, double qx, double qy, double qz
 RecordedPoses::RecordedPoses(std::optional<Pose3> mount, bool odometry, bool imu, std::string frames_from)
     : given_(std::move(mount)), has_odometry_(odometry), has_imu_(imu), frames_from_(std::move(frames_from)) {}
 
+bool RecordedPoses::mount_known(const std::string& cloud_frame) const {
+  return mount_ || given_ || (!odometry.empty() && cloud_frame == base_frame) ||
+         (!odometry.empty() && frames.find(base_frame, cloud_frame));
+}
+
 std::optional<Pose3> RecordedPoses::at(double time, const std::string& cloud_frame, const std::string& name) {
   if (!has_odometry_) return std::nullopt;
   if (!mount_) {

@@ -38,7 +38,12 @@ class RecordedPoses {
   // frames do not link the cloud's frame to the odometry's child.
   std::optional<Pose3> at(double time, const std::string& cloud_frame, const std::string& name);
 
+  // Whether at() can resolve the mount for a cloud in `cloud_frame` from
+  // what it holds now (given, the odometry's own frame, or linked by `frames`).
+  bool mount_known(const std::string& cloud_frame) const;
+
   bool has_odometry() const { return has_odometry_; }
+  bool has_imu() const { return has_imu_; }
   const std::string& mount_from() const { return mount_from_; }  // empty before the first cloud
 
  private:

@@ -1,5 +1,6 @@
 #include "ros2/bag_source.hpp"
 
+#include <deque>
 #include <stdexcept>
 
 #include "io/cloud_layout.hpp"
@@ -11,23 +12,42 @@
 namespace esoc::ros2 {
 namespace {
 
+// Clouds read ahead of the odometry that poses them, at most: beyond, the
+// tracks are read in a pass of their own first (a recording whose odometry
+// or mount comes long after its clouds).
+constexpr std::size_t kMostAhead = 64;
+
 Pose3 pose_of(const PoseValues& p, const char* position, const char* rotation) {
   return checked_pose(p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw, position, rotation);
 }
 
 }  // namespace
 
+// One pass over the recording reads the clouds and the messages that pose
+// them together, so that each chunk is decompressed once: a cloud waits in
+// `ahead` until the odometry (and IMU) has passed its stamp and its mount is
+// known, then is posed exactly as with every message read first.
 struct BagSource::Impl {
   explicit Impl(const RecordingOptions& o) : options(o), recording(o.path) {}
+
+  struct Ahead {
+    Scan scan;
+    std::string frame;
+    Header header;
+    std::size_t index;
+  };
 
   RecordingOptions options;
   Recording recording;
   std::size_t limit = 0;
   std::string cloud_topic, odom_topic, imu_topic, tf_topic;
   std::optional<RecordedPoses> poses;
+  bool tracks_complete = false;  // every posing message read: clouds alone are read
+  bool at_end = false;           // this pass has read its last message
   RecordingCounts counts;
-  std::size_t yielded = 0;
-  double last_stamp = 0;
+  std::size_t tf_index = 0, decided = 0, yielded = 0;
+  double last_stamp = 0, decided_stamp = 0;
+  std::deque<Ahead> ahead;
 
   // "FILE: TOPIC message N (stamp S)".
   std::string name(const std::string& topic, std::size_t index, const Header& h) const {
@@ -40,47 +60,137 @@ struct BagSource::Impl {
                                "\", expected cdr");
   }
 
-  // One pass over the odometry, IMU and transform topics.
-  void read_tracks() {
+  std::set<std::string> track_topics() const {
     std::set<std::string> topics;
     for (const std::string* t : {&odom_topic, &imu_topic, &tf_topic})
       if (!t->empty()) topics.insert(*t);
-    if (topics.empty()) return;
-    recording.start(topics);
-    RecordedPoses& p = *poses;
-    std::size_t tf_index = 0;
-    for (StoredMessage m; recording.next(m);) {
-      const std::string& topic = *m.topic;
-      Header h;
-      const std::size_t index = topic == odom_topic ? counts.odometry : topic == imu_topic ? counts.imu : tf_index;
-      try {
-        if (topic == tf_topic) {
-          for (const Transform& t : decode_tf(m.data, m.size, h)) {
-            h = t.header;
-            p.frames.add(t.header.frame_id, t.child_frame_id,
-                         pose_of(t.transform, "transform.translation", "transform.rotation"));
-          }
-          ++tf_index;
-          continue;
+    return topics;
+  }
+
+  void reset_tracks() {
+    poses.emplace(options.mount, !odom_topic.empty(), !imu_topic.empty(), tf_topic.empty() ? "/tf_static" : tf_topic);
+    counts.odometry = counts.imu = tf_index = 0;
+    tracks_complete = false;
+  }
+
+  // An odometry, IMU or transform message into the tracks and frames.
+  void add_track_message(const StoredMessage& m) {
+    const std::string& topic = *m.topic;
+    Header h;
+    const std::size_t index = topic == odom_topic ? counts.odometry : topic == imu_topic ? counts.imu : tf_index;
+    try {
+      if (topic == tf_topic) {
+        for (const Transform& t : decode_tf(m.data, m.size, h)) {
+          h = t.header;
+          poses->frames.add(t.header.frame_id, t.child_frame_id,
+                            pose_of(t.transform, "transform.translation", "transform.rotation"));
         }
-        Pose3 pose;
-        if (topic == odom_topic) {
-          const Odometry o = decode_odometry(m.data, m.size, h);
-          pose = pose_of(o.pose, "pose.pose.position", "pose.pose.orientation");
-          if (counts.odometry == 0) p.base_frame = o.child_frame_id;
-        } else {
-          const Imu i = decode_imu(m.data, m.size, h);
-          pose = checked_rotation(i.orientation.qx, i.orientation.qy, i.orientation.qz, i.orientation.qw, "orientation");
-        }
-        PoseTrack& track = topic == odom_topic ? p.odometry : p.imu;
-        if (!track.add(h.seconds(), pose))
-          throw std::invalid_argument("its stamp is not after the previous message's (" +
-                                      std::to_string(track.last_time()) + " s): stamps must increase");
-        ++(topic == odom_topic ? counts.odometry : counts.imu);
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(name(topic, index, h) + ": " + e.what());
+        ++tf_index;
+        return;
       }
+      Pose3 pose;
+      if (topic == odom_topic) {
+        const Odometry o = decode_odometry(m.data, m.size, h);
+        pose = pose_of(o.pose, "pose.pose.position", "pose.pose.orientation");
+        if (counts.odometry == 0) poses->base_frame = o.child_frame_id;
+      } else {
+        const PoseValues q = decode_imu(m.data, m.size, h).orientation;
+        pose = checked_rotation(q.qx, q.qy, q.qz, q.qw, "orientation");
+      }
+      PoseTrack& track = topic == odom_topic ? poses->odometry : poses->imu;
+      if (!track.add(h.seconds(), pose))
+        throw std::invalid_argument("its stamp is not after the previous message's (" +
+                                    std::to_string(track.last_time()) + " s): stamps must increase");
+      ++(topic == odom_topic ? counts.odometry : counts.imu);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(name(topic, index, h) + ": " + e.what());
     }
+  }
+
+  // Every posing message, in a pass of its own.
+  void read_tracks() {
+    reset_tracks();
+    if (!track_topics().empty()) {
+      recording.start(track_topics());
+      for (StoredMessage m; recording.next(m);) add_track_message(m);
+    }
+    tracks_complete = true;
+  }
+
+  // A pass from the first cloud (clouds alone when the tracks are complete).
+  void start_pass() {
+    ahead.clear();
+    at_end = false;
+    counts.clouds = counts.unbracketed = decided = yielded = 0;
+    last_stamp = decided_stamp = 0;
+    if (!tracks_complete) reset_tracks();
+    std::set<std::string> topics = tracks_complete ? std::set<std::string>{} : track_topics();
+    topics.insert(cloud_topic);
+    recording.start(topics);
+  }
+
+  // The next message of the pass: a cloud read ahead, or a posing message
+  // added. False at the pass's end.
+  bool pull() {
+    StoredMessage m;
+    if (!recording.next(m)) {
+      at_end = true;
+      tracks_complete = true;
+      return false;
+    }
+    if (*m.topic != cloud_topic) {
+      add_track_message(m);
+      return true;
+    }
+    const std::size_t index = counts.clouds++;
+    Ahead a;
+    a.index = index;
+    try {
+      const Cloud cloud = decode_cloud(m.data, m.size, a.header);
+      const double t = a.header.seconds();
+      if (index > 0 && !(t > last_stamp))
+        throw std::invalid_argument("its stamp is not after the previous cloud's (" + std::to_string(last_stamp) +
+                                    " s): stamps must increase");
+      last_stamp = t;
+      decode_xyz(cloud.layout, cloud.data, cloud.size, a.scan.xyz);
+      decode_point_times(cloud.layout, cloud.data, t, a.scan.point_times);
+      a.scan.time = t;
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(name(cloud_topic, index, a.header) + ": " + e.what());
+    }
+    a.frame = a.header.frame_id;
+    ahead.push_back(std::move(a));
+    return true;
+  }
+
+  // Whether every message that decides the cloud's pose has been read.
+  bool decidable(const Ahead& a) const {
+    if (at_end || tracks_complete || !poses->has_odometry()) return true;
+    const double t = a.scan.time;
+    const auto passed = [t](const PoseTrack& track) {
+      return !track.empty() && (track.last_time() >= t || t < track.first_time());
+    };
+    if (!passed(poses->odometry) || (poses->has_imu() && !passed(poses->imu))) return false;
+    return poses->mount_known(a.frame);
+  }
+
+  // Too far ahead: the tracks in a pass of their own, then this pass again
+  // from the first cloud not yet decided.
+  void read_tracks_first() {
+    const std::size_t skip = decided;
+    const double stamp = decided_stamp;
+    const RecordingCounts kept = counts;
+    read_tracks();
+    ahead.clear();
+    at_end = false;
+    recording.start({cloud_topic});
+    for (std::size_t i = 0; i < skip; ++i) {
+      StoredMessage m;
+      recording.next(m);
+    }
+    counts.clouds = skip;
+    counts.unbracketed = kept.unbracketed;
+    last_stamp = stamp;
   }
 };
 
@@ -99,21 +209,14 @@ BagSource::BagSource(const RecordingOptions& options, std::size_t limit) : impl_
   for (const char* tf : {"/tf_static", "/tf"})
     if (s.tf_topic.empty() && topics.count(tf) && topics.at(tf) == kTfType) s.tf_topic = tf;
   for (const std::string* t : {&s.cloud_topic, &s.odom_topic, &s.imu_topic, &s.tf_topic}) s.require_cdr(*t);
-  s.poses.emplace(options.mount, !s.odom_topic.empty(), !s.imu_topic.empty(), s.tf_topic.empty() ? "/tf_static" : s.tf_topic);
-  s.read_tracks();
-  rewind();
+  s.start_pass();
 }
 
 BagSource::~BagSource() = default;
 
 void BagSource::limit_to(std::size_t limit) { impl_->limit = limit; }
 
-void BagSource::rewind() {
-  Impl& s = *impl_;
-  s.recording.start({s.cloud_topic});
-  s.counts.clouds = s.counts.unbracketed = s.yielded = 0;
-  s.last_stamp = 0;
-}
+void BagSource::rewind() { impl_->start_pass(); }
 
 std::string BagSource::describe() const {
   const Impl& s = *impl_;
@@ -139,32 +242,29 @@ std::optional<std::size_t> BagSource::size() const {
 bool BagSource::next(Scan& scan) {
   throw_if_interrupted();
   Impl& s = *impl_;
-  for (StoredMessage m; !(s.limit && s.yielded == s.limit) && s.recording.next(m);) {
-    const std::size_t index = s.counts.clouds++;
-    Header h;
-    std::string name;
-    try {
-      const Cloud cloud = decode_cloud(m.data, m.size, h);
-      name = message_name(s.cloud_topic, index, h.sec, h.nanosec);
-      const double t = h.seconds();
-      if (index > 0 && !(t > s.last_stamp))
-        throw std::invalid_argument("its stamp is not after the previous cloud's (" + std::to_string(s.last_stamp) +
-                                    " s): stamps must increase");
-      s.last_stamp = t;
-      decode_xyz(cloud.layout, cloud.data, cloud.size, scan.xyz);
-      decode_point_times(cloud.layout, cloud.data, t, scan.point_times);
-      scan.pose = s.poses->at(t, h.frame_id, s.name(s.cloud_topic, index, h));
-      if (!scan.pose && s.poses->has_odometry()) {
-        ++s.counts.unbracketed;
-        continue;
-      }
-      scan.time = t;
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(s.name(s.cloud_topic, index, h) + ": " + e.what());
+  while (!(s.limit && s.yielded == s.limit)) {
+    while ((s.ahead.empty() || !s.decidable(s.ahead.front())) && !s.at_end) {
+      if (s.ahead.size() > kMostAhead) s.read_tracks_first();
+      s.pull();
     }
-    scan.index = s.yielded++;
+    if (s.ahead.empty()) return false;
+    Impl::Ahead& a = s.ahead.front();
+    ++s.decided;
+    s.decided_stamp = a.scan.time;
+    std::optional<Pose3> pose = s.poses->at(a.scan.time, a.frame, s.name(s.cloud_topic, a.index, a.header));
+    if (!pose && s.poses->has_odometry()) {
+      ++s.counts.unbracketed;
+      s.ahead.pop_front();
+      continue;
+    }
+    scan.xyz = std::move(a.scan.xyz);
+    scan.point_times = std::move(a.scan.point_times);
+    scan.pose = pose;
+    scan.time = a.scan.time;
     scan.has_time = true;
-    scan.name = name;
+    scan.index = s.yielded++;
+    scan.name = message_name(s.cloud_topic, a.index, a.header.sec, a.header.nanosec);
+    s.ahead.pop_front();
     return true;
   }
   return false;

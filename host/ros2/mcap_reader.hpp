@@ -70,6 +70,7 @@ class McapReader {
   std::map<std::uint16_t, std::pair<std::string, std::string>> schemas_;  // id -> name, encoding
   std::map<std::uint16_t, McapChannel> channels_;
   std::map<std::uint64_t, std::set<std::uint16_t>> chunk_channels_;  // chunk offset -> its channels
+  std::set<std::uint64_t> verified_;  // the chunks whose CRC has been checked
   std::set<std::uint16_t> wanted_;
   // The walk: the next top-level record, and inside the current chunk.
   std::uint64_t at_ = 0;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include <sqlite3.h>
@@ -91,10 +92,9 @@ class SqliteStorage final : public Storage {
   std::optional<std::size_t> count(const std::string& topic) const override {
     const auto id = ids_.find(topic);
     if (id == ids_.end()) return 0;
-    sqlite3_stmt* q = prepare("SELECT COUNT(*) FROM messages WHERE topic_id = " + std::to_string(id->second));
-    const std::size_t n = step(q) ? static_cast<std::size_t>(sqlite3_column_int64(q, 0)) : 0;
-    sqlite3_finalize(q);
-    return n;
+    const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> q(
+        prepare("SELECT COUNT(*) FROM messages WHERE topic_id = " + std::to_string(id->second)), sqlite3_finalize);
+    return step(q.get()) ? static_cast<std::size_t>(sqlite3_column_int64(q.get(), 0)) : 0;
   }
 
  private:

@@ -11,8 +11,8 @@ endif()
 # Coverage for libFuzzer where inputs are parsed (the I/O and command-line
 # libraries, the parameter table, the program envelope), not in the
 # algorithm the other tests run.
-set(targets pcd kitti_bin poses world program_file cloud_layout cli_flags)
-set(instrumented esoc_io esoc_cli_support)
+set(targets pcd kitti_bin poses world program_file cloud_layout cli_flags mcap cdr_message)
+set(instrumented esoc_io esoc_cli_support esoc_ros2)
 if(TARGET esoc_ros)  # the bag reader, when built with ROS
   list(APPEND targets bag bag_check ros_message)
   list(APPEND instrumented esoc_ros)
@@ -45,6 +45,8 @@ target_link_libraries(fuzz_world PRIVATE esoc::io)
 target_link_libraries(fuzz_program_file PRIVATE esoc::opencl)
 target_link_libraries(fuzz_cloud_layout PRIVATE esoc::io)
 target_link_libraries(fuzz_cli_flags PRIVATE esoc::cli_support)
+target_link_libraries(fuzz_mcap PRIVATE esoc::ros2)
+target_link_libraries(fuzz_cdr_message PRIVATE esoc::ros2)
 if(TARGET esoc_ros)
   target_link_libraries(fuzz_bag PRIVATE esoc::ros)
   target_link_libraries(fuzz_bag_check PRIVATE esoc::ros)

@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
 """Regenerates the rosbag2 fixtures in this folder with writers esoc-lam did
 not write: `rosbags` (its CDR serializer, its sqlite3 and MCAP storages) and
-`mcap` (its chunked writer, zstd and lz4). pip install rosbags mcap.
+`mcap` (its chunked writer, zstd and lz4), both in scripts/python-tools.sh's
+venv:
 
-    tests/data/rosbag2/make.py build/host/esoc-lam
+    scripts/python-tools.sh && .venv-tools/bin/python3 tests/data/rosbag2/make.py build/host/esoc-lam
 
 One simulated drive (seq/: `esoc-lam simulate --scans 8 --seed 4`, every
 24th point kept) as each kind of recording: PointCloud2 on /rslidar_points
 (intensity, x, y, z, ring, padded to 24 bytes a point; frame rslidar),
 Odometry on /odom at each cloud's stamp (child base_link), the LiDAR's mount
 base_link -> rslidar on /tf_static (on /tf in lz4.mcap). Stamps are the
-sequence's times plus 1000 s, as esoc-write-bag stamps a ROS 1 bag.
+sequence's times plus 1000 s, as esoc-write-bag stamps a ROS 1 bag. It
+also writes the seeds of the fuzz targets fuzz_mcap and fuzz_cdr_message
+(tests/fuzz/seeds/), from the first two scans' first four points.
 """
 import math
 import os
@@ -216,10 +219,52 @@ def write_split(path, msgs):
     (path / "metadata.yaml").write_text(yaml.safe_dump(info, sort_keys=False))
 
 
+def fuzz_seeds(seq):
+    """Small inputs for tests/fuzz: MCAP files of two scans of 4 points,
+    and each message type's CDR in both byte orders after a byte for its type."""
+    root = HERE.parent.parent / "fuzz" / "seeds"
+    thin = HERE / "thin"
+    shutil.rmtree(thin, ignore_errors=True)
+    shutil.copytree(seq, thin)
+    for bin_path in sorted((thin / "velodyne").glob("*.bin")):
+        np.fromfile(bin_path, dtype="<f4").reshape(-1, 4)[:4].tofile(bin_path)
+    for i in range(2, 8):
+        (thin / "velodyne" / ("%06d.bin" % i)).unlink()
+    for name in ("times.txt", "poses.txt"):
+        (thin / name).write_text("\n".join((thin / name).read_text().splitlines()[:2]) + "\n")
+    mcap_dir = root / "mcap"
+    shutil.rmtree(mcap_dir, ignore_errors=True)
+    mcap_dir.mkdir(parents=True)
+    msgs = messages(thin)
+    for name, compression, chunked in (("zstd", CompressionType.ZSTD, True), ("lz4", CompressionType.LZ4, True),
+                                       ("none", CompressionType.NONE, True),
+                                       ("unchunked", CompressionType.NONE, False)):
+        write_mcap(mcap_dir / (name + ".mcap"), msgs, compression, chunked)
+    write_mcap(mcap_dir / "no_summary.mcap", msgs, CompressionType.NONE, chunk_size=256)
+    cut_at_data_end(mcap_dir / "no_summary.mcap")
+    cdr_dir = root / "cdr_message"
+    shutil.rmtree(cdr_dir, ignore_errors=True)
+    cdr_dir.mkdir(parents=True)
+    kind = {CLOUD_TYPE: 0, ODOM_TYPE: 1, "sensor_msgs/msg/Imu": 2, TF_TYPE: 3}
+    for order, big in (("le", False), ("be", True)):
+        for topic, msgtype, _, data in messages(thin, big_endian=big)[:3]:
+            (cdr_dir / ("%s-%s.bin" % (msgtype.split("/")[-1], order))).write_bytes(bytes([kind[msgtype]]) + bytes(data))
+        imu = T["sensor_msgs/msg/Imu"](
+            header=header(0.0, "imu"), orientation=T["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0),
+            orientation_covariance=np.zeros(9), angular_velocity=T["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0),
+            angular_velocity_covariance=np.zeros(9),
+            linear_acceleration=T["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=9.8),
+            linear_acceleration_covariance=np.zeros(9))
+        (cdr_dir / ("Imu-%s.bin" % order)).write_bytes(
+            bytes([2]) + bytes(TS.serialize_cdr(imu, "sensor_msgs/msg/Imu", little_endian=not big)))
+    shutil.rmtree(thin)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: make.py PATH/TO/esoc-lam")
     seq = simulate(sys.argv[1])
+    fuzz_seeds(seq)
     msgs = messages(seq)
     write_rosbags(HERE / "sqlite3", msgs, StoragePlugin.SQLITE3)
     write_rosbags(HERE / "mcap", msgs, StoragePlugin.MCAP)
