@@ -78,6 +78,7 @@ add_library(esoc_io STATIC
   io/poses.cpp
   io/recorded_poses.cpp
   io/recorded_topics.cpp
+  io/recording_source.cpp
   io/report.cpp
   io/run_record.cpp
   io/sequence.cpp

@@ -27,16 +27,6 @@ const char* const kRecordings[] = {"sqlite3",           "mcap",           "zstd.
 
 std::string fixture(const std::string& name) { return test_data("rosbag2/" + name); }
 
-// The recording's poses pass through quaternions and the mount, the
-// folder's do not: a map point may differ by a few ulp (as with ROS 1 bags).
-::testing::AssertionResult same_map(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(std::fabs(a[i] - b[i]) <= 2e-6f))
-      return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " vs " << b[i];
-  return ::testing::AssertionSuccess();
-}
-
 std::vector<std::uint8_t> bytes_of(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -101,7 +91,7 @@ TEST(Rosbag2, EveryKindOfRecordingMapsLikeItsFolderOnBothEngines) {
       const CliResult r = run_cli("map --bag " + fixture(name) + " --out " + out + flags);
       ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
       const std::vector<float> map = read_pcd(out);
-      EXPECT_TRUE(same_map(folder, map)) << engine << " " << name;
+      EXPECT_TRUE(same_map_to_rounding(folder, map)) << engine << " " << name;
       // Every storage, compression and byte order decodes the same values.
       if (first.empty()) first = map;
       EXPECT_TRUE(same_bits(first, map)) << engine << " " << name;
@@ -239,6 +229,19 @@ TEST(Rosbag2, AFolderWithoutMetadataIsReadInSplitOrder) {
   const CliResult b = run_cli("map --backend reference --bag " + fixture("zstd.mcap") + " --out " + dir + "/../b.pcd");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_TRUE(same_bits(read_pcd(dir + "/../a.pcd"), read_pcd(dir + "/../b.pcd")));
+}
+
+TEST(Rosbag2, EvaluateAndRenderReadTheRecordingAgainFromTheMapsRecord) {
+  const std::string dir = temp_dir("rosbag2_evaluate");
+  const CliResult m = run_cli("map --backend reference --engine hash --bag " + fixture("split") + " --out " + dir +
+                              "/map.pcd");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  const CliResult e = run_cli("evaluate " + dir + "/map.pcd --out " + dir + "/q.json");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("observed surface"), std::string::npos) << e.output;  // the recording's scans re-read
+  const CliResult r = run_cli("render " + dir + "/map.pcd --out " + dir + "/map.png");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("with the trajectory"), std::string::npos) << r.output;
 }
 
 // A rosbag2 SQLite file written here (rows through SQLite, messages through

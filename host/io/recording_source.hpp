@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/pose.hpp"
 #include "core/scan_source.hpp"
@@ -38,6 +40,14 @@ class RecordingSource : public ScanSource {
   virtual const RecordingCounts& counts() const = 0;
   virtual const std::string& cloud_topic() const = 0;
   virtual const std::string& odom_topic() const = 0;  // empty: none (registration alone)
+
+  // The clouds no odometry (or IMU) message brackets on both sides.
+  std::vector<std::pair<std::string, std::size_t>> skipped() const override;
+
+ protected:
+  // "KIND, N clouds on T, M odometry on O[, K IMU on I][; mount: HOW];
+  // skipped (no odometry on both sides) S": describe() for both kinds.
+  std::string description(const char* kind, const std::string& imu_topic, const std::string& mount_from) const;
 };
 
 }  // namespace esoc

@@ -167,18 +167,7 @@ void BagSource::rewind() {
 }
 
 std::string BagSource::describe() const {
-  const Impl& s = *impl_;
-  std::string d = "bag, " + std::to_string(s.counts.clouds) + " clouds on " + s.cloud_topic;
-  if (s.odom_topic.empty()) d += ", no odometry";
-  else d += ", " + std::to_string(s.counts.odometry) + " odometry on " + s.odom_topic;
-  if (!s.imu_topic.empty()) d += ", " + std::to_string(s.counts.imu) + " IMU on " + s.imu_topic;
-  if (!s.poses->mount_from().empty()) d += "; mount: " + s.poses->mount_from();
-  d += "; skipped (no odometry on both sides) " + std::to_string(s.counts.unbracketed);
-  return d;
-}
-
-std::vector<std::pair<std::string, std::size_t>> BagSource::skipped() const {
-  return {{"no_odometry_on_both_sides", impl_->counts.unbracketed}};
+  return description("bag", impl_->imu_topic, impl_->poses->mount_from());
 }
 
 std::optional<std::size_t> BagSource::size() const {

@@ -46,7 +46,6 @@ class BagSource final : public RecordingSource {
   std::string describe() const override;
   std::optional<std::size_t> size() const override;
   bool next(Scan& scan) override;
-  std::vector<std::pair<std::string, std::size_t>> skipped() const override;
 
   const BagCounts& counts() const override;
   const std::string& cloud_topic() const override;

@@ -23,8 +23,12 @@ namespace {
 using namespace mcap;
 
 // No writer makes chunks near this (rosbag2's are about 1 MB, the mcap
-// library's 4 MB); a larger size is a corrupt length, refused before allocating.
-constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(1) << 30;
+// library's 4 MB); a larger size is a corrupt length, refused before
+// allocating, as a ROS 1 bag's chunk over it is.
+constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(256) << 20;
+// LZ4 expands a block by at most 255 times (a match of 255-byte length
+// codes); more claimed from so few bytes is a corrupt size.
+constexpr std::uint64_t kMostLz4Ratio = 255;
 
 // MCAP's CRC-32 (zlib's polynomial), by libdeflate: carry-less multiply,
 // 2.4 times zlib's speed here, and the CRCs cover every byte read.
@@ -297,6 +301,9 @@ void McapReader::load_chunk(std::uint64_t at, const std::uint8_t* body, std::uin
       fail(at, "a zstd chunk of " + std::to_string(n) + " bytes, its record says " + std::to_string(size));
     chunk_data_ = chunk_.data();
   } else if (compression == "lz4") {
+    if (size > kMostLz4Ratio * stored + 64)
+      fail(at, "an lz4 chunk of " + std::to_string(stored) + " bytes says it holds " + std::to_string(size) +
+                   ", more than lz4 can expand them to");
     chunk_.resize(size);
     LZ4F_dctx* dctx = nullptr;
     if (LZ4F_isError(LZ4F_createDecompressionContext(&dctx, LZ4F_VERSION))) fail(at, "no LZ4 context");

@@ -47,17 +47,6 @@ Pose3 mount() {
   return m;
 }
 
-// The same map to the rounding of the poses: the bag's poses pass through
-// quaternions and the mount (base_link * base_T_lidar), the folder's do not,
-// so a pose may differ in its last bit and a map point by a few ulp.
-::testing::AssertionResult same_map(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(std::fabs(a[i] - b[i]) <= 2e-6f))
-      return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " vs " << b[i];
-  return ::testing::AssertionSuccess();
-}
-
 // The first `scans` of the simulated sequence (0: all) written as a bag.
 std::string written(const std::string& name, const BagWriting& w, std::size_t scans = 0) {
   const std::string path = temp_dir(name) + "/seq.bag";
@@ -86,7 +75,7 @@ TEST(BagSource, Float64CloudsWithExtraFieldsMapLikeTheFolderOnBothEngines) {
   for (const char* flags : {"--backend reference --max-scans 120", "--backend reference --max-scans 120 --engine hash"}) {
     const auto [folder, from_bag] = both_maps(bag, flags);
     EXPECT_FALSE(folder.empty());
-    EXPECT_TRUE(same_map(folder, from_bag)) << flags;
+    EXPECT_TRUE(same_map_to_rounding(folder, from_bag)) << flags;
   }
 }
 
@@ -107,7 +96,7 @@ TEST(BagSource, TheSameDriveAsARos1BagAndAsRosbag2sMapsAlike) {
       const CliResult b = run_cli("map --bag " + test_data(std::string("rosbag2/") + recording) + " --out " + dir +
                                   "/ros2.pcd" + flags);
       ASSERT_EQ(b.exit_code, 0) << b.output;
-      EXPECT_TRUE(same_map(ros1, read_pcd(dir + "/ros2.pcd"))) << engine << " " << recording;
+      EXPECT_TRUE(same_map_to_rounding(ros1, read_pcd(dir + "/ros2.pcd"))) << engine << " " << recording;
     }
   }
 }

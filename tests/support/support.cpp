@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -85,6 +86,14 @@ template <class T>
       return r << " (quadrant " << q + 1 << ")";
   }
   return same_prefix("map points", a.map, b.map, 0, 3 * std::size_t{c[ESOC_C_MAP_SIZE]});
+}
+
+::testing::AssertionResult same_map_to_rounding(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::fabs(a[i] - b[i]) <= 2e-6f))
+      return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " vs " << b[i];
+  return ::testing::AssertionSuccess();
 }
 
 ::testing::AssertionResult same_bits(const std::vector<float>& a, const std::vector<float>& b) {

@@ -43,6 +43,11 @@ StageBuffers run_scan_stages(PaperBackend& backend, const std::vector<float>& cl
 
 // Bitwise equality of packed float arrays.
 ::testing::AssertionResult same_bits(const std::vector<float>& a, const std::vector<float>& b);
+// The same map to the rounding of the poses: a recording's poses pass
+// through quaternions and the mount (base_link * base_T_lidar), a folder's
+// do not, so a pose may differ in its last bit and a map point by a few ulp
+// (within 2e-6 m of each other, in the same order).
+::testing::AssertionResult same_map_to_rounding(const std::vector<float>& a, const std::vector<float>& b);
 
 // esoc-lam run with `args` (a shell command line), as a user runs it.
 struct CliResult {
