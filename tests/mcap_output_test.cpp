@@ -117,6 +117,12 @@ TEST(McapOutput, AnMcapThatWouldReplaceTheInputIsRefused) {
                               ".mcap");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--mcap"), std::string::npos) << r.output;
+  // A file inside a rosbag2 folder given as the input.
+  fs::copy(test_data("rosbag2/split"), dir);
+  const CliResult f = run_cli("map --backend reference --bag " + dir + " --out " + dir + ".pcd --mcap " + dir +
+                              "/split_1.mcap");
+  EXPECT_EQ(f.exit_code, 2) << f.output;
+  EXPECT_NE(f.output.find("split_1.mcap"), std::string::npos) << f.output;
 }
 
 }  // namespace

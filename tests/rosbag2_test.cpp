@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 
 #include "io/pcd.hpp"
 #include "io/sequence.hpp"
@@ -60,7 +61,8 @@ void unset_data_crc(std::vector<std::uint8_t>& b) {
 // esoc-lam map of `recording`: its exit code and output; no map may be left.
 CliResult map_of(const std::string& recording, const std::string& flags = "") {
   const std::string out = temp_dir("rosbag2_out") + "/map.pcd";
-  const CliResult r = run_cli("map --backend reference --bag " + recording + " --out " + out + " " + flags);
+  // Under a deadline: a reader that waits (on a FIFO, say) fails rather than hangs.
+  const CliResult r = run_cli("map --backend reference --bag " + recording + " --out " + out + " " + flags, "timeout -s KILL 60");
   if (r.exit_code != 0) {
     EXPECT_FALSE(fs::exists(out)) << "a failed run left its map";
   }
@@ -229,6 +231,18 @@ TEST(Rosbag2, AFolderWithoutMetadataIsReadInSplitOrder) {
   const CliResult b = run_cli("map --backend reference --bag " + fixture("zstd.mcap") + " --out " + dir + "/../b.pcd");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_TRUE(same_bits(read_pcd(dir + "/../a.pcd"), read_pcd(dir + "/../b.pcd")));
+}
+
+// Neither reader opens a FIFO to wait for a writer (found by hand: ROS 1's
+// bag check waited for ever, and a signal did not end it).
+TEST(Rosbag2, AFifoGivenAsARecordingIsRefusedNotWaitedOn) {
+  const std::string dir = temp_dir("rosbag2_fifo");
+  for (const char* name : {"/run.mcap", "/run.bag"}) {
+    ASSERT_EQ(::mkfifo((dir + name).c_str(), 0600), 0);
+    const CliResult r = map_of(dir + name);
+    EXPECT_EQ(r.exit_code, 1) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Rosbag2, EvaluateAndRenderReadTheRecordingAgainFromTheMapsRecord) {

@@ -37,6 +37,10 @@ RecordingOptions recording_options(const InputSpec& f, bool poses_optional) {
 // A rosbag2 recording (a folder, an MCAP or SQLite file) or a ROS 1 bag.
 std::unique_ptr<RecordingSource> open_recording(const InputSpec& f, bool poses_optional, std::size_t limit) {
   const RecordingOptions o = recording_options(f, poses_optional);
+  namespace fs = std::filesystem;
+  std::error_code e;
+  if (fs::exists(f.input, e) && !fs::is_directory(f.input, e) && !fs::is_regular_file(f.input, e))
+    throw std::runtime_error(f.input + ": cannot read: not a regular file");  // a FIFO is never opened
   if (ros2::is_rosbag2(f.input)) return std::make_unique<ros2::BagSource>(o, limit);
 #ifdef ESOC_HAVE_ROS
   return std::make_unique<ros1::BagSource>(o, limit);
@@ -108,7 +112,12 @@ const std::vector<double>& Input::times() const {
 
 void Input::for_each_file(const std::function<void(const std::string&)>& each) const {
   each(flags_.input);
-  if (!sequence_) return;
+  if (!sequence_) {  // a rosbag2 folder: its metadata and storage files
+    if (std::filesystem::is_directory(flags_.input))
+      for (const auto& e : std::filesystem::directory_iterator(flags_.input))
+        if (e.is_regular_file()) each(e.path().string());
+    return;
+  }
   for (std::size_t i = 0; i < sequence_->size(); ++i) each(sequence_->path(i));
   if (sequence_->has_poses()) each(sequence_->pose_path());
   for (const char* side : {"times.txt", "world.txt", "gt_poses.txt", "poses.txt"}) {

@@ -17,9 +17,9 @@
 #include "io/pcd.hpp"
 #include "io/poses.hpp"
 #include "io/report.hpp"
-#include "ros2/run_mcap.hpp"
 #include "io/run_record.hpp"
 #include "opencl/backend_factory.hpp"
+#include "ros2/run_mcap.hpp"
 
 namespace esoc::app {
 namespace {

@@ -33,7 +33,8 @@ std::uint32_t u32_at(const std::uint8_t* p) {
 // The bag file, read by offset; every read inside it or an error at that offset.
 class BagFile {
  public:
-  explicit BagFile(const std::string& path) : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+  // O_NONBLOCK: a FIFO is refused below, not waited on for a writer.
+  explicit BagFile(const std::string& path) : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
     if (fd_ < 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
     struct stat st {};
     if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {

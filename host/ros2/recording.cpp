@@ -22,6 +22,8 @@ constexpr char kSqliteMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 
 enum class Kind { Mcap, Sqlite, Other };
 
 Kind kind_of(const std::string& path) {
+  std::error_code e;
+  if (!fs::is_regular_file(path, e)) return Kind::Other;  // a FIFO is not opened (it would block)
   char head[16] = {};
   std::ifstream in(path, std::ios::binary);
   in.read(head, sizeof(head));
