@@ -123,29 +123,38 @@ if(ESOC_ROS)
   target_link_libraries(esoc_ros PUBLIC esoc::core esoc_ros::bag PRIVATE esoc::io)
 endif()
 
-# ROS 2 recordings (rosbag2: MCAP and SQLite files, metadata.yaml) and the
-# MCAP the map command writes; no ROS 2 library is needed for either.
+# The run as a ROS 2 MCAP (map --mcap): CDR messages, zstd chunks, CRCs by
+# libdeflate. No ROS 2 library is needed.
 find_package(PkgConfig REQUIRED)
-find_package(SQLite3 REQUIRED)
-find_package(yaml-cpp REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-add_library(esoc_ros2 STATIC
-  ros2/bag_source.cpp
-  ros2/cdr.cpp
-  ros2/mcap_reader.cpp
-  ros2/mcap_storage.cpp
-  ros2/mcap_writer.cpp
-  ros2/messages.cpp
-  ros2/recording.cpp
-  ros2/run_mcap.cpp
-  ros2/run_messages.cpp
-  ros2/sqlite_storage.cpp)
-add_library(esoc::ros2 ALIAS esoc_ros2)
-target_include_directories(esoc_ros2 PUBLIC "${PROJECT_SOURCE_DIR}/host")
-target_link_libraries(esoc_ros2 PUBLIC esoc::core esoc::io
-                      PRIVATE SQLite::SQLite3 yaml-cpp PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::DEFLATE)
+add_library(esoc_mcap STATIC ros2/cdr.cpp ros2/mcap_writer.cpp ros2/run_mcap.cpp ros2/run_messages.cpp)
+add_library(esoc::mcap ALIAS esoc_mcap)
+target_include_directories(esoc_mcap PUBLIC "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(esoc_mcap PUBLIC esoc::core PRIVATE PkgConfig::ZSTD PkgConfig::DEFLATE)
+
+# ROS 2 recordings in (rosbag2: MCAP and SQLite files, metadata.yaml), no
+# ROS 2 library needed either. Not in the cross build for the DE1-SoC:
+# Debian's libyaml-cpp-dev is not multi-arch (its armhf copy would replace
+# the build machine's).
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "esoc-lam: cross-compiling: no rosbag2 reader (libyaml-cpp-dev is not multi-arch)")
+else()
+  find_package(SQLite3 REQUIRED)
+  find_package(yaml-cpp REQUIRED)
+  pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+  add_library(esoc_ros2 STATIC
+    ros2/bag_source.cpp
+    ros2/mcap_reader.cpp
+    ros2/mcap_storage.cpp
+    ros2/messages.cpp
+    ros2/recording.cpp
+    ros2/sqlite_storage.cpp)
+  add_library(esoc::ros2 ALIAS esoc_ros2)
+  target_include_directories(esoc_ros2 PUBLIC "${PROJECT_SOURCE_DIR}/host")
+  target_link_libraries(esoc_ros2 PUBLIC esoc::core esoc::io esoc::mcap
+                        PRIVATE SQLite::SQLite3 yaml-cpp PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::DEFLATE)
+endif()
 
 # The application layer under the command line: inputs (folders, and bags
 # when built with ROS), the outputs checked before any work, the run loop.
@@ -156,7 +165,11 @@ add_library(esoc_app STATIC
   app/progress.cpp)
 add_library(esoc::app ALIAS esoc_app)
 target_include_directories(esoc_app PUBLIC "${PROJECT_SOURCE_DIR}/host")
-target_link_libraries(esoc_app PUBLIC esoc::core esoc::io esoc::opencl PRIVATE esoc::ros2)
+target_link_libraries(esoc_app PUBLIC esoc::core esoc::io esoc::opencl PRIVATE esoc::mcap)
+if(TARGET esoc_ros2)
+  target_link_libraries(esoc_app PRIVATE esoc::ros2)
+  target_compile_definitions(esoc_app PRIVATE ESOC_HAVE_ROS2)
+endif()
 if(ESOC_ROS)
   target_link_libraries(esoc_app PRIVATE esoc::ros)
   target_compile_definitions(esoc_app PRIVATE ESOC_HAVE_ROS)

@@ -57,18 +57,22 @@ add_executable(fpga_model_test fpga_model_test.cpp)
 target_link_libraries(fpga_model_test PRIVATE esoc::fpga_model GTest::gtest_main)
 gtest_discover_tests(fpga_model_test DISCOVERY_TIMEOUT 60)
 
-# rosbag2 recordings: the fixtures, and SQLite to break one.
-find_package(SQLite3 REQUIRED)
-add_executable(rosbag2_test rosbag2_test.cpp)
-target_link_libraries(rosbag2_test PRIVATE esoc_test_support esoc::ros2 SQLite::SQLite3 GTest::gtest_main)
-gtest_discover_tests(rosbag2_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-add_executable(mcap_output_test mcap_output_test.cpp)
-target_link_libraries(mcap_output_test PRIVATE esoc_test_support esoc::ros2 GTest::gtest_main)
-gtest_discover_tests(mcap_output_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# rosbag2 recordings: the fixtures, and SQLite to break one; the MCAP output.
+if(TARGET esoc_ros2)
+  find_package(SQLite3 REQUIRED)
+  add_executable(rosbag2_test rosbag2_test.cpp)
+  target_link_libraries(rosbag2_test PRIVATE esoc_test_support esoc::ros2 SQLite::SQLite3 GTest::gtest_main)
+  gtest_discover_tests(rosbag2_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_executable(mcap_output_test mcap_output_test.cpp)
+  target_link_libraries(mcap_output_test PRIVATE esoc_test_support esoc::ros2 GTest::gtest_main)  # its reader
+  gtest_discover_tests(mcap_output_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_dependencies(rosbag2_test esoc-lam)
+  add_dependencies(mcap_output_test esoc-lam)
+endif()
 
 # The command-line tests run the built binary.
 foreach(name cli_test cli_outputs_test cli_bounds_test cli_kill_test cli_registration_test cli_defaults_test cli_sweeps_test
-             registration_convergence_test rosbag2_test mcap_output_test)
+             registration_convergence_test)
   add_dependencies(${name} esoc-lam)
 endforeach()
 

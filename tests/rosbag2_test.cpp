@@ -3,6 +3,7 @@
 // drive's folder, whichever storage, compression and byte order; broken
 // files end the run naming the file, the byte or message, and what was
 // expected, with no output written.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -185,6 +186,22 @@ TEST(Rosbag2, ACorruptChunkFailsItsCrc) {
   const CliResult c = map_of(chunk);
   EXPECT_EQ(c.exit_code, 1);
   EXPECT_NE(c.output.find("the chunk's CRC does not match its records"), std::string::npos) << c.output;
+}
+
+TEST(Rosbag2, AChannelNotEncodedAsCdrIsRefused) {
+  const std::string bad = edited("zstd.mcap", "xdr.mcap", [](auto& b) {
+    // The summary's copy of the odometry channel (what a reader with a summary takes).
+    const std::size_t summary = u64(b, b.size() - 8 - 20);
+    const std::string odom = "/odom";
+    const auto at = std::search(b.begin() + long(summary), b.end(), odom.begin(), odom.end());
+    ASSERT_NE(at, b.end());
+    ASSERT_EQ(std::string(at + 5 + 4, at + 5 + 7), "cdr");  // after the topic, the encoding's length
+    *(at + 5 + 4) = 'x';
+    for (int i = 0; i < 4; ++i) b[b.size() - 8 - 4 + i] = 0;  // the summary's CRC unset
+  });
+  const CliResult r = map_of(bad);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("topic /odom is encoded as \"xdr\", expected cdr"), std::string::npos) << r.output;
 }
 
 TEST(Rosbag2, AMessageShorterThanItsFieldsNamesFileTopicIndexAndStamp) {

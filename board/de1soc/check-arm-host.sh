@@ -13,7 +13,7 @@ if ! dpkg --print-foreign-architectures | grep -qx armhf; then
   "${as_root[@]}" dpkg --add-architecture armhf
 fi
 scripts/install-deps.sh g++-arm-linux-gnueabihf qemu-user ocl-icd-opencl-dev:armhf libpng-dev:armhf liblzf-dev:armhf \
-  libstdc++6:armhf
+  libstdc++6:armhf libzstd-dev:armhf libdeflate-dev:armhf
 
 scripts/build.sh --target esoc-lam
 cmake -S . -B build-arm -DCMAKE_TOOLCHAIN_FILE=board/de1soc/arm-linux-gnueabihf.cmake \

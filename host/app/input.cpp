@@ -8,8 +8,10 @@
 #include "app/usage_error.hpp"
 #include "io/poses.hpp"
 #include "io/folder_source.hpp"
+#ifdef ESOC_HAVE_ROS2
 #include "ros2/bag_source.hpp"
 #include "ros2/recording.hpp"
+#endif
 #ifdef ESOC_HAVE_ROS
 #include "ros/bag_source.hpp"
 #endif
@@ -41,13 +43,18 @@ std::unique_ptr<RecordingSource> open_recording(const InputSpec& f, bool poses_o
   std::error_code e;
   if (fs::exists(f.input, e) && !fs::is_directory(f.input, e) && !fs::is_regular_file(f.input, e))
     throw std::runtime_error(f.input + ": cannot read: not a regular file");  // a FIFO is never opened
+#ifdef ESOC_HAVE_ROS2
   if (ros2::is_rosbag2(f.input)) return std::make_unique<ros2::BagSource>(o, limit);
+#endif
 #ifdef ESOC_HAVE_ROS
   return std::make_unique<ros1::BagSource>(o, limit);
 #else
-  throw UsageError("--bag " + f.input + ": a ROS 1 bag, and this esoc-lam was built without ROS 1 (its configure "
-                   "found no ROS 1 packages; scripts/install-deps.sh installs them); rosbag2 recordings are read "
-                   "without them");
+  throw UsageError("--bag " + f.input + ": this esoc-lam was built without ROS 1 (its configure found no ROS 1 "
+                   "packages; scripts/install-deps.sh installs them)"
+#ifdef ESOC_HAVE_ROS2
+                   "; rosbag2 recordings are read without them"
+#endif
+  );
 #endif
 }
 

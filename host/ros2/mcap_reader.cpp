@@ -291,6 +291,7 @@ void McapReader::load_chunk(std::uint64_t at, const std::uint8_t* body, std::uin
     chunk_data_ = records;
   } else if (compression == "zstd") {
     const unsigned long long content = ZSTD_getFrameContentSize(records, stored);
+    if (content == ZSTD_CONTENTSIZE_ERROR) fail(at, "a zstd chunk whose records are not a zstd frame");
     if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != size)
       fail(at, "a zstd chunk whose frame holds " + std::to_string(content) + " bytes, its record says " +
                    std::to_string(size));

@@ -12,7 +12,7 @@ endif()
 # libraries, the parameter table, the program envelope), not in the
 # algorithm the other tests run.
 set(targets pcd kitti_bin poses world program_file cloud_layout cli_flags mcap cdr_message)
-set(instrumented esoc_io esoc_cli_support esoc_ros2)
+set(instrumented esoc_io esoc_cli_support esoc_ros2 esoc_mcap)  # esoc_mcap: the CDR reader
 if(TARGET esoc_ros)  # the bag reader, when built with ROS
   list(APPEND targets bag bag_check ros_message)
   list(APPEND instrumented esoc_ros)
