@@ -108,9 +108,10 @@ MapRunResult run_mapping(const MapRunOptions& o) {
     last_stamp = stamp;
     if (maps(r.outcome) && o.snapshot_every && ++mapped % o.snapshot_every == 0) {
       const std::string name = snapshot_name(o.snapshot_dir, scan.index);
-      outputs.write(name, [&](std::ostream& out) { write_pcd(out, pipeline.map(frame)); });
+      const std::vector<float> snapshot = pipeline.map(frame);
+      outputs.write(name, [&](std::ostream& out) { write_pcd(out, snapshot); });
       snapshots.insert(name);
-      if (mcap_out) mcap_out->add_map(stamp, pipeline.map(Frame::World));
+      if (mcap_out) mcap_out->add_map(stamp, frame == Frame::World ? snapshot : pipeline.map(Frame::World));
     }
     progress.update(scan.index + 1, std::string(outcome_name(r.outcome)) + ", map " + std::to_string(r.map_size));
   }

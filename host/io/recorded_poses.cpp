@@ -41,27 +41,34 @@ Pose3 checked_pose(double x, double y, double z, double qx, double qy, double qz
 RecordedPoses::RecordedPoses(std::optional<Pose3> mount, bool odometry, bool imu, std::string frames_from)
     : given_(std::move(mount)), has_odometry_(odometry), has_imu_(imu), frames_from_(std::move(frames_from)) {}
 
+std::optional<Pose3> RecordedPoses::find_mount(const std::string& cloud_frame, std::string* how) const {
+  std::string from;
+  std::optional<Pose3> m;
+  if (given_) {
+    m = given_;
+    from = "given";
+  } else if (cloud_frame == base_frame) {
+    m = Pose3::Identity();
+    from = "the cloud's frame is the odometry's";
+  } else if ((m = frames.find(base_frame, cloud_frame))) {
+    from = frames_from_ + " " + base_frame + " -> " + cloud_frame;
+  }
+  if (m && how) *how = from;
+  return m;
+}
+
 bool RecordedPoses::mount_known(const std::string& cloud_frame) const {
-  return mount_ || given_ || (!odometry.empty() && cloud_frame == base_frame) ||
-         (!odometry.empty() && frames.find(base_frame, cloud_frame));
+  // The odometry's child frame is known from its first message on.
+  return mount_ || given_ || (!odometry.empty() && find_mount(cloud_frame, nullptr));
 }
 
 std::optional<Pose3> RecordedPoses::at(double time, const std::string& cloud_frame, const std::string& name) {
   if (!has_odometry_) return std::nullopt;
   if (!mount_) {
-    if (given_) {
-      mount_ = given_;
-      mount_from_ = "given";
-    } else if (cloud_frame == base_frame) {
-      mount_ = Pose3::Identity();
-      mount_from_ = "the cloud's frame is the odometry's";
-    } else if (const auto m = frames.find(base_frame, cloud_frame)) {
-      mount_ = m;
-      mount_from_ = frames_from_ + " " + base_frame + " -> " + cloud_frame;
-    } else {
+    mount_ = find_mount(cloud_frame, &mount_from_);
+    if (!mount_)
       throw std::runtime_error(name + ": no " + frames_from_ + " transform from " + base_frame +
                                " (the odometry's child) to " + cloud_frame + " (the cloud's frame): give --lidar-mount");
-    }
   }
   std::optional<Pose3> base = odometry.at(time);
   if (base && has_imu_) {

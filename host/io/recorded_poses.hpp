@@ -47,6 +47,10 @@ class RecordedPoses {
   const std::string& mount_from() const { return mount_from_; }  // empty before the first cloud
 
  private:
+  // The mount for a cloud in `cloud_frame` from what is held now, and how
+  // it was found (into `how`, when given); nothing when it cannot be.
+  std::optional<Pose3> find_mount(const std::string& cloud_frame, std::string* how) const;
+
   std::optional<Pose3> given_;
   bool has_odometry_, has_imu_;
   std::string frames_from_;

@@ -35,6 +35,7 @@ struct BagSource::Impl {
     std::string frame;
     Header header;
     std::size_t index;
+    const std::string* file;  // the recording's file it came from (a later one may be read by now)
   };
 
   RecordingOptions options;
@@ -49,7 +50,7 @@ struct BagSource::Impl {
   double last_stamp = 0, decided_stamp = 0;
   std::deque<Ahead> ahead;
 
-  // "FILE: TOPIC message N (stamp S)".
+  // "FILE: TOPIC message N (stamp S)", of the message just read.
   std::string name(const std::string& topic, std::size_t index, const Header& h) const {
     return recording.file() + ": " + message_name(topic, index, h.sec, h.nanosec);
   }
@@ -145,6 +146,7 @@ struct BagSource::Impl {
     const std::size_t index = counts.clouds++;
     Ahead a;
     a.index = index;
+    a.file = &recording.file();
     try {
       const Cloud cloud = decode_cloud(m.data, m.size, a.header);
       const double t = a.header.seconds();
@@ -179,7 +181,7 @@ struct BagSource::Impl {
   void read_tracks_first() {
     const std::size_t skip = decided;
     const double stamp = decided_stamp;
-    const RecordingCounts kept = counts;
+    const std::size_t unbracketed = counts.unbracketed;
     read_tracks();
     ahead.clear();
     at_end = false;
@@ -189,7 +191,7 @@ struct BagSource::Impl {
       recording.next(m);
     }
     counts.clouds = skip;
-    counts.unbracketed = kept.unbracketed;
+    counts.unbracketed = unbracketed;
     last_stamp = stamp;
   }
 };
@@ -240,7 +242,8 @@ bool BagSource::next(Scan& scan) {
     Impl::Ahead& a = s.ahead.front();
     ++s.decided;
     s.decided_stamp = a.scan.time;
-    std::optional<Pose3> pose = s.poses->at(a.scan.time, a.frame, s.name(s.cloud_topic, a.index, a.header));
+    const std::string name = message_name(s.cloud_topic, a.index, a.header.sec, a.header.nanosec);
+    std::optional<Pose3> pose = s.poses->at(a.scan.time, a.frame, *a.file + ": " + name);
     if (!pose && s.poses->has_odometry()) {
       ++s.counts.unbracketed;
       s.ahead.pop_front();
@@ -252,7 +255,7 @@ bool BagSource::next(Scan& scan) {
     scan.time = a.scan.time;
     scan.has_time = true;
     scan.index = s.yielded++;
-    scan.name = message_name(s.cloud_topic, a.index, a.header.sec, a.header.nanosec);
+    scan.name = name;
     s.ahead.pop_front();
     return true;
   }
