@@ -30,8 +30,8 @@ constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(256) << 20;
 // codes); more claimed from so few bytes is a corrupt size.
 constexpr std::uint64_t kMostLz4Ratio = 255;
 
-// MCAP's CRC-32 (zlib's polynomial), by libdeflate: carry-less multiply,
-// 2.4 times zlib's speed here, and the CRCs cover every byte read.
+// MCAP's CRC-32 (zlib's polynomial), by libdeflate's carry-less multiply:
+// the CRCs cover every byte read, so their speed is the reader's.
 std::uint32_t crc32_of(const std::uint8_t* p, std::uint64_t n) {
   return libdeflate_crc32(0, p, static_cast<std::size_t>(n));
 }
